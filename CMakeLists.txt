@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(kitewake VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Wake-aware simulation and optimal control of crosswind kites")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Plugins export one entry symbol; everything else stays hidden (DESIGN: plugin ABI).
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(KITEWAKE_BUILD_TESTS "Build the test suite" ON)
+option(KITEWAKE_WERROR "Treat warnings as errors" OFF)
+
+include(GNUInstallDirs)
+# Build tree mirrors the install tree: bin/, lib/, lib/kitewake/plugins/. The
+# loader looks for plugins next to the framework library, which is the build
+# tree when run from it and the install prefix when installed.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(KITEWAKE_PLUGIN_SUBDIR ${CMAKE_INSTALL_LIBDIR}/kitewake/plugins)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(KITEWAKE_PLUGIN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${KITEWAKE_PLUGIN_SUBDIR})
+set(KITEWAKE_PLUGIN_INSTALL_DIR ${KITEWAKE_PLUGIN_SUBDIR})
+
+add_library(kitewake_warnings INTERFACE)
+target_compile_options(kitewake_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${KITEWAKE_WERROR}>:-Werror>)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
+
+include(framework/cmake/KitewakePlugin.cmake)
+
+add_subdirectory(framework)
+add_subdirectory(plugins)
+add_subdirectory(models)
+add_subdirectory(solvers)
+if(KITEWAKE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

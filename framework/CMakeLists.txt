@@ -1,0 +1,63 @@
+# The framework library (libkitewake.so): interfaces, parameters and YAML
+# config, plugin loader and registry, and the `kitewake` CLI.
+
+configure_file(include/kitewake/version.hpp.in
+               ${PROJECT_BINARY_DIR}/generated/include/kitewake/version.hpp @ONLY)
+
+add_library(kitewake_framework SHARED
+  src/anchors.cpp
+  src/atomic_file.cpp
+  src/describe.cpp
+  src/parameter_spec.cpp
+  src/registry.cpp
+  src/scenario.cpp
+  src/text.cpp
+  src/value.cpp
+  src/yaml_config.cpp)
+add_library(kitewake::framework ALIAS kitewake_framework)
+set_target_properties(kitewake_framework PROPERTIES
+  OUTPUT_NAME kitewake
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  EXPORT_NAME framework)
+target_include_directories(kitewake_framework PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(kitewake_framework PUBLIC cxx_std_20)
+# Boost 1.74's Boost.DLL otherwise needs boost_filesystem (DESIGN: toolchain facts).
+target_compile_definitions(kitewake_framework PUBLIC BOOST_DLL_USE_STD_FS)
+target_link_libraries(kitewake_framework
+  PUBLIC Eigen3::Eigen Boost::headers
+  PRIVATE yaml-cpp fmt::fmt ${CMAKE_DL_LIBS} kitewake_warnings)
+
+add_executable(kitewake
+  cli/main.cpp
+  cli/plugin_commands.cpp)
+target_link_libraries(kitewake PRIVATE kitewake::framework CLI11::CLI11 fmt::fmt kitewake_warnings)
+
+add_subdirectory(testing)
+
+# ---- install: CLI, library, headers, conformance kit, CMake package ----
+include(CMakePackageConfigHelpers)
+install(TARGETS kitewake_framework EXPORT kitewakeTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS kitewake RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/kitewake DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${PROJECT_BINARY_DIR}/generated/include/kitewake/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kitewake)
+set(KITEWAKE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/kitewake)
+install(EXPORT kitewakeTargets NAMESPACE kitewake:: DESTINATION ${KITEWAKE_CMAKE_DIR})
+configure_package_config_file(cmake/kitewakeConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/kitewakeConfig.cmake
+  INSTALL_DESTINATION ${KITEWAKE_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_BINDIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/kitewakeConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${PROJECT_BINARY_DIR}/kitewakeConfig.cmake
+  ${PROJECT_BINARY_DIR}/kitewakeConfigVersion.cmake
+  cmake/KitewakePlugin.cmake
+  DESTINATION ${KITEWAKE_CMAKE_DIR})

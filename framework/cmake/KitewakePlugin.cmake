@@ -1,0 +1,39 @@
+# kitewake_add_plugin(<target> SOURCES <src>... [LIBRARIES <lib>...]
+#                     [OUTPUT_DIRECTORY <dir>] [NO_INSTALL])
+#
+# Builds a kitewake plugin: a MODULE library named kitewake_<target>.so that
+# links the framework, hides every symbol but its entry point and is installed
+# into <libdir>/kitewake/plugins (the directory the installed CLI searches).
+# Used in-tree and, through find_package(kitewake), by out-of-tree plugins.
+function(kitewake_add_plugin target)
+  cmake_parse_arguments(KWP "NO_INSTALL" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
+  if(NOT KWP_SOURCES)
+    message(FATAL_ERROR "kitewake_add_plugin(${target}): SOURCES is required")
+  endif()
+  add_library(${target} MODULE ${KWP_SOURCES})
+  target_link_libraries(${target} PRIVATE kitewake::framework ${KWP_LIBRARIES})
+  if(TARGET kitewake_warnings)
+    target_link_libraries(${target} PRIVATE kitewake_warnings)
+  endif()
+  target_compile_features(${target} PRIVATE cxx_std_20)
+  set_target_properties(${target} PROPERTIES
+    PREFIX ""
+    OUTPUT_NAME "kitewake_${target}"
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON
+    POSITION_INDEPENDENT_CODE ON)
+  if(KWP_OUTPUT_DIRECTORY)
+    set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${KWP_OUTPUT_DIRECTORY}")
+  elseif(DEFINED KITEWAKE_PLUGIN_OUTPUT_DIRECTORY)
+    set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${KITEWAKE_PLUGIN_OUTPUT_DIRECTORY}")
+  endif()
+  if(NOT KWP_NO_INSTALL)
+    if(DEFINED KITEWAKE_PLUGIN_INSTALL_DIR)
+      set(_dest "${KITEWAKE_PLUGIN_INSTALL_DIR}")
+    else()
+      include(GNUInstallDirs)
+      set(_dest "${CMAKE_INSTALL_LIBDIR}/kitewake/plugins")
+    endif()
+    install(TARGETS ${target} LIBRARY DESTINATION "${_dest}")
+  endif()
+endfunction()

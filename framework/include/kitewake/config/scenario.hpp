@@ -1,0 +1,33 @@
+#pragma once
+// A scenario file: the YAML a user writes to compose components into a job.
+// The root keys are fixed by the framework (scenario_spec()): where to find
+// plugins, the component slots and, as later commands are added, one section
+// per command. Loading a scenario finds the plugins first (the file may name
+// extra plugin directories) and then validates the whole file strictly.
+
+#include <filesystem>
+#include <memory>
+
+#include "kitewake/config/yaml_config.hpp"
+#include "kitewake/plugin/registry.hpp"
+
+namespace kitewake {
+
+KITEWAKE_API const ParameterSpec& scenario_spec();
+
+struct Scenario {
+  std::filesystem::path file;
+  Parameters root;
+  std::shared_ptr<PluginRegistry> registry;
+
+  // The component in slot `key` (e.g. "wake"); nullptr-like empty type if the
+  // slot was not given.
+  bool has(const std::string& key) const { return !root.get_component(key).type.empty(); }
+};
+
+// Reads `file`, loads the plugins it can use and validates it. `extra_dirs`
+// (the CLI's --plugin-path) are searched before the file's own plugin_path.
+KITEWAKE_API Scenario load_scenario(const std::filesystem::path& file,
+                                    const std::vector<std::filesystem::path>& extra_dirs = {});
+
+}  // namespace kitewake

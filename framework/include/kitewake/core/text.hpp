@@ -1,0 +1,25 @@
+#pragma once
+// Small text helpers shared by error messages.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "kitewake/core/export.hpp"
+
+namespace kitewake {
+
+// Levenshtein distance (insertions, deletions, substitutions).
+KITEWAKE_API std::size_t edit_distance(std::string_view a, std::string_view b);
+
+// The candidate closest to `word` if it is close enough to be a likely typo
+// (distance at most max(2, |word| / 3)); empty otherwise.
+KITEWAKE_API std::string nearest(std::string_view word, const std::vector<std::string>& candidates);
+
+// "; did you mean 'X'?" or "" when nothing is close.
+KITEWAKE_API std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
+
+// "a, b, c"
+KITEWAKE_API std::string join(const std::vector<std::string>& items, std::string_view sep = ", ");
+
+}  // namespace kitewake

@@ -1,0 +1,142 @@
+#pragma once
+// Wake representation. Two faces share the kind `wake`:
+//
+// * ElementWakeModel: the continuous wakes of paper B Sect. 3. The wake is a
+//   trail of elements (paper B Eq. 20: centre, circulation, normal, chord);
+//   the model gives one element's induced velocity per unit wake length at a
+//   field point, as a function of the element state (Eq. 23, 26). The
+//   induced velocity of a whole wake is the integral (or the sum, Eq. 51) of
+//   these over the trail, weighted by ds = |u_a| dtau. The optimizer
+//   differentiates per element, so every scalar type is served.
+// * SteadyWakeModel: the algebraic induction models of paper T (a wing on a
+//   steady circular orbit): induction factors from the operating point, no
+//   wake history.
+//
+// Consumers ask for the face they need (registry.create<ElementWakeModel>);
+// a model of the other face is a clear configuration error.
+
+#include "kitewake/core/scalar.hpp"
+#include "kitewake/core/vec3.hpp"
+#include "kitewake/interfaces/component.hpp"
+
+namespace kitewake {
+
+// The state of one wake element: paper B Eq. 20 plus the filament separation.
+template <class S>
+struct WakeElement {
+  Vec3<S> position;  // q_v: centre of the element
+  S circulation{};   // Gamma
+  Vec3<S> normal;    // e_n: unit normal (along the lift at shedding)
+  Vec3<S> chord;     // e_c: unit chord-wise direction (along u_a at shedding)
+  S width{};         // distance between the two trailing filaments, (pi/4) b by default
+};
+
+// How a model represents an element of a given age and origin.
+enum class ElementForm {
+  ignored,  // inside the near wake of the observing wing (tau < T, paper B Eq. 19)
+  loop,     // a continuous vortex loop (Eq. 23)
+  dipole,   // a continuous vortex dipole (Eq. 26)
+};
+
+// Age and origin of an element relative to the observing wing. Discrete
+// choices (which formula) depend on these doubles, never on AD values.
+struct ElementTag {
+  double age = 0;         // tau: time since the element was shed
+  bool own_wake = false;  // shed by the wing at which the velocity is wanted
+};
+
+// What the shedding law (paper B Eq. 22, 30) needs from the wing.
+template <class S>
+struct SheddingInput {
+  Vec3<S> wing_position;   // q_i: aerodynamic centre of the wing
+  Vec3<S> apparent_wind;   // u_a
+  Vec3<S> lift_direction;  // direction of F_L (need not be normalized)
+  S lift_coefficient{};    // C_L
+  double span = 0;           // b
+  double aspect_ratio = 0;   // AR
+  double span_efficiency = 1;  // e
+};
+
+enum class WakeFace { element, steady };
+
+class KITEWAKE_API WakeModel : public Component {
+ public:
+  ComponentKind kind() const final { return ComponentKind::wake; }
+  virtual WakeFace face() const = 0;
+};
+
+class KITEWAKE_API ElementWakeModel : public WakeModel {
+ public:
+  WakeFace face() const final { return WakeFace::element; }
+  // Which formula an element of this age and origin gets (hybrid: Eq. 28).
+  virtual ElementForm element_form(const ElementTag& tag) const = 0;
+#define KITEWAKE_ELEMENT_WAKE_VIRTUALS(S)                                                    \
+  /* Induced velocity at `at` per unit wake length of element `e`; zero if ignored. */   \
+  virtual Vec3<S> element_velocity(const Vec3<S>& at, const WakeElement<S>& e,            \
+                                   const ElementTag& tag) const = 0;                      \
+  /* The element shed by a wing in the given state (the boundary condition, Eq. 3). */   \
+  virtual WakeElement<S> shed(const SheddingInput<S>& in) const = 0;
+  KITEWAKE_FOR_EACH_SCALAR(KITEWAKE_ELEMENT_WAKE_VIRTUALS)
+#undef KITEWAKE_ELEMENT_WAKE_VIRTUALS
+};
+
+// What a plugin author derives from. The derived class writes two templates,
+//   template <class S> Vec3<S> velocity(const Vec3<S>&, const WakeElement<S>&, ElementForm) const;
+//   template <class S> WakeElement<S> shed_element(const SheddingInput<S>&) const;
+// and `ElementForm element_form(const ElementTag&) const`.
+template <class Derived>
+class ElementWakeModelT : public ElementWakeModel {
+ public:
+#define KITEWAKE_ELEMENT_WAKE_OVERRIDES(S)                                                 \
+  Vec3<S> element_velocity(const Vec3<S>& at, const WakeElement<S>& e,                   \
+                           const ElementTag& tag) const override {                       \
+    const ElementForm form = this->element_form(tag);                                    \
+    if (form == ElementForm::ignored) return Vec3<S>{};                                  \
+    return static_cast<const Derived&>(*this).template velocity<S>(at, e, form);          \
+  }                                                                                      \
+  WakeElement<S> shed(const SheddingInput<S>& in) const override {                       \
+    return static_cast<const Derived&>(*this).template shed_element<S>(in);              \
+  }
+  KITEWAKE_FOR_EACH_SCALAR(KITEWAKE_ELEMENT_WAKE_OVERRIDES)
+#undef KITEWAKE_ELEMENT_WAKE_OVERRIDES
+};
+
+// The operating point of a wing on a steady circular orbit (paper T).
+template <class S>
+struct SteadyOperatingPoint {
+  S lift_coefficient{};       // C_L
+  S inverse_turning_ratio{};  // kappa_0 = (b/2) / R_0 (paper T Eq. 22)
+  double aspect_ratio = 0;    // AR
+  double parasitic_drag = 0;  // C_D0
+};
+
+// The induction a steady model predicts at the wing.
+template <class S>
+struct SteadyInduction {
+  S axial_induction{};      // a_z: axial induced velocity / wind speed
+  S radial_induction{};     // a_r: radial induced velocity / wind speed
+  S glide_ratio{};          // G (paper T Eq. 42, 43)
+  S torsional_parameter{};  // lambda_0 (paper T Eq. 6)
+};
+
+class KITEWAKE_API SteadyWakeModel : public WakeModel {
+ public:
+  WakeFace face() const final { return WakeFace::steady; }
+#define KITEWAKE_STEADY_WAKE_VIRTUAL(S) \
+  virtual SteadyInduction<S> steady_induction(const SteadyOperatingPoint<S>& op) const = 0;
+  KITEWAKE_FOR_EACH_SCALAR(KITEWAKE_STEADY_WAKE_VIRTUAL)
+#undef KITEWAKE_STEADY_WAKE_VIRTUAL
+};
+
+template <class Derived>
+class SteadyWakeModelT : public SteadyWakeModel {
+ public:
+#define KITEWAKE_STEADY_WAKE_OVERRIDE(S)                                              \
+  SteadyInduction<S> steady_induction(const SteadyOperatingPoint<S>& op) const override { \
+    return static_cast<const Derived&>(*this).template induction<S>(op);              \
+  }
+  KITEWAKE_FOR_EACH_SCALAR(KITEWAKE_STEADY_WAKE_OVERRIDE)
+#undef KITEWAKE_STEADY_WAKE_OVERRIDE
+};
+
+}  // namespace kitewake

@@ -1,0 +1,113 @@
+#pragma once
+// The declaration of a component's parameters, in one place (MOOSE's
+// validParams, CasADi's options table): name, type, unit, default, range and
+// doc. The framework validates a config against it before the component is
+// constructed, and the same spec generates `kitewake describe` and
+// docs/plugins/NAME.md.
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kitewake/core/export.hpp"
+#include "kitewake/core/kind.hpp"
+#include "kitewake/params/value.hpp"
+
+namespace kitewake {
+
+enum class ParamType {
+  boolean,
+  integer,
+  real,
+  string,
+  real_vector,    // a list of reals; optionally of a fixed size
+  string_vector,  // a list of strings (e.g. search paths)
+  enumeration,    // one string of a fixed set
+  component,      // a nested component of a given kind, chosen with `type:`
+  options,        // a free map of scalar options handed to a third-party library
+                  // that checks the names itself (e.g. Ipopt options)
+  section,        // a nested map with a fixed spec of its own (a command's settings)
+};
+
+std::string_view to_string(ParamType t);
+
+class ParameterSpec;
+
+struct ParamDecl {
+  std::string name;
+  ParamType type = ParamType::real;
+  std::string unit;  // SI unit, "1" for dimensionless, empty where units do not apply
+  std::string doc;
+  std::optional<Value> default_value;  // none: the key is required
+  std::optional<Value> example;        // for required keys: a valid value for the docs and tests
+  // Range for integer, real and real_vector (element-wise).
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_exclusive = false;
+  bool max_exclusive = false;
+  std::optional<std::size_t> size;          // real_vector: exact length
+  std::vector<std::string> choices;         // enumeration
+  std::optional<ComponentKind> kind;        // component
+  std::shared_ptr<const ParameterSpec> section_spec;  // section
+
+  bool required() const { return !default_value.has_value(); }
+  // A human-readable range, e.g. "(0, inf)" or "[1, 10]"; empty if unbounded.
+  std::string range_text() const;
+
+  // Fluent setters, so a declaration reads as one statement.
+  ParamDecl& with_unit(std::string u) { unit = std::move(u); return *this; }
+  ParamDecl& with_doc(std::string d) { doc = std::move(d); return *this; }
+  ParamDecl& with_default(Value v) { default_value = std::move(v); return *this; }
+  ParamDecl& with_example(Value v) { example = std::move(v); return *this; }
+  ParamDecl& at_least(double v) { min = v; min_exclusive = false; return *this; }
+  ParamDecl& above(double v) { min = v; min_exclusive = true; return *this; }
+  ParamDecl& at_most(double v) { max = v; max_exclusive = false; return *this; }
+  ParamDecl& below(double v) { max = v; max_exclusive = true; return *this; }
+  ParamDecl& of_size(std::size_t n) { size = n; return *this; }
+};
+
+class KITEWAKE_API ParameterSpec {
+ public:
+  ParameterSpec() = default;
+  explicit ParameterSpec(std::string summary) : summary_(std::move(summary)) {}
+
+  // Declarations. Each returns the new entry for the fluent setters.
+  ParamDecl& boolean(std::string name, bool fallback, std::string doc);
+  ParamDecl& integer(std::string name, std::int64_t fallback, std::string doc);
+  ParamDecl& real(std::string name, double fallback, std::string unit, std::string doc);
+  ParamDecl& required_real(std::string name, std::string unit, std::string doc, double example);
+  ParamDecl& string(std::string name, std::string fallback, std::string doc);
+  ParamDecl& real_vector(std::string name, std::vector<double> fallback, std::string unit,
+                         std::string doc);
+  ParamDecl& string_vector(std::string name, std::vector<std::string> fallback, std::string doc);
+  ParamDecl& enumeration(std::string name, std::vector<std::string> choices, std::string fallback,
+                         std::string doc);
+  ParamDecl& component(std::string name, ComponentKind kind, std::string fallback_type,
+                       std::string doc);
+  ParamDecl& options(std::string name, std::string doc);
+  ParamDecl& section(std::string name, ParameterSpec spec, std::string doc);
+  // A fully spelled-out declaration.
+  ParamDecl& add(ParamDecl decl);
+
+  const std::string& summary() const { return summary_; }
+  const std::vector<ParamDecl>& entries() const { return entries_; }
+  const ParamDecl* find(std::string_view name) const;
+  std::vector<std::string> names() const;
+
+  // Problems with the spec itself (duplicate or malformed names, defaults out
+  // of range, enum defaults not among the choices, missing docs); empty if none.
+  std::vector<std::string> problems() const;
+
+ private:
+  std::string summary_;
+  std::vector<ParamDecl> entries_;
+};
+
+// Checks one value against its declaration: the reason it is invalid, or
+// nothing. Used by the YAML loader and by ParameterSpec::problems().
+KITEWAKE_API std::optional<std::string> check_value(const ParamDecl& decl, const Value& v);
+
+}  // namespace kitewake

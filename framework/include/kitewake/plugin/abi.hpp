@@ -1,0 +1,66 @@
+#pragma once
+// The plugin ABI handshake (gz-plugin's lesson): plain data, checked by the
+// loader before it touches anything C++ in a plugin library. It records what
+// must be equal on both sides of the boundary: the framework ABI number, the
+// compiler's C++ ABI, the libstdc++ string ABI, the Eigen version and maximum
+// alignment, and the sizes of the types that cross the boundary.
+//
+// Bump kAbiVersion whenever an interface, a struct passed through one, or the
+// entry layout changes.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+
+#include "kitewake/core/scalar.hpp"
+#include "kitewake/params/value.hpp"
+
+namespace kitewake {
+
+inline constexpr std::uint32_t kAbiVersion = 1;
+inline constexpr std::uint32_t kHandshakeMagic = 0x4b57504cu;  // "KWPL"
+// The single exported symbol of a plugin library.
+inline constexpr const char* kEntrySymbol = "kitewake_plugin_entry_v1";
+
+extern "C" {
+// Layout frozen for all versions: magic, size and ABI number come first so any
+// kitewake can read them from any plugin.
+struct kitewake_abi_handshake {
+  std::uint32_t magic;
+  std::uint32_t handshake_size;
+  std::uint32_t abi_version;
+  std::uint32_t gxx_abi_version;     // __GXX_ABI_VERSION
+  std::uint32_t cxx11_string_abi;    // _GLIBCXX_USE_CXX11_ABI
+  std::uint32_t eigen_version;       // world * 10000 + major * 100 + minor
+  std::uint32_t eigen_max_align_bytes;
+  std::uint32_t dual_directions;
+  std::uint32_t sizeof_dual1;
+  std::uint32_t sizeof_dual2;
+  std::uint32_t sizeof_std_string;
+  std::uint32_t sizeof_parameters;
+  const char* kitewake_version;      // the framework version the plugin was built against
+};
+}
+
+// The handshake as compiled into the translation unit that includes this
+// header: the loader compares a plugin's handshake with its own.
+inline kitewake_abi_handshake local_handshake(const char* version) {
+  return kitewake_abi_handshake{
+      kHandshakeMagic,
+      static_cast<std::uint32_t>(sizeof(kitewake_abi_handshake)),
+      kAbiVersion,
+      static_cast<std::uint32_t>(__GXX_ABI_VERSION),
+      static_cast<std::uint32_t>(_GLIBCXX_USE_CXX11_ABI),
+      static_cast<std::uint32_t>(EIGEN_WORLD_VERSION * 10000 + EIGEN_MAJOR_VERSION * 100 +
+                                 EIGEN_MINOR_VERSION),
+      static_cast<std::uint32_t>(EIGEN_MAX_ALIGN_BYTES),
+      static_cast<std::uint32_t>(kDualDirections),
+      static_cast<std::uint32_t>(sizeof(Dual1)),
+      static_cast<std::uint32_t>(sizeof(Dual2)),
+      static_cast<std::uint32_t>(sizeof(std::string)),
+      static_cast<std::uint32_t>(sizeof(Parameters)),
+      version,
+  };
+}
+
+}  // namespace kitewake

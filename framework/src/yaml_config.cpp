@@ -1,0 +1,300 @@
+#include "kitewake/config/yaml_config.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "kitewake/core/error.hpp"
+#include "kitewake/core/text.hpp"
+#include "kitewake/plugin/registry.hpp"
+
+namespace kitewake {
+
+namespace {
+
+class Validator {
+ public:
+  Validator(std::string file, const PluginRegistry& registry)
+      : file_(std::move(file)), registry_(registry) {}
+
+  SourceLocation where(const YAML::Node& n) const {
+    const YAML::Mark m = n.Mark();
+    if (m.line < 0) return {file_, 0, 0};
+    return {file_, m.line + 1, m.column + 1};
+  }
+
+  void error(const SourceLocation& at, const std::string& path, const std::string& msg) {
+    errors_.push_back(fmt::format("{}: {}{}", at.to_string(), path.empty() ? "" : path + ": ", msg));
+  }
+
+  const std::vector<std::string>& errors() const { return errors_; }
+
+  // Validates the map `node` against `spec` into `out`. `skip_type` lets the
+  // `type:` key of a component through.
+  void map(const YAML::Node& node, const ParameterSpec& spec, const std::string& path,
+           Parameters& out, bool skip_type) {
+    std::set<std::string> seen;
+    if (node && !node.IsNull()) {
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        const YAML::Node& key = it->first;
+        const YAML::Node& val = it->second;
+        if (!key.IsScalar()) {
+          error(where(key), path, "keys must be plain names");
+          continue;
+        }
+        const std::string k = key.Scalar();
+        const std::string kpath = path.empty() ? k : path + "." + k;
+        if (!seen.insert(k).second) {
+          error(where(key), path, "duplicate key '" + k + "'");
+          continue;
+        }
+        if (skip_type && k == "type") continue;
+        const ParamDecl* d = spec.find(k);
+        if (!d) {
+          std::string hint = did_you_mean(k, spec.names());
+          if (hint.empty())
+            hint = spec.entries().empty() ? "; this component takes no parameters"
+                                          : "; valid keys: " + join(spec.names());
+          error(where(key), path, "unknown key '" + k + "'" + hint);
+          continue;
+        }
+        if (val.IsNull()) {
+          error(where(key), kpath, "no value given");
+          continue;
+        }
+        if (auto v = convert(*d, val, kpath)) {
+          if (auto why = check_value(*d, *v)) error(where(val), kpath, *why);
+          else out.set(k, std::move(*v), where(val));
+        }
+      }
+    }
+    for (const auto& d : spec.entries()) {
+      if (seen.count(d.name)) continue;
+      const std::string kpath = path.empty() ? d.name : path + "." + d.name;
+      if (d.required()) {
+        error(where(node), path, fmt::format("missing required key '{}' ({}{}: {})", d.name,
+                                             to_string(d.type), d.unit.empty() ? "" : ", " + d.unit,
+                                             d.doc));
+        continue;
+      }
+      Value v = *d.default_value;
+      // A component slot with a default plugin gets that plugin's defaults.
+      if (d.type == ParamType::component || d.type == ParamType::section) {
+        auto& c = std::get<ComponentConfig>(v);
+        c.slot = kpath;
+        c.location = {};
+        if (d.type == ParamType::section || !c.type.empty()) {
+          auto params = std::make_shared<Parameters>();
+          const ParameterSpec* sub = d.type == ParamType::section ? d.section_spec.get()
+                                                                  : spec_of(c.type, d, node, kpath);
+          if (sub) map(YAML::Node(), *sub, kpath, *params, false);
+          c.parameters = params;
+        }
+      }
+      out.set(d.name, std::move(v));
+    }
+  }
+
+ private:
+  const ParameterSpec* spec_of(const std::string& type, const ParamDecl& d, const YAML::Node& at,
+                               const std::string& path) {
+    const PluginRecord* r = registry_.find(type);
+    if (!r) {
+      std::string hint;
+      if (auto s = registry_.suggest(type, d.kind); !s.empty()) hint = "; did you mean '" + s + "'?";
+      else {
+        std::vector<std::string> names;
+        for (const auto* p : registry_.of_kind(*d.kind)) names.push_back(p->descriptor.name);
+        hint = names.empty() ? "; no " + std::string(to_string(*d.kind)) + " plugins were found"
+                             : "; available: " + join(names);
+      }
+      error(where(at), path, fmt::format("no {} plugin named '{}'{}", to_string(*d.kind), type, hint));
+      return nullptr;
+    }
+    if (r->descriptor.kind != *d.kind) {
+      error(where(at), path,
+            fmt::format("'{}' is a {} plugin ({}), but this slot needs a {} plugin", type,
+                        to_string(r->descriptor.kind), r->file.string(), to_string(*d.kind)));
+      return nullptr;
+    }
+    return &r->descriptor.spec;
+  }
+
+  std::optional<double> real(const YAML::Node& n) {
+    if (!n.IsScalar()) return std::nullopt;
+    std::string s = n.Scalar();
+    static const std::set<std::string> pos_inf{".inf", ".Inf", ".INF", "inf", "+.inf", "infinity"};
+    static const std::set<std::string> neg_inf{"-.inf", "-.Inf", "-.INF", "-inf", "-infinity"};
+    if (pos_inf.count(s)) return HUGE_VAL;
+    if (neg_inf.count(s)) return -HUGE_VAL;
+    if (s.empty()) return std::nullopt;
+    char* end = nullptr;
+    errno = 0;
+    const double x = std::strtod(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || std::isnan(x)) return std::nullopt;
+    if (errno == ERANGE && std::isinf(x)) return std::nullopt;
+    return x;
+  }
+
+  std::optional<std::int64_t> integer(const YAML::Node& n) {
+    static const std::regex re("[-+]?[0-9]+");
+    if (!n.IsScalar() || !std::regex_match(n.Scalar(), re)) return std::nullopt;
+    errno = 0;
+    const long long v = std::strtoll(n.Scalar().c_str(), nullptr, 10);
+    if (errno == ERANGE) return std::nullopt;
+    return static_cast<std::int64_t>(v);
+  }
+
+  std::optional<bool> boolean(const YAML::Node& n) {
+    if (!n.IsScalar()) return std::nullopt;
+    const std::string& s = n.Scalar();
+    if (s == "true" || s == "True" || s == "TRUE") return true;
+    if (s == "false" || s == "False" || s == "FALSE") return false;
+    return std::nullopt;
+  }
+
+  std::string shape(const YAML::Node& n) {
+    if (n.IsMap()) return "a map";
+    if (n.IsSequence()) return "a list";
+    return "'" + n.Scalar() + "'";
+  }
+
+  std::optional<Value> convert(const ParamDecl& d, const YAML::Node& n, const std::string& path) {
+    auto bad = [&](const std::string& expected) -> std::optional<Value> {
+      error(where(n), path, "expected " + expected + ", got " + shape(n));
+      return std::nullopt;
+    };
+    switch (d.type) {
+      case ParamType::boolean:
+        if (auto b = boolean(n)) return Value{*b};
+        return bad("true or false");
+      case ParamType::integer:
+        if (auto i = integer(n)) return Value{*i};
+        return bad("an integer");
+      case ParamType::real:
+        if (auto x = real(n)) return Value{*x};
+        return bad("a real number");
+      case ParamType::string:
+      case ParamType::enumeration:
+        if (n.IsScalar()) return Value{n.Scalar()};
+        return bad(d.type == ParamType::string ? "a string" : "one of: " + join(d.choices));
+      case ParamType::real_vector: {
+        if (!n.IsSequence()) return bad("a list of real numbers like [1, 2, 3]");
+        std::vector<double> xs;
+        bool ok = true;
+        for (std::size_t i = 0; i < n.size(); ++i) {
+          if (auto x = real(n[i])) xs.push_back(*x);
+          else {
+            error(where(n[i]), fmt::format("{}[{}]", path, i), "expected a real number, got " + shape(n[i]));
+            ok = false;
+          }
+        }
+        if (!ok) return std::nullopt;
+        return Value{std::move(xs)};
+      }
+      case ParamType::string_vector: {
+        if (!n.IsSequence()) return bad("a list of strings");
+        std::vector<std::string> xs;
+        for (std::size_t i = 0; i < n.size(); ++i) {
+          if (!n[i].IsScalar()) {
+            error(where(n[i]), fmt::format("{}[{}]", path, i), "expected a string, got " + shape(n[i]));
+            return std::nullopt;
+          }
+          xs.push_back(n[i].Scalar());
+        }
+        return Value{std::move(xs)};
+      }
+      case ParamType::options: {
+        if (!n.IsMap()) return bad("a map of options");
+        OptionMap opts;
+        for (auto it = n.begin(); it != n.end(); ++it) {
+          const std::string k = it->first.Scalar();
+          const YAML::Node& v = it->second;
+          if (!v.IsScalar()) {
+            error(where(v), path + "." + k, "option values must be scalars");
+            continue;
+          }
+          if (auto b = boolean(v)) opts.emplace_back(k, *b);
+          else if (auto i = integer(v)) opts.emplace_back(k, *i);
+          else if (auto x = real(v)) opts.emplace_back(k, *x);
+          else opts.emplace_back(k, v.Scalar());
+        }
+        return Value{std::move(opts)};
+      }
+      case ParamType::section: {
+        if (!n.IsMap()) return bad("a map");
+        auto params = std::make_shared<Parameters>();
+        map(n, *d.section_spec, path, *params, false);
+        return Value{ComponentConfig{"", params, where(n), path}};
+      }
+      case ParamType::component: {
+        std::string type;
+        YAML::Node body;
+        if (n.IsScalar()) {
+          type = n.Scalar();  // shorthand: `wake: vortex_dipole`
+        } else if (n.IsMap()) {
+          const YAML::Node t = n["type"];
+          if (!t || !t.IsScalar() || t.Scalar().empty()) {
+            error(where(n), path, fmt::format("missing 'type:' choosing the {} plugin", to_string(*d.kind)));
+            return std::nullopt;
+          }
+          type = t.Scalar();
+          body = n;
+        } else {
+          return bad("a plugin name or a map with 'type:'");
+        }
+        const ParameterSpec* sub = spec_of(type, d, n.IsMap() ? n["type"] : n, path);
+        if (!sub) return std::nullopt;
+        auto params = std::make_shared<Parameters>();
+        map(body, *sub, path, *params, true);
+        return Value{ComponentConfig{type, params, where(n), path}};
+      }
+    }
+    return std::nullopt;
+  }
+
+  std::string file_;
+  const PluginRegistry& registry_;
+  std::vector<std::string> errors_;
+};
+
+}  // namespace
+
+Parameters load_yaml_text(const std::string& text, const std::string& file, const ParameterSpec& spec,
+                          const PluginRegistry& registry) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", file, e.mark.line + 1,
+                                 e.mark.column + 1, e.msg));
+  }
+  Validator v(file, registry);
+  Parameters out;
+  if (root && !root.IsNull() && !root.IsMap()) {
+    v.error(v.where(root), "", "the file must be a map of keys, got " +
+                                   std::string(root.IsSequence() ? "a list" : "a single value"));
+  } else {
+    v.map(root, spec, "", out, false);
+  }
+  if (!v.errors().empty()) throw InputError(join(v.errors(), "\n"));
+  return out;
+}
+
+Parameters load_yaml_file(const std::filesystem::path& file, const ParameterSpec& spec,
+                          const PluginRegistry& registry) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_yaml_text(ss.str(), file.string(), spec, registry);
+}
+
+}  // namespace kitewake

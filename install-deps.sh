@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages kitewake needs to build, test and run.
+# Idempotent and non-interactive: packages already present are skipped, and
+# nothing is downloaded when everything is installed.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  g++ make cmake pkg-config git ca-certificates
+  # numerics and solvers
+  libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev libsuitesparse-dev
+  # Boost headers: Boost.DLL (plugins) and Boost.Math (elliptic integrals)
+  libboost-dev
+  # config, CLI, formatting, JSON
+  libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # plots (PNG figures)
+  python3 python3-matplotlib python3-numpy
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q '^install ok installed$'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install-deps: done"

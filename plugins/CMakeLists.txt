@@ -1,0 +1,2 @@
+# Wake and convection plugins, one folder per family.
+add_subdirectory(convection)

@@ -1,0 +1,1 @@
+kitewake_add_plugin(convection SOURCES register.cpp)
