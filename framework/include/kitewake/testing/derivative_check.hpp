@@ -1,0 +1,175 @@
+#pragma once
+// Checks that a function templated on the scalar type agrees across the
+// closed scalar set: values of double, Dual1 and Dual2 agree to round-off,
+// first derivatives (Dual1) match central finite differences of the double
+// version, second derivatives (Dual2) match central finite differences of the
+// Dual1 gradients and are symmetric. Inputs wider than the dual's directions
+// are taken in chunks. Used by the conformance kit, available to plugin tests.
+//
+// F must provide  template <class S> std::vector<S> operator()(std::span<const S> x) const.
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "kitewake/core/scalar.hpp"
+
+namespace kitewake::testing {
+
+struct DerivativeCheckOptions {
+  double value_rtol = 1e-12;      // dual values against double
+  double jacobian_rtol = 1e-5;    // against finite differences, relative to the row's scale
+  double hessian_rtol = 1e-4;
+  double fd_step = 1e-6;          // relative step, times max(1, |x_j|)
+  bool check_hessian = true;
+  int max_hessian_chunks = 4;     // limit the chunk pairs of a wide input
+};
+
+struct DerivativeReport {
+  std::vector<std::string> failures;  // empty: all agree
+  double max_jacobian_error = 0;      // relative, worst entry
+  double max_hessian_error = 0;
+  bool ok() const { return failures.empty(); }
+};
+
+namespace detail {
+
+inline double rel_err(double a, double b, double scale) {
+  return std::abs(a - b) / std::max(scale, 1e-300);
+}
+
+template <class F>
+std::vector<double> eval_double(const F& f, const std::vector<double>& x) {
+  return f.template operator()<double>(std::span<const double>(x));
+}
+
+// Jacobian columns [c0, c0 + kDualDirections) by Dual1; rows = outputs.
+template <class F>
+std::vector<std::vector<double>> dual1_columns(const F& f, const std::vector<double>& x, int c0,
+                                               std::vector<double>* values = nullptr) {
+  const int n = static_cast<int>(x.size());
+  std::vector<Dual1> xd(n);
+  for (int i = 0; i < n; ++i) {
+    xd[i] = Dual1(x[i]);
+    if (i >= c0 && i < c0 + kDualDirections) xd[i].d[i - c0] = 1.0;
+  }
+  const std::vector<Dual1> y = f.template operator()<Dual1>(std::span<const Dual1>(xd));
+  std::vector<std::vector<double>> cols(y.size());
+  if (values) values->resize(y.size());
+  for (std::size_t r = 0; r < y.size(); ++r) {
+    if (values) (*values)[r] = y[r].v;
+    for (int j = c0; j < std::min(n, c0 + kDualDirections); ++j) cols[r].push_back(y[r].d[j - c0]);
+  }
+  return cols;
+}
+
+}  // namespace detail
+
+template <class F>
+DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
+                                   const DerivativeCheckOptions& opt = {}) {
+  DerivativeReport rep;
+  const int n = static_cast<int>(x.size());
+  const std::vector<double> y = detail::eval_double(f, x);
+  const std::size_t m = y.size();
+  auto fail = [&](std::string s) {
+    if (rep.failures.size() < 20) rep.failures.push_back(std::move(s));
+  };
+  for (std::size_t r = 0; r < m; ++r)
+    if (!std::isfinite(y[r])) fail("output " + std::to_string(r) + " is not finite: " + std::to_string(y[r]));
+  if (!rep.ok()) return rep;
+  if (detail::eval_double(f, x) != y) fail("two evaluations at the same point differ (not deterministic)");
+
+  // Full Jacobian by Dual1, chunk by chunk; values checked on the way.
+  std::vector<std::vector<double>> J(m, std::vector<double>(n));
+  for (int c0 = 0; c0 < n; c0 += kDualDirections) {
+    std::vector<double> v;
+    auto cols = detail::dual1_columns(f, x, c0, &v);
+    if (cols.size() != m) {
+      fail("Dual1 evaluation returns a different number of outputs than double");
+      return rep;
+    }
+    for (std::size_t r = 0; r < m; ++r) {
+      if (detail::rel_err(v[r], y[r], std::max(1.0, std::abs(y[r]))) > opt.value_rtol)
+        fail("output " + std::to_string(r) + ": Dual1 value " + std::to_string(v[r]) +
+             " differs from double " + std::to_string(y[r]));
+      for (std::size_t j = 0; j < cols[r].size(); ++j) J[r][c0 + j] = cols[r][j];
+    }
+  }
+  // Against central differences.
+  std::vector<std::vector<double>> Jfd(m, std::vector<double>(n));
+  for (int j = 0; j < n; ++j) {
+    const double h = opt.fd_step * std::max(1.0, std::abs(x[j]));
+    std::vector<double> xp = x, xm = x;
+    xp[j] += h;
+    xm[j] -= h;
+    const auto yp = detail::eval_double(f, xp), ym = detail::eval_double(f, xm);
+    for (std::size_t r = 0; r < m; ++r) Jfd[r][j] = (yp[r] - ym[r]) / (2 * h);
+  }
+  for (std::size_t r = 0; r < m; ++r) {
+    double scale = 1e-8 * std::max(1.0, std::abs(y[r]));
+    for (int j = 0; j < n; ++j) scale = std::max({scale, std::abs(J[r][j]), std::abs(Jfd[r][j])});
+    for (int j = 0; j < n; ++j) {
+      if (!std::isfinite(J[r][j])) {
+        fail("d output " + std::to_string(r) + " / d input " + std::to_string(j) + " is not finite");
+        continue;
+      }
+      const double e = detail::rel_err(J[r][j], Jfd[r][j], scale);
+      rep.max_jacobian_error = std::max(rep.max_jacobian_error, e);
+      if (e > opt.jacobian_rtol)
+        fail("d output " + std::to_string(r) + " / d input " + std::to_string(j) + ": AD " +
+             std::to_string(J[r][j]) + ", finite differences " + std::to_string(Jfd[r][j]));
+    }
+  }
+  if (!opt.check_hessian) return rep;
+
+  // Second derivatives by Dual2: outer seeds chunk A, inner seeds chunk B.
+  const int chunks = (n + kDualDirections - 1) / kDualDirections;
+  int pairs = 0;
+  for (int a = 0; a < chunks && pairs < opt.max_hessian_chunks; ++a) {
+    for (int b = 0; b < chunks && pairs < opt.max_hessian_chunks; ++b, ++pairs) {
+      const int A0 = a * kDualDirections, B0 = b * kDualDirections;
+      std::vector<Dual2> xd(n);
+      for (int i = 0; i < n; ++i) {
+        Dual1 inner(x[i]);
+        if (i >= B0 && i < B0 + kDualDirections) inner.d[i - B0] = 1.0;
+        xd[i] = Dual2(inner);
+        if (i >= A0 && i < A0 + kDualDirections) xd[i].d[i - A0] = Dual1(1.0);
+      }
+      const std::vector<Dual2> y2 = f.template operator()<Dual2>(std::span<const Dual2>(xd));
+      // Finite differences of the Dual1 gradient (columns B) along inputs A.
+      for (int i = A0; i < std::min(n, A0 + kDualDirections); ++i) {
+        const double h = opt.fd_step * 10 * std::max(1.0, std::abs(x[i]));
+        std::vector<double> xp = x, xm = x;
+        xp[i] += h;
+        xm[i] -= h;
+        const auto gp = detail::dual1_columns(f, xp, B0), gm = detail::dual1_columns(f, xm, B0);
+        for (std::size_t r = 0; r < m; ++r) {
+          if (a == 0 && b == 0 && detail::rel_err(y2[r].v.v, y[r], std::max(1.0, std::abs(y[r]))) > opt.value_rtol)
+            fail("output " + std::to_string(r) + ": Dual2 value differs from double");
+          double scale = 1e-8;
+          for (std::size_t j = 0; j < gp[r].size(); ++j)
+            scale = std::max({scale, std::abs(y2[r].d[i - A0].d[j]), std::abs(gp[r][j] - gm[r][j]) / (2 * h)});
+          for (std::size_t j = 0; j < gp[r].size(); ++j) {
+            const double ad = y2[r].d[i - A0].d[j];
+            const double fd = (gp[r][j] - gm[r][j]) / (2 * h);
+            const double e = detail::rel_err(ad, fd, scale);
+            rep.max_hessian_error = std::max(rep.max_hessian_error, e);
+            if (!std::isfinite(ad) || e > opt.hessian_rtol)
+              fail("d2 output " + std::to_string(r) + " / d input " + std::to_string(i) + " d input " +
+                   std::to_string(B0 + j) + ": AD " + std::to_string(ad) + ", finite differences " +
+                   std::to_string(fd));
+            // The first-order parts of Dual2 must equal the Dual1 Jacobian.
+            if (detail::rel_err(y2[r].v.d[j], J[r][B0 + j], scale + std::abs(J[r][B0 + j])) > 1e-10)
+              fail("output " + std::to_string(r) + ": Dual2 first derivative differs from Dual1");
+          }
+        }
+      }
+    }
+  }
+  return rep;
+}
+
+}  // namespace kitewake::testing

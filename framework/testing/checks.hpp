@@ -1,0 +1,34 @@
+#pragma once
+// Internal to the conformance kit: the per-kind checks and their helpers.
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "kitewake/plugin/registry.hpp"
+#include "kitewake/testing/conformance.hpp"
+#include "kitewake/testing/derivative_check.hpp"
+
+namespace kitewake::testing::detail {
+
+// Registers one test "<suite>.<name>" running `body`.
+void add_test(const std::string& suite, const std::string& name, std::function<void()> body);
+
+// Creates the plugin of `record` from its example parameters.
+std::shared_ptr<Component> create_example(const PluginRegistry& registry, const PluginRecord& record);
+
+// Fails the current test with the report's failures, if any.
+void expect_ok(const DerivativeReport& report, const std::string& where);
+
+// A fixed seed per plugin and check, so failures reproduce.
+std::mt19937_64 rng_for(const std::string& plugin, const std::string& check);
+
+void register_wake_checks(const PluginRegistry& registry, const PluginRecord& record, const std::string& suite);
+void register_convection_checks(const PluginRegistry& registry, const PluginRecord& record, const std::string& suite);
+void register_dynamics_checks(const PluginRegistry& registry, const PluginRecord& record, const std::string& suite);
+void register_solver_checks(const PluginRegistry& registry, const PluginRecord& record, const std::string& suite);
+
+}  // namespace kitewake::testing::detail

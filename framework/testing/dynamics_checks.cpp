@@ -1,0 +1,127 @@
+// Conformance checks for kite-dynamics plugins.
+
+#include <set>
+
+#include "checks.hpp"
+#include "kitewake/interfaces/kite_dynamics.hpp"
+
+namespace kitewake::testing::detail {
+
+namespace {
+
+constexpr int kWingStateSize = 16;
+
+struct Sizes {
+  std::size_t nx, nu, nz, np, nw;
+  std::size_t inputs() const { return 2 * nx + nu + nz + np + 3 * nw; }
+};
+
+Sizes sizes_of(const DaeLayout& l) {
+  return {l.states.size(), l.controls.size(), l.algebraics.size(), l.parameters.size(), l.wings.size()};
+}
+
+// Every output of the model as one function of all its inputs.
+struct DaeFn {
+  const KiteDynamics* model;
+  template <class S>
+  std::vector<S> operator()(std::span<const S> v) const {
+    const DaeLayout& l = model->layout();
+    const Sizes s = sizes_of(l);
+    std::vector<Vec3<S>> w(s.nw);
+    const std::size_t w0 = 2 * s.nx + s.nu + s.nz + s.np;
+    for (std::size_t i = 0; i < s.nw; ++i) w[i] = {v[w0 + 3 * i], v[w0 + 3 * i + 1], v[w0 + 3 * i + 2]};
+    DaeArguments<S> a;
+    a.time = 0.3;
+    a.xdot = v.subspan(0, s.nx);
+    a.x = v.subspan(s.nx, s.nx);
+    a.u = v.subspan(2 * s.nx, s.nu);
+    a.z = v.subspan(2 * s.nx + s.nu, s.nz);
+    a.theta = v.subspan(2 * s.nx + s.nu + s.nz, s.np);
+    a.induced = w;
+    std::vector<S> out(l.residuals.size() + l.path_constraints.size() + l.outputs.size() +
+                       kWingStateSize * s.nw);
+    std::span<S> o(out);
+    model->residual(a, o.subspan(0, l.residuals.size()));
+    model->path_constraints(a, o.subspan(l.residuals.size(), l.path_constraints.size()));
+    model->outputs(a, o.subspan(l.residuals.size() + l.path_constraints.size(), l.outputs.size()));
+    std::vector<WingState<S>> ws(s.nw);
+    model->wing_states(a, ws);
+    std::size_t k = l.residuals.size() + l.path_constraints.size() + l.outputs.size();
+    for (const auto& st : ws) {
+      for (const auto* p : {&st.position, &st.velocity, &st.apparent_wind, &st.lift_direction, &st.wind})
+        for (int c = 0; c < 3; ++c) out[k++] = (*p)[c];
+      out[k++] = st.lift_coefficient;
+    }
+    return out;
+  }
+};
+
+void check_variables(const std::vector<VariableInfo>& vars, const char* what, std::set<std::string>& names) {
+  for (const auto& v : vars) {
+    EXPECT_FALSE(v.name.empty()) << what << ": a variable without a name";
+    EXPECT_TRUE(names.insert(v.name).second) << what << ": variable name '" << v.name << "' used twice";
+    EXPECT_LE(v.lower, v.upper) << what << " '" << v.name << "': lower bound above upper bound";
+    EXPECT_GT(v.scale, 0.0) << what << " '" << v.name << "': scale must be positive";
+    EXPECT_TRUE(v.nominal >= v.lower && v.nominal <= v.upper)
+        << what << " '" << v.name << "': nominal value outside its bounds";
+  }
+}
+
+}  // namespace
+
+void register_dynamics_checks(const PluginRegistry& registry, const PluginRecord& record,
+                              const std::string& suite) {
+  const PluginRecord* r = &record;
+  const PluginRegistry* reg = &registry;
+
+  add_test(suite, "layout_is_consistent", [r, reg] {
+    auto c = create_example(*reg, *r);
+    auto* m = dynamic_cast<const KiteDynamics*>(c.get());
+    ASSERT_TRUE(m);
+    const DaeLayout& l = m->layout();
+    std::set<std::string> names;
+    check_variables(l.states, "state", names);
+    check_variables(l.controls, "control", names);
+    check_variables(l.algebraics, "algebraic", names);
+    check_variables(l.parameters, "parameter", names);
+    EXPECT_EQ(l.residuals.size(), l.states.size() + l.algebraics.size())
+        << "an index-1 DAE has one residual per state and algebraic variable";
+    EXPECT_FALSE(l.wings.empty()) << "a kite model has at least one wing";
+    for (const auto& w : l.wings) {
+      EXPECT_GT(w.span, 0.0) << w.name;
+      EXPECT_GT(w.aspect_ratio, 0.0) << w.name;
+      EXPECT_GT(w.span_efficiency, 0.0) << w.name;
+    }
+    if (!l.symmetry.empty()) {
+      ASSERT_EQ(l.symmetry.size(), l.states.size()) << "the symmetry maps every state";
+      for (std::size_t i = 0; i < l.symmetry.size(); ++i) {
+        ASSERT_GE(l.symmetry[i], 0);
+        ASSERT_LT(static_cast<std::size_t>(l.symmetry[i]), l.states.size());
+        EXPECT_EQ(static_cast<std::size_t>(l.symmetry[l.symmetry[i]]), i) << "the role reversal is an involution";
+      }
+    }
+  });
+
+  add_test(suite, "dae_scalar_types_and_derivatives", [r, reg] {
+    auto c = create_example(*reg, *r);
+    auto* m = dynamic_cast<const KiteDynamics*>(c.get());
+    ASSERT_TRUE(m);
+    const DaeLayout& l = m->layout();
+    const Sizes s = sizes_of(l);
+    auto g = rng_for(r->descriptor.name, "dae");
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int k = 0; k < 3; ++k) {
+      std::vector<double> v;
+      for (const auto& x : l.states) v.push_back(0.05 * x.scale * u(g));  // xdot
+      for (const auto* group : {&l.states, &l.controls, &l.algebraics, &l.parameters})
+        for (const auto& x : *group) v.push_back(x.nominal + 0.01 * x.scale * u(g));
+      for (std::size_t i = 0; i < 3 * s.nw; ++i) v.push_back(u(g));  // induced velocity, m/s
+      ASSERT_EQ(v.size(), s.inputs());
+      DerivativeCheckOptions opt;
+      opt.max_hessian_chunks = 2;
+      expect_ok(check_derivatives(DaeFn{m}, v, opt), "sample " + std::to_string(k));
+    }
+  });
+}
+
+}  // namespace kitewake::testing::detail

@@ -1,0 +1,160 @@
+// Conformance checks for wake plugins (both faces of kitewake/interfaces/wake_model.hpp).
+
+#include <cmath>
+
+#include "checks.hpp"
+#include "kitewake/interfaces/wake_model.hpp"
+
+namespace kitewake::testing::detail {
+
+namespace {
+
+Vec3<double> random_unit(std::mt19937_64& g) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  Vec3<double> v{n(g), n(g), n(g)};
+  return v / norm(v);
+}
+
+// One element and a field point at a few widths from it: the domain where
+// every wake kernel is smooth (away from its filaments).
+std::vector<double> element_sample(std::mt19937_64& g) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Vec3<double> pos{50 * u(g), 50 * u(g), 100 + 50 * u(g)};
+  const Vec3<double> n = random_unit(g);
+  Vec3<double> c = cross(n, random_unit(g));
+  c = c / norm(c);
+  const double gamma = 20 + 15 * u(g), width = 20 + 10 * u(g);
+  const Vec3<double> at = pos + random_unit(g) * (width * (3.5 + 1.5 * u(g)));
+  return {at.x, at.y, at.z, pos.x, pos.y, pos.z, gamma, n.x, n.y, n.z, c.x, c.y, c.z, width};
+}
+
+struct ElementVelocity {
+  const ElementWakeModel* model;
+  ElementTag tag;
+  template <class S>
+  std::vector<S> operator()(std::span<const S> x) const {
+    const Vec3<S> at{x[0], x[1], x[2]};
+    const WakeElement<S> e{{x[3], x[4], x[5]}, x[6], {x[7], x[8], x[9]}, {x[10], x[11], x[12]}, x[13]};
+    const Vec3<S> u = model->element_velocity(at, e, tag);
+    return {u.x, u.y, u.z};
+  }
+};
+
+struct Shedding {
+  const ElementWakeModel* model;
+  template <class S>
+  std::vector<S> operator()(std::span<const S> x) const {
+    SheddingInput<S> in;
+    in.wing_position = {x[0], x[1], x[2]};
+    in.apparent_wind = {x[3], x[4], x[5]};
+    in.lift_direction = {x[6], x[7], x[8]};
+    in.lift_coefficient = x[9];
+    in.span = 40;
+    in.aspect_ratio = 10;
+    in.span_efficiency = 0.8;
+    const WakeElement<S> e = model->shed(in);
+    return {e.position.x, e.position.y, e.position.z, e.circulation, e.normal.x, e.normal.y,
+            e.normal.z, e.chord.x, e.chord.y, e.chord.z, e.width};
+  }
+};
+
+struct SteadyFn {
+  const SteadyWakeModel* model;
+  template <class S>
+  std::vector<S> operator()(std::span<const S> x) const {
+    SteadyOperatingPoint<S> op;
+    op.lift_coefficient = x[0];
+    op.inverse_turning_ratio = x[1];
+    op.aspect_ratio = 10;
+    op.parasitic_drag = 0.01;
+    const auto r = model->steady_induction(op);
+    return {r.axial_induction, r.radial_induction, r.glide_ratio, r.torsional_parameter};
+  }
+};
+
+const std::vector<ElementTag>& sample_tags() {
+  static const std::vector<ElementTag> tags{
+      {0.05, true}, {0.05, false}, {1.0, true}, {1.0, false}, {20.0, true}, {20.0, false}, {1e3, false}};
+  return tags;
+}
+
+std::string tag_text(const ElementTag& t) {
+  return std::string(t.own_wake ? "own" : "other") + " wake, age " + std::to_string(t.age) + " s";
+}
+
+}  // namespace
+
+void register_wake_checks(const PluginRegistry& registry, const PluginRecord& record,
+                          const std::string& suite) {
+  const PluginRecord* r = &record;
+  const PluginRegistry* reg = &registry;
+  const std::string name = record.descriptor.name;
+
+  add_test(suite, "element_velocity_scalar_types_and_derivatives", [r, reg, name] {
+    auto c = create_example(*reg, *r);
+    auto* w = dynamic_cast<const WakeModel*>(c.get());
+    ASSERT_TRUE(w) << "a wake plugin must derive from WakeModel";
+    auto* m = dynamic_cast<const ElementWakeModel*>(w);
+    if (!m) GTEST_SKIP() << "steady wake model: no elements";
+    auto g = rng_for(name, "element_velocity");
+    int evaluated = 0;
+    for (const auto& tag : sample_tags()) {
+      if (m->element_form(tag) == ElementForm::ignored) continue;
+      for (int k = 0; k < 6; ++k) {
+        const auto x = element_sample(g);
+        expect_ok(check_derivatives(ElementVelocity{m, tag}, x), tag_text(tag) + ", sample " + std::to_string(k));
+        ++evaluated;
+      }
+    }
+    EXPECT_GT(evaluated, 0) << "the model ignores elements of every age and origin";
+  });
+
+  add_test(suite, "ignored_elements_induce_nothing", [r, reg] {
+    auto c = create_example(*reg, *r);
+    auto* m = dynamic_cast<const ElementWakeModel*>(c.get());
+    if (!m) GTEST_SKIP() << "steady wake model: no elements";
+    auto g = rng_for(r->descriptor.name, "ignored");
+    for (const auto& tag : sample_tags()) {
+      if (m->element_form(tag) != ElementForm::ignored) continue;
+      const auto x = element_sample(g);
+      const auto u = ElementVelocity{m, tag}.operator()<double>(std::span<const double>(x));
+      EXPECT_EQ(u, (std::vector<double>{0, 0, 0})) << tag_text(tag);
+    }
+  });
+
+  add_test(suite, "shedding_scalar_types_and_derivatives", [r, reg, name] {
+    auto c = create_example(*reg, *r);
+    auto* m = dynamic_cast<const ElementWakeModel*>(c.get());
+    if (!m) GTEST_SKIP() << "steady wake model: no elements";
+    auto g = rng_for(name, "shedding");
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int k = 0; k < 6; ++k) {
+      const Vec3<double> ua{60 + 20 * u(g), 10 * u(g), 10 * u(g)};
+      Vec3<double> lift = cross(ua, random_unit(g));
+      lift = lift / norm(lift) * (1 + 0.3 * u(g));
+      const std::vector<double> x{100 * u(g), 100 * u(g), 200 + 50 * u(g), ua.x, ua.y, ua.z,
+                                  lift.x,     lift.y,     lift.z,         1 + 0.5 * u(g)};
+      const auto e = Shedding{m}.operator()<double>(std::span<const double>(x));
+      // Paper B Eq. 22: a unit normal and a unit chord, orthogonal.
+      const Vec3<double> n{e[4], e[5], e[6]}, ch{e[7], e[8], e[9]};
+      EXPECT_NEAR(norm(n), 1.0, 1e-12);
+      EXPECT_NEAR(norm(ch), 1.0, 1e-12);
+      EXPECT_NEAR(dot(n, ch), 0.0, 1e-12);
+      expect_ok(check_derivatives(Shedding{m}, x), "shedding sample " + std::to_string(k));
+    }
+  });
+
+  add_test(suite, "steady_induction_scalar_types_and_derivatives", [r, reg, name] {
+    auto c = create_example(*reg, *r);
+    auto* m = dynamic_cast<const SteadyWakeModel*>(c.get());
+    if (!m) GTEST_SKIP() << "element wake model: no steady induction";
+    auto g = rng_for(name, "steady");
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int k = 0; k < 6; ++k) {
+      const std::vector<double> x{0.5 + u(g), 0.05 + 0.25 * u(g)};
+      expect_ok(check_derivatives(SteadyFn{m}, x), "operating point " + std::to_string(k));
+    }
+  });
+}
+
+}  // namespace kitewake::testing::detail
