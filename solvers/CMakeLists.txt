@@ -1,1 +1,2 @@
-
+# NLP-backend plugins (and, later, time integrators).
+add_subdirectory(ipopt)

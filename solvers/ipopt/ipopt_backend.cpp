@@ -1,0 +1,144 @@
+#include "ipopt_backend.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <ctime>
+
+#include <coin/IpSolveStatistics.hpp>
+
+#include "kitewake/core/error.hpp"
+#include "tnlp_adapter.hpp"
+
+namespace kitewake::solvers {
+
+namespace {
+
+NlpStatus map_status(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return NlpStatus::solved;
+    case Ipopt::Solved_To_Acceptable_Level: return NlpStatus::solved_acceptable;
+    case Ipopt::Infeasible_Problem_Detected: return NlpStatus::infeasible;
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded: return NlpStatus::iteration_limit;
+    case Ipopt::User_Requested_Stop: return NlpStatus::stopped;
+    case Ipopt::Invalid_Number_Detected: return NlpStatus::evaluation_error;
+    default: return NlpStatus::failed;
+  }
+}
+
+const char* status_text(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "unknown Ipopt status";
+}
+
+// Sets one option with the type Ipopt registered for it.
+bool set_option(Ipopt::OptionsList& o, const std::string& name, const OptionValue& v) {
+  return std::visit(
+      [&](const auto& x) -> bool {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, bool>) return o.SetStringValue(name, x ? "yes" : "no");
+        else if constexpr (std::is_same_v<T, std::int64_t>)
+          return o.SetIntegerValue(name, static_cast<Ipopt::Index>(x)) ||
+                 o.SetNumericValue(name, static_cast<double>(x));
+        else if constexpr (std::is_same_v<T, double>) return o.SetNumericValue(name, x);
+        else return o.SetStringValue(name, x);
+      },
+      v);
+}
+
+}  // namespace
+
+ParameterSpec IpoptBackend::parameters() {
+  ParameterSpec s("Ipopt interior-point solver. Named parameters cover the usual settings; "
+                  "`options` passes any other Ipopt option through verbatim.");
+  s.real("tol", 1e-8, "1", "Convergence tolerance (Ipopt 'tol').").above(0);
+  s.integer("max_iter", 3000, "Maximum number of iterations (Ipopt 'max_iter').").at_least(0);
+  s.integer("print_level", 5, "Verbosity of Ipopt's iteration log, 0 (silent) to 12.").at_least(0).at_most(12);
+  s.enumeration("hessian", {"exact", "limited_memory"}, "exact",
+                "Exact Lagrangian Hessian, or Ipopt's L-BFGS approximation. Problems that provide "
+                "no Hessian always use L-BFGS.");
+  s.string("linear_solver", "mumps", "Sparse linear solver (Debian's Ipopt has MUMPS only).");
+  s.options("options", "Further Ipopt options, e.g. {mu_init: 1e-2, warm_start_init_point: yes}.");
+  return s;
+}
+
+IpoptBackend::IpoptBackend(const Parameters& p)
+    : exact_hessian_(p.get_string("hessian") == "exact") {
+  options_ = {{"tol", p.get_real("tol")},
+              {"max_iter", p.get_int("max_iter")},
+              {"print_level", p.get_int("print_level")},
+              {"linear_solver", p.get_string("linear_solver")},
+              {"sb", std::string("yes")}};  // no banner
+  for (const auto& [name, value] : p.get_options("options")) {
+    const bool named = std::any_of(options_.begin(), options_.end(), [&](auto& o) { return o.first == name; });
+    if (named && name != "sb")
+      throw InputError(fmt::format("options.{}: set it as the parameter '{}' instead", name, name));
+    if (name == "hessian_approximation")
+      throw InputError("options.hessian_approximation: use the parameter 'hessian'");
+    options_.emplace_back(name, value);
+  }
+  application(exact_hessian_, false);  // reject bad options now, before any solve
+}
+
+Ipopt::SmartPtr<Ipopt::IpoptApplication> IpoptBackend::application(bool exact_hessian, bool warm) const {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  auto& o = *app->Options();
+  for (const auto& [name, value] : options_)
+    if (!set_option(o, name, value))
+      throw InputError(fmt::format("ipopt: option '{}' = {} is rejected by Ipopt (unknown name, "
+                                   "wrong type or out of range)", name, to_string(value)));
+  o.SetStringValue("hessian_approximation", exact_hessian ? "exact" : "limited-memory");
+  if (warm) o.SetStringValue("warm_start_init_point", "yes");
+  return app;
+}
+
+NlpResult IpoptBackend::solve(NlpProblem& problem, const NlpWarmStart* warm) const {
+  const bool exact = exact_hessian_ && problem.has_hessian();
+  auto app = application(exact, warm != nullptr);
+  const std::clock_t c0 = std::clock();
+  Ipopt::ApplicationReturnStatus init = app->Initialize();
+  if (init != Ipopt::Solve_Succeeded)
+    throw InputError(fmt::format("ipopt: initialization failed ({})", status_text(init)));
+  Ipopt::SmartPtr<TnlpAdapter> tnlp = new TnlpAdapter(problem, warm, exact);
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+  if (tnlp->error()) std::rethrow_exception(tnlp->error());  // after Ipopt has returned
+
+  NlpResult r = std::move(tnlp->result());
+  r.cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  r.status = map_status(status);
+  if (tnlp->evaluation_failed() && !converged(r.status)) r.status = NlpStatus::evaluation_error;
+  r.solver_status = status_text(status);
+  // Ipopt 3.11 has no statistics when it stopped before iterating (e.g. -12).
+  if (Ipopt::SmartPtr<Ipopt::SolveStatistics> st = app->Statistics(); IsValid(st)) {
+    r.iterations = st->IterationCount();
+    r.cpu_seconds = st->TotalCPUTime();
+  }
+  if (!tnlp->finalized()) {
+    double f = 0;
+    if (problem.objective(r.x, f)) r.objective = f;
+  }
+  return r;
+}
+
+}  // namespace kitewake::solvers
