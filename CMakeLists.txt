@@ -38,7 +38,7 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 
 include(framework/cmake/KitewakePlugin.cmake)
 

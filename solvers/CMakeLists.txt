@@ -1,2 +1,3 @@
 # NLP-backend plugins (and, later, time integrators).
 add_subdirectory(ipopt)
+add_subdirectory(nlopt)
