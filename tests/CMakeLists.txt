@@ -1,1 +1,73 @@
+# The test suite: unit tests, the conformance kit over every plugin, the
+# loader's refusals with deliberately broken plugins, CLI end to end, an
+# out-of-tree plugin built against the install prefix, and doc freshness.
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
 
+add_subdirectory(example_plugins)
+add_subdirectory(bad_plugins)
+configure_file(unit/test_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.hpp @ONLY)
+
+set(_all_plugins ${KITEWAKE_EXAMPLE_PLUGINS} ${KITEWAKE_BAD_PLUGINS} convection ipopt nlopt)
+
+function(kitewake_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE kitewake::framework GTest::gtest GTest::gmock GTest::gtest_main kitewake_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  add_dependencies(${name} ${_all_plugins})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+endfunction()
+
+kitewake_test(unit_tests unit/dual_test.cpp unit/parameter_spec_test.cpp unit/yaml_config_test.cpp)
+kitewake_test(plugin_loader_tests integration/plugin_loader_test.cpp)
+
+add_executable(conformance_tests conformance/conformance_tests.cpp)
+target_link_libraries(conformance_tests PRIVATE kitewake::conformance kitewake_warnings)
+target_include_directories(conformance_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(conformance_tests ${_all_plugins})
+gtest_discover_tests(conformance_tests DISCOVERY_MODE PRE_TEST)
+
+# ---- CLI end to end: exit code and message ----
+set(_expect ${CMAKE_CURRENT_SOURCE_DIR}/integration/expect.sh)
+set(_cfg ${CMAKE_CURRENT_SOURCE_DIR}/integration/configs)
+set(_kw $<TARGET_FILE:kitewake>)
+function(cli_test name code regex)
+  add_test(NAME cli.${name} COMMAND ${_expect} ${code} ${regex} -- ${ARGN})
+endfunction()
+cli_test(version 0 "^kitewake ${PROJECT_VERSION}$" ${_kw} --version)
+cli_test(help 0 "Validate a scenario file" ${_kw} --help)
+cli_test(no_command 2 "A subcommand is required" ${_kw})
+cli_test(unknown_option 2 "--frobnicate" ${_kw} plugins --frobnicate)
+cli_test(plugins_lists_the_real_plugins 0 "solver +ipopt +1\\.0\\.0 +/.*kitewake_ipopt\\.so" ${_kw} plugins)
+cli_test(describe 0 "\\| `direction` \\| enum: wind, x \\|" ${_kw} describe near)
+cli_test(describe_unknown 2 "no plugin named 'nera'. did you mean 'near'\\?" ${_kw} describe nera)
+cli_test(check_ok 0 "good.yaml: ok \\(convection = near, solver = ipopt\\)" ${_kw} check ${_cfg}/good.yaml)
+cli_test(check_reports_every_error 2
+  "typo.yaml:3:3: solver: unknown key 'tl'. did you mean 'tol'\\?.*typo.yaml:4:20: convection: no convection plugin named 'nera'. did you mean 'near'\\?.*typo.yaml:5:1: unknown key 'wake_model'. did you mean 'wake'\\?"
+  ${_kw} check ${_cfg}/typo.yaml)
+cli_test(check_wrong_kind 2 "wrong_kind.yaml:1:7: wake: 'free' is a convection plugin \\(.*kitewake_convection.so\\), but this slot needs a wake plugin"
+  ${_kw} check ${_cfg}/wrong_kind.yaml)
+cli_test(check_missing_file 2 "nowhere.yaml: cannot open file" ${_kw} check nowhere.yaml)
+cli_test(check_library_not_found 2 "plugin library 'kitewake_nothing.so' not found. tried: .*/kitewake_nothing.so"
+  ${_kw} check ${_cfg}/missing_library.yaml)
+cli_test(check_throwing_constructor 2
+  "throwing.yaml:1:13: convection: plugin 'throwing' \\(.*kitewake_bad_throwing_constructor.so\\) failed to construct: deliberate failure in the constructor"
+  ${_kw} --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/throwing_constructor check ${_cfg}/throwing.yaml)
+cli_test(check_abi_mismatch 2 "ABI mismatch: plugin built for kitewake ABI 999"
+  ${_kw} --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/abi_mismatch plugins)
+cli_test(check_ipopt_rejects_option 2 "option 'mu_inti' = 0.01 is rejected by Ipopt"
+  ${_kw} check ${_cfg}/ipopt_bad_option.yaml)
+cli_test(conformance_kit_fails_on_wrong_derivatives 1 "FAILED.*wake/wrong_derivative.element_velocity_scalar_types_and_derivatives"
+  $<TARGET_FILE:kitewake-conformance> --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/wrong_derivative
+  --only-plugin-path --gtest_brief=1)
+
+# ---- docs/plugins/*.md are what the generator writes ----
+add_test(NAME docs.plugin_pages_are_current
+  COMMAND sh -c "rm -rf \"$1\" && \"$2\" docs --out \"$1\" && diff -ru \"$3\" \"$1\"" _
+    ${CMAKE_CURRENT_BINARY_DIR}/docs_check ${_kw} ${PROJECT_SOURCE_DIR}/docs/plugins)
+
+# ---- an out-of-tree plugin against the install prefix ----
+add_test(NAME install.out_of_tree_plugin
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/out_of_tree.sh
+    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/out_of_tree)
+set_tests_properties(install.out_of_tree_plugin PROPERTIES TIMEOUT 600)

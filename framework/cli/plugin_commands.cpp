@@ -94,15 +94,23 @@ void add_plugin_commands(CLI::App& app, const GlobalOptions& global, int& exit_c
     write_file_atomically(fs::path(*dir) / "README.md", index);
   });
 
-  auto* check = app.add_subcommand("check", "Validate a scenario file and report every error");
+  auto* check = app.add_subcommand(
+      "check", "Validate a scenario file, report every error and construct its components");
   static std::string file_storage;
   auto* file = &file_storage;
   check->add_option("FILE", *file, "Scenario YAML file")->required();
   check->callback([&global, file, &exit_code] {
     const Scenario sc = load_scenario(*file, {global.plugin_path.begin(), global.plugin_path.end()});
+    // Constructing the components (without running anything) catches what
+    // only a plugin can check, e.g. an option its library rejects.
     std::vector<std::string> parts;
-    for (const char* slot : {"dynamics", "wake", "convection", "solver"})
-      if (sc.has(slot)) parts.push_back(std::string(slot) + " = " + sc.root.get_component(slot).type);
+    for (auto kind : {ComponentKind::dynamics, ComponentKind::wake, ComponentKind::convection,
+                      ComponentKind::solver}) {
+      const std::string slot(to_string(kind));
+      if (!sc.has(slot)) continue;
+      sc.registry->create(sc.root.get_component(slot), kind);
+      parts.push_back(slot + " = " + sc.root.get_component(slot).type);
+    }
     fmt::print("{}: ok{}\n", *file, parts.empty() ? "" : " (" + join(parts) + ")");
     exit_code = 0;
   });

@@ -30,6 +30,14 @@ std::string nearest(std::string_view word, const std::vector<std::string>& candi
       best = c;
     }
   }
+  if (!best.empty()) return best;
+  // Failing that, a key that the word starts with or that starts with the
+  // word ("wake_model" -> "wake"), the longest such.
+  for (const auto& c : candidates) {
+    if (c.size() < 3 || word.size() < 3) continue;
+    const bool prefix = word.substr(0, c.size()) == c || std::string_view(c).substr(0, word.size()) == word;
+    if (prefix && c.size() > best.size()) best = c;
+  }
   return best;
 }
 

@@ -1,6 +1,7 @@
 // Conformance checks for wake plugins (both faces of kitewake/interfaces/wake_model.hpp).
 
 #include <cmath>
+#include <optional>
 
 #include "checks.hpp"
 #include "kitewake/interfaces/wake_model.hpp"
@@ -89,13 +90,34 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
   const PluginRecord* r = &record;
   const PluginRegistry* reg = &registry;
   const std::string name = record.descriptor.name;
+  // Only the checks of the model's face apply; a model that cannot be built
+  // from its defaults fails `constructs_from_defaults` and gets no more.
+  std::optional<WakeFace> face;
+  try {
+    auto probe = create_example(registry, record);
+    if (auto* w = dynamic_cast<const WakeModel*>(probe.get())) face = w->face();
+  } catch (const std::exception&) {
+  }
+  if (!face) return;
+  if (*face == WakeFace::steady) {
+    add_test(suite, "steady_induction_scalar_types_and_derivatives", [r, reg, name] {
+      auto c = create_example(*reg, *r);
+      auto* m = dynamic_cast<const SteadyWakeModel*>(c.get());
+      ASSERT_TRUE(m);
+      auto g = rng_for(name, "steady");
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      for (int k = 0; k < 6; ++k) {
+        const std::vector<double> x{0.5 + u(g), 0.05 + 0.25 * u(g)};
+        expect_ok(check_derivatives(SteadyFn{m}, x), "operating point " + std::to_string(k));
+      }
+    });
+    return;
+  }
 
   add_test(suite, "element_velocity_scalar_types_and_derivatives", [r, reg, name] {
     auto c = create_example(*reg, *r);
-    auto* w = dynamic_cast<const WakeModel*>(c.get());
-    ASSERT_TRUE(w) << "a wake plugin must derive from WakeModel";
-    auto* m = dynamic_cast<const ElementWakeModel*>(w);
-    if (!m) GTEST_SKIP() << "steady wake model: no elements";
+    auto* m = dynamic_cast<const ElementWakeModel*>(c.get());
+    ASSERT_TRUE(m);
     auto g = rng_for(name, "element_velocity");
     int evaluated = 0;
     for (const auto& tag : sample_tags()) {
@@ -112,7 +134,7 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
   add_test(suite, "ignored_elements_induce_nothing", [r, reg] {
     auto c = create_example(*reg, *r);
     auto* m = dynamic_cast<const ElementWakeModel*>(c.get());
-    if (!m) GTEST_SKIP() << "steady wake model: no elements";
+    ASSERT_TRUE(m);
     auto g = rng_for(r->descriptor.name, "ignored");
     for (const auto& tag : sample_tags()) {
       if (m->element_form(tag) != ElementForm::ignored) continue;
@@ -125,7 +147,7 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
   add_test(suite, "shedding_scalar_types_and_derivatives", [r, reg, name] {
     auto c = create_example(*reg, *r);
     auto* m = dynamic_cast<const ElementWakeModel*>(c.get());
-    if (!m) GTEST_SKIP() << "steady wake model: no elements";
+    ASSERT_TRUE(m);
     auto g = rng_for(name, "shedding");
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (int k = 0; k < 6; ++k) {
@@ -144,17 +166,6 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
     }
   });
 
-  add_test(suite, "steady_induction_scalar_types_and_derivatives", [r, reg, name] {
-    auto c = create_example(*reg, *r);
-    auto* m = dynamic_cast<const SteadyWakeModel*>(c.get());
-    if (!m) GTEST_SKIP() << "element wake model: no steady induction";
-    auto g = rng_for(name, "steady");
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (int k = 0; k < 6; ++k) {
-      const std::vector<double> x{0.5 + u(g), 0.05 + 0.25 * u(g)};
-      expect_ok(check_derivatives(SteadyFn{m}, x), "operating point " + std::to_string(k));
-    }
-  });
 }
 
 }  // namespace kitewake::testing::detail

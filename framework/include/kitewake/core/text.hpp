@@ -13,7 +13,8 @@ namespace kitewake {
 KITEWAKE_API std::size_t edit_distance(std::string_view a, std::string_view b);
 
 // The candidate closest to `word` if it is close enough to be a likely typo
-// (distance at most max(2, |word| / 3)); empty otherwise.
+// (distance at most max(2, |word| / 3), or one a prefix of the other);
+// empty otherwise.
 KITEWAKE_API std::string nearest(std::string_view word, const std::vector<std::string>& candidates);
 
 // "; did you mean 'X'?" or "" when nothing is close.

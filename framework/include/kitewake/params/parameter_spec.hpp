@@ -32,11 +32,11 @@ enum class ParamType {
   section,        // a nested map with a fixed spec of its own (a command's settings)
 };
 
-std::string_view to_string(ParamType t);
+KITEWAKE_API std::string_view to_string(ParamType t);
 
 class ParameterSpec;
 
-struct ParamDecl {
+struct KITEWAKE_API ParamDecl {
   std::string name;
   ParamType type = ParamType::real;
   std::string unit;  // SI unit, "1" for dimensionless, empty where units do not apply

@@ -15,7 +15,7 @@
 namespace kitewake {
 
 // Where a value came from, for error messages: file:line:column (1-based).
-struct SourceLocation {
+struct KITEWAKE_API SourceLocation {
   std::string file;
   int line = 0;
   int column = 0;

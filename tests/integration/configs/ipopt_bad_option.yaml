@@ -1,0 +1,3 @@
+solver:
+  type: ipopt
+  options: {mu_inti: 0.01}

@@ -1,0 +1,1 @@
+plugin_libraries: [kitewake_nothing.so]

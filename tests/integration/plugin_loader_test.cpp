@@ -1,0 +1,146 @@
+// The loader's refusals, each with a deliberately broken plugin from
+// tests/bad_plugins, asserted on the message; and the lifetime guarantee.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "kitewake/config/scenario.hpp"
+#include "kitewake/interfaces/convection_law.hpp"
+#include "kitewake/plugin/registry.hpp"
+#include "test_paths.hpp"
+
+using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
+using namespace kitewake;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path bad(const std::string& name) { return fs::path(test_paths::bad_plugins) / name; }
+
+std::string discover_error(const std::vector<fs::path>& dirs) {
+  PluginRegistry r;
+  try {
+    r.discover(dirs);
+  } catch (const PluginError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+fs::path builtin_dir() { return plugin_search_path().back(); }
+}  // namespace
+
+TEST(PluginLoader, FileNotFoundListsThePathsTried) {
+  PluginRegistry r;
+  try {
+    r.load_library("kitewake_nothing.so", {"/tmp/a", "/tmp/b"});
+    FAIL() << "no error";
+  } catch (const PluginError& e) {
+    EXPECT_STREQ(e.what(),
+                 "plugin library 'kitewake_nothing.so' not found; tried: /tmp/a/kitewake_nothing.so, "
+                 "/tmp/b/kitewake_nothing.so");
+  }
+}
+
+TEST(PluginLoader, NotAKitewakePlugin) {
+  EXPECT_EQ(discover_error({bad("not_a_plugin")}),
+            "plugin library " + (bad("not_a_plugin") / "kitewake_not_a_plugin.so").string() +
+                ": not a kitewake plugin (no entry symbol 'kitewake_plugin_entry_v1')");
+}
+
+TEST(PluginLoader, NotASharedObjectAtAll) {
+  const std::string e = discover_error({bad("not_elf")});
+  EXPECT_THAT(e, HasSubstr("plugin library " + (bad("not_elf") / "kitewake_not_elf.so").string() + ": "));
+  EXPECT_THAT(e, ::testing::AnyOf(HasSubstr("invalid ELF header"), HasSubstr("file too short")));
+}
+
+TEST(PluginLoader, AbiMismatchNamesBothVersions) {
+  EXPECT_THAT(discover_error({bad("abi_mismatch")}),
+              HasSubstr("kitewake_bad_abi_mismatch.so: ABI mismatch: plugin built for kitewake ABI 999, "
+                        "this kitewake " KITEWAKE_VERSION_STRING " has ABI 1; rebuild the plugin"));
+}
+
+TEST(PluginLoader, EntryWithoutHandshakeIsNotAPlugin) {
+  EXPECT_THAT(discover_error({bad("bad_magic")}),
+              HasSubstr("kitewake_bad_bad_magic.so: not a kitewake plugin (entry symbol "
+                        "'kitewake_plugin_entry_v1' has no valid handshake)"));
+}
+
+TEST(PluginLoader, EigenAlignmentMismatchIsCaughtByTheHandshake) {
+  EXPECT_THAT(discover_error({bad("eigen_align_mismatch")}),
+              MatchesRegex(".*kitewake_bad_eigen_align_mismatch.so: ABI mismatch \\(EIGEN_MAX_ALIGN_BYTES: "
+                           "plugin 0, kitewake [0-9]+\\); rebuild.*"));
+}
+
+TEST(PluginLoader, DuplicateNameNamesBothFiles) {
+  EXPECT_EQ(discover_error({builtin_dir(), bad("duplicate_name")}),
+            "duplicate plugin name 'free': registered by " +
+                (builtin_dir() / "kitewake_convection.so").string() + " and by " +
+                (bad("duplicate_name") / "kitewake_bad_duplicate_name.so").string());
+}
+
+TEST(PluginLoader, ThrowingConstructorIsAnInputErrorWithTheReason) {
+  PluginRegistry r;
+  r.discover({bad("throwing_constructor")});
+  ComponentConfig c;
+  c.type = "throwing";
+  c.slot = "convection";
+  c.location = {"case.yaml", 4, 3};
+  c.parameters = std::make_shared<Parameters>();
+  try {
+    r.create(c, ComponentKind::convection);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "case.yaml:4:3: convection: plugin 'throwing' (" +
+                  (bad("throwing_constructor") / "kitewake_bad_throwing_constructor.so").string() +
+                  ") failed to construct: deliberate failure in the constructor");
+  }
+}
+
+TEST(PluginLoader, WrongKindForTheSlot) {
+  PluginRegistry r;
+  r.discover({builtin_dir()});
+  ComponentConfig c;
+  c.type = "free";
+  c.slot = "wake";
+  c.location = {"case.yaml", 2, 7};
+  EXPECT_THROW(
+      {
+        try {
+          r.create(c, ComponentKind::wake);
+        } catch (const InputError& e) {
+          EXPECT_THAT(e.what(), HasSubstr("case.yaml:2:7: wake: 'free' is a convection plugin ("));
+          EXPECT_THAT(e.what(), HasSubstr("), but this slot needs a wake plugin"));
+          throw;
+        }
+      },
+      InputError);
+}
+
+TEST(PluginLoader, ObjectsKeepTheirLibraryLoaded) {
+  std::shared_ptr<ConvectionLaw> law;
+  {
+    PluginRegistry r;
+    r.discover({builtin_dir()});
+    ComponentConfig c;
+    c.type = "far";
+    c.slot = "convection";
+    c.parameters = std::make_shared<Parameters>();
+    law = std::dynamic_pointer_cast<ConvectionLaw>(r.create(c, ComponentKind::convection));
+  }  // the registry and its handles are gone; the object's deleter holds the library
+  ASSERT_TRUE(law);
+  ConvectionInput<double> in;
+  in.wind = {12, 0, 0};
+  in.induced = {-2, 0.5, 0};
+  const Vec3<double> v = law->convection_velocity(in);  // paper B Eq. 32: u_inf + u_i
+  EXPECT_EQ(v.x, 10);
+  EXPECT_EQ(v.y, 0.5);
+  EXPECT_EQ(law->identity().name, "far");
+}
+
+TEST(PluginLoader, EarlierDirectoryShadowsALibraryOfTheSameFileName) {
+  // The same library in two directories is loaded once (from the first).
+  PluginRegistry r;
+  EXPECT_NO_THROW(r.discover({builtin_dir(), builtin_dir() / ".." / "plugins"}));
+  EXPECT_EQ(r.of_kind(ComponentKind::convection).size(), 3u);
+}
