@@ -15,8 +15,9 @@ void write_file_atomically(const std::filesystem::path& file, std::string_view c
   const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : ".";
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  const std::filesystem::path tmp =
-      dir / ("." + file.filename().string() + ".tmp." + std::to_string(::getpid()));
+  std::string tmp_name = ".";
+  tmp_name.append(file.filename().string()).append(".tmp.").append(std::to_string(::getpid()));
+  const std::filesystem::path tmp = dir / tmp_name;
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw RunError(file.string() + ": cannot write: " + std::strerror(errno));
   const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() &&

@@ -29,10 +29,10 @@ std::string type_text(const ParamDecl& d) {
 }
 
 std::string default_text(const ParamDecl& d) {
-  if (d.required()) return d.example ? "required (e.g. `" + to_string(*d.example) + "`)" : "required";
+  if (d.required()) return d.example ? fmt::format("required (e.g. `{}`)", to_string(*d.example)) : "required";
   if (d.type == ParamType::section) return "see below";
   if (d.type == ParamType::options) return "`{}`";
-  return "`" + to_string(*d.default_value) + "`";
+  return fmt::format("`{}`", to_string(*d.default_value));
 }
 }  // namespace
 
