@@ -71,3 +71,4 @@ add_test(NAME install.out_of_tree_plugin
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/out_of_tree.sh
     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/out_of_tree)
 set_tests_properties(install.out_of_tree_plugin PROPERTIES TIMEOUT 600)
+add_subdirectory(benchmarks)

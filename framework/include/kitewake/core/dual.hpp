@@ -23,14 +23,18 @@ struct Dual {
   using value_type = T;
   static constexpr int directions = N;
 
-  T v{};                 // value
-  std::array<T, N> d{};  // derivatives along the N seeded directions
+  T v;                 // value
+  std::array<T, N> d;  // derivatives along the N seeded directions
 
-  constexpr Dual() = default;
-  constexpr Dual(double x) : v(x) {}  // NOLINT: implicit, constants mix with duals
+  constexpr Dual() : v(), d() {}
+  constexpr Dual(double x) : v(x), d() {}  // NOLINT: implicit, constants mix with duals
   constexpr Dual(const T& x, const std::array<T, N>& dx) : v(x), d(dx) {}
   template <class U = T, std::enable_if_t<!std::is_same_v<U, double>, int> = 0>
-  constexpr Dual(const T& x) : v(x) {}  // NOLINT: lifts an inner dual as a constant
+  constexpr Dual(const T& x) : v(x), d() {}  // NOLINT: lifts an inner dual as a constant
+
+  // Results of arithmetic are built without first zeroing the derivatives.
+  struct Uninitialized {};
+  explicit Dual(Uninitialized) {}
 
   Dual& operator+=(const Dual& o) {
     v += o.v;
@@ -42,8 +46,17 @@ struct Dual {
     for (int i = 0; i < N; ++i) d[i] -= o.d[i];
     return *this;
   }
-  Dual& operator*=(const Dual& o) { return *this = *this * o; }
-  Dual& operator/=(const Dual& o) { return *this = *this / o; }
+  Dual& operator*=(const Dual& o) {
+    for (int i = 0; i < N; ++i) d[i] = d[i] * o.v + v * o.d[i];
+    v *= o.v;
+    return *this;
+  }
+  Dual& operator/=(const Dual& o) {
+    const T inv = 1.0 / o.v;
+    v *= inv;
+    for (int i = 0; i < N; ++i) d[i] = (d[i] - v * o.d[i]) * inv;
+    return *this;
+  }
   Dual& operator*=(double s) {
     v *= s;
     for (auto& x : d) x *= s;
@@ -63,7 +76,7 @@ struct Dual {
     return a;
   }
   friend Dual operator*(const Dual& a, const Dual& b) {
-    Dual r;
+    Dual r{Uninitialized{}};
     r.v = a.v * b.v;
     for (int i = 0; i < N; ++i) r.d[i] = a.d[i] * b.v + a.v * b.d[i];
     return r;
@@ -71,7 +84,7 @@ struct Dual {
   friend Dual operator*(Dual a, double s) { return a *= s; }
   friend Dual operator*(double s, Dual a) { return a *= s; }
   friend Dual operator/(const Dual& a, const Dual& b) {
-    Dual r;
+    Dual r{Uninitialized{}};
     const T inv = 1.0 / b.v;
     r.v = a.v * inv;
     for (int i = 0; i < N; ++i) r.d[i] = (a.d[i] - r.v * b.d[i]) * inv;
@@ -79,7 +92,7 @@ struct Dual {
   }
   friend Dual operator/(Dual a, double s) { return a *= (1.0 / s); }
   friend Dual operator/(double s, const Dual& b) {
-    Dual r;
+    Dual r{Uninitialized{}};
     const T inv = 1.0 / b.v;
     r.v = s * inv;
     const T f = -r.v * inv;
@@ -120,7 +133,7 @@ namespace detail {
 // f(x) with f(x.v) = fv and f'(x.v) = dfv: the chain rule for one argument.
 template <class T, int N>
 Dual<T, N> chain(const Dual<T, N>& x, const T& fv, const T& dfv) {
-  Dual<T, N> r;
+  Dual<T, N> r{typename Dual<T, N>::Uninitialized{}};
   r.v = fv;
   for (int i = 0; i < N; ++i) r.d[i] = dfv * x.d[i];
   return r;
@@ -204,7 +217,7 @@ template <class T, int N>
 Dual<T, N> atan2(const Dual<T, N>& y, const Dual<T, N>& x) {
   using std::atan2;
   const T r2 = x.v * x.v + y.v * y.v;
-  Dual<T, N> r;
+  Dual<T, N> r{typename Dual<T, N>::Uninitialized{}};
   r.v = atan2(y.v, x.v);
   for (int i = 0; i < N; ++i) r.d[i] = (x.v * y.d[i] - y.v * x.d[i]) / r2;
   return r;

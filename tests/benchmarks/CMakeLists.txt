@@ -1,0 +1,5 @@
+# Google Benchmark suites (built with the project so they cannot rot; run by
+# hand, not by ctest). Figures go to docs/performance.md.
+find_package(benchmark REQUIRED)
+add_executable(ad_scalar_benchmark ad_scalar_benchmark.cpp)
+target_link_libraries(ad_scalar_benchmark PRIVATE kitewake::framework benchmark::benchmark)
