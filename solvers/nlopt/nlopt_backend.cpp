@@ -16,36 +16,43 @@ namespace kitewake::solvers {
 
 namespace {
 
-// The problem as NLopt sees it: the objective, and each two-sided row
-// g_l <= g <= g_u split into equalities g - g_l = 0 and inequalities
-// g - g_u <= 0, g_l - g <= 0. Callbacks catch everything and force NLopt to
+// One row of NLopt's constraints: sign * (g[row] - bound), an equality
+// (g = g_l) or an inequality (g - g_u <= 0, g_l - g <= 0) of g_l <= g <= g_u.
+struct Row {
+  int row;
+  double sign;
+  double bound;
+};
+
+struct Bridge;
+
+// The rows of one NLopt constraint block (the equalities or the inequalities).
+struct RowBlock {
+  Bridge* bridge;
+  std::vector<Row> rows;
+};
+
+// The problem as NLopt sees it. Callbacks catch everything and force NLopt to
 // stop, so no exception crosses NLopt's C frames.
 struct Bridge {
   NlpProblem* problem = nullptr;
   nlopt_opt opt = nullptr;
   int n = 0, m = 0;
-  std::vector<double> gl, gu;
-  std::vector<int> eq_rows;                      // rows with g_l == g_u
-  std::vector<std::pair<int, double>> ineq_rows;  // (row, +1 for upper / -1 for lower)
-  std::vector<double> g, jac_values;
+  std::vector<double> g, jac_values, dense_jacobian;
   std::exception_ptr error;
   bool failed = false;
 
-  bool evaluate_constraints(const double* x, bool with_jacobian, std::vector<double>& dense) {
+  bool evaluate_constraints(const double* x, bool with_jacobian) {
     std::span<const double> xs(x, n);
     if (!problem->constraints(xs, g)) return false;
     if (!with_jacobian) return true;
     const auto& p = problem->jacobian_pattern();
     jac_values.resize(p.nnz());
     if (!problem->jacobian(xs, jac_values)) return false;
-    dense.assign(static_cast<std::size_t>(m) * n, 0.0);
-    for (std::size_t k = 0; k < p.nnz(); ++k) dense[static_cast<std::size_t>(p.rows[k]) * n + p.cols[k]] += jac_values[k];
+    dense_jacobian.assign(static_cast<std::size_t>(m) * n, 0.0);
+    for (std::size_t k = 0; k < p.nnz(); ++k)
+      dense_jacobian[static_cast<std::size_t>(p.rows[k]) * n + p.cols[k]] += jac_values[k];
     return true;
-  }
-
-  void stop(bool evaluation_failed) {
-    if (evaluation_failed) failed = true;
-    nlopt_force_stop(opt);
   }
 };
 
@@ -53,10 +60,13 @@ template <class F>
 void guarded(Bridge& b, F&& f) {
   if (b.error || b.failed) return;
   try {
-    if (!f()) b.stop(true);
+    if (!f()) {
+      b.failed = true;
+      nlopt_force_stop(b.opt);
+    }
   } catch (...) {
     b.error = std::current_exception();
-    b.stop(false);
+    nlopt_force_stop(b.opt);
   }
 }
 
@@ -71,32 +81,18 @@ double objective_cb(unsigned n, const double* x, double* grad, void* data) {
   return f;
 }
 
-void equality_cb(unsigned count, double* result, unsigned n, const double* x, double* grad, void* data) {
-  auto& b = *static_cast<Bridge*>(data);
+void rows_cb(unsigned count, double* result, unsigned n, const double* x, double* grad, void* data) {
+  auto& block = *static_cast<RowBlock*>(data);
+  Bridge& b = *block.bridge;
   std::fill(result, result + count, 0.0);
   guarded(b, [&] {
-    std::vector<double> J;
-    if (!b.evaluate_constraints(x, grad != nullptr, J)) return false;
+    if (!b.evaluate_constraints(x, grad != nullptr)) return false;
     for (unsigned k = 0; k < count; ++k) {
-      const int r = b.eq_rows[k];
-      result[k] = b.g[r] - b.gl[r];
-      if (grad) std::copy(J.begin() + static_cast<long>(r) * n, J.begin() + static_cast<long>(r + 1) * n, grad + k * n);
-    }
-    return true;
-  });
-}
-
-void inequality_cb(unsigned count, double* result, unsigned n, const double* x, double* grad, void* data) {
-  auto& b = *static_cast<Bridge*>(data);
-  std::fill(result, result + count, 0.0);
-  guarded(b, [&] {
-    std::vector<double> J;
-    if (!b.evaluate_constraints(x, grad != nullptr, J)) return false;
-    for (unsigned k = 0; k < count; ++k) {
-      const auto [r, sign] = b.ineq_rows[k];
-      result[k] = sign > 0 ? b.g[r] - b.gu[r] : b.gl[r] - b.g[r];
+      const Row& r = block.rows[k];
+      result[k] = r.sign * (b.g[r.row] - r.bound);
       if (grad)
-        for (unsigned j = 0; j < n; ++j) grad[k * n + j] = sign * J[static_cast<std::size_t>(r) * n + j];
+        for (unsigned j = 0; j < n; ++j)
+          grad[k * n + j] = r.sign * b.dense_jacobian[static_cast<std::size_t>(r.row) * n + j];
     }
     return true;
   });
@@ -149,34 +145,35 @@ NlpResult NloptBackend::solve(NlpProblem& problem, const NlpWarmStart*) const {
   b.problem = &problem;
   b.n = problem.num_variables();
   b.m = problem.num_constraints();
-  std::vector<double> xl(b.n), xu(b.n);
-  b.gl.resize(b.m), b.gu.resize(b.m), b.g.resize(b.m);
-  problem.bounds(xl, xu, b.gl, b.gu);
+  std::vector<double> xl(b.n), xu(b.n), gl(b.m), gu(b.m);
+  b.g.resize(b.m);
+  problem.bounds(xl, xu, gl, gu);
+  RowBlock equalities{&b, {}}, inequalities{&b, {}};
   for (int r = 0; r < b.m; ++r) {
-    if (b.gl[r] == b.gu[r]) b.eq_rows.push_back(r);
+    if (gl[r] == gu[r]) equalities.rows.push_back({r, 1.0, gl[r]});
     else {
-      if (std::isfinite(b.gu[r])) b.ineq_rows.emplace_back(r, 1.0);
-      if (std::isfinite(b.gl[r])) b.ineq_rows.emplace_back(r, -1.0);
+      if (std::isfinite(gu[r])) inequalities.rows.push_back({r, 1.0, gu[r]});
+      if (std::isfinite(gl[r])) inequalities.rows.push_back({r, -1.0, gl[r]});
     }
   }
   const nlopt_algorithm alg = algorithm_ == "slsqp"   ? NLOPT_LD_SLSQP
                               : algorithm_ == "ccsaq" ? NLOPT_LD_CCSAQ
                                                       : NLOPT_LD_MMA;
-  if (alg != NLOPT_LD_SLSQP && !b.eq_rows.empty())
+  if (alg != NLOPT_LD_SLSQP && !equalities.rows.empty())
     throw InputError(fmt::format("nlopt: algorithm '{}' cannot handle the problem's {} equality "
-                                 "constraints; use slsqp", algorithm_, b.eq_rows.size()));
+                                 "constraints; use slsqp", algorithm_, equalities.rows.size()));
   std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)> opt(nlopt_create(alg, b.n), &nlopt_destroy);
   b.opt = opt.get();
   nlopt_set_lower_bounds(b.opt, xl.data());
   nlopt_set_upper_bounds(b.opt, xu.data());
   nlopt_set_min_objective(b.opt, objective_cb, &b);
-  if (!b.eq_rows.empty()) {
-    std::vector<double> tol(b.eq_rows.size(), constraint_tol_);
-    nlopt_add_equality_mconstraint(b.opt, tol.size(), equality_cb, &b, tol.data());
+  if (!equalities.rows.empty()) {
+    std::vector<double> tol(equalities.rows.size(), constraint_tol_);
+    nlopt_add_equality_mconstraint(b.opt, tol.size(), rows_cb, &equalities, tol.data());
   }
-  if (!b.ineq_rows.empty()) {
-    std::vector<double> tol(b.ineq_rows.size(), constraint_tol_);
-    nlopt_add_inequality_mconstraint(b.opt, tol.size(), inequality_cb, &b, tol.data());
+  if (!inequalities.rows.empty()) {
+    std::vector<double> tol(inequalities.rows.size(), constraint_tol_);
+    nlopt_add_inequality_mconstraint(b.opt, tol.size(), rows_cb, &inequalities, tol.data());
   }
   nlopt_set_xtol_rel(b.opt, xtol_rel_);
   nlopt_set_ftol_rel(b.opt, ftol_rel_);
@@ -199,10 +196,8 @@ NlpResult NloptBackend::solve(NlpProblem& problem, const NlpWarmStart*) const {
   r.lambda.assign(b.m, 0.0);
   // Largest violation of the constraints at the result.
   double violation = 0;
-  std::vector<double> J;
-  if (b.m > 0 && !b.failed && b.evaluate_constraints(r.x.data(), false, J))
-    for (int k = 0; k < b.m; ++k)
-      violation = std::max({violation, b.gl[k] - b.g[k], b.g[k] - b.gu[k]});
+  if (b.m > 0 && !b.failed && b.evaluate_constraints(r.x.data(), false))
+    for (int k = 0; k < b.m; ++k) violation = std::max({violation, gl[k] - b.g[k], b.g[k] - gu[k]});
   if (b.failed) r.status = NlpStatus::evaluation_error;
   else if (res == NLOPT_FORCED_STOP) r.status = NlpStatus::stopped;
   else if (res == NLOPT_MAXEVAL_REACHED || res == NLOPT_MAXTIME_REACHED) r.status = NlpStatus::iteration_limit;
