@@ -1,2 +1,3 @@
 # Wake and convection plugins, one folder per family.
 add_subdirectory(convection)
+add_subdirectory(vortex_wake)

@@ -8,7 +8,7 @@ add_subdirectory(example_plugins)
 add_subdirectory(bad_plugins)
 configure_file(unit/test_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.hpp @ONLY)
 
-set(_all_plugins ${KITEWAKE_EXAMPLE_PLUGINS} ${KITEWAKE_BAD_PLUGINS} convection ipopt nlopt)
+set(_all_plugins ${KITEWAKE_EXAMPLE_PLUGINS} ${KITEWAKE_BAD_PLUGINS} convection vortex_wake ipopt nlopt)
 
 function(kitewake_test name)
   add_executable(${name} ${ARGN})
@@ -18,7 +18,8 @@ function(kitewake_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
 endfunction()
 
-kitewake_test(unit_tests unit/dual_test.cpp unit/parameter_spec_test.cpp unit/yaml_config_test.cpp)
+kitewake_test(unit_tests unit/dual_test.cpp unit/parameter_spec_test.cpp unit/yaml_config_test.cpp
+  unit/vortex_kernels_test.cpp)
 kitewake_test(plugin_loader_tests integration/plugin_loader_test.cpp)
 
 add_executable(conformance_tests conformance/conformance_tests.cpp)

@@ -1,0 +1,1 @@
+kitewake_add_plugin(vortex_wake SOURCES register.cpp)
