@@ -6,7 +6,10 @@ configure_file(include/kitewake/version.hpp.in
 
 add_library(kitewake_framework SHARED
   src/anchors.cpp
+  src/adaptive_quadrature.cpp
   src/atomic_file.cpp
+  src/csv.cpp
+  src/periodic_spline.cpp
   src/describe.cpp
   src/parameter_spec.cpp
   src/registry.cpp
