@@ -12,6 +12,9 @@ add_library(kitewake_framework SHARED
   src/periodic_spline.cpp
   src/describe.cpp
   src/parameter_spec.cpp
+  src/periodic_wake.cpp
+  src/probe.cpp
+  src/prescribed_trajectory.cpp
   src/registry.cpp
   src/scenario.cpp
   src/text.cpp
@@ -36,7 +39,8 @@ target_link_libraries(kitewake_framework
 
 add_executable(kitewake
   cli/main.cpp
-  cli/plugin_commands.cpp)
+  cli/plugin_commands.cpp
+  cli/probe_command.cpp)
 target_link_libraries(kitewake PRIVATE kitewake::framework CLI11::CLI11 fmt::fmt kitewake_warnings)
 
 add_subdirectory(testing)

@@ -12,7 +12,7 @@ set(_all_plugins ${KITEWAKE_EXAMPLE_PLUGINS} ${KITEWAKE_BAD_PLUGINS} convection 
 
 function(kitewake_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE kitewake::framework GTest::gtest GTest::gmock GTest::gtest_main kitewake_warnings)
+  target_link_libraries(${name} PRIVATE kitewake::framework fmt::fmt GTest::gtest GTest::gmock GTest::gtest_main kitewake_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
   add_dependencies(${name} ${_all_plugins})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
@@ -20,7 +20,8 @@ endfunction()
 
 kitewake_test(unit_tests unit/dual_test.cpp unit/parameter_spec_test.cpp unit/yaml_config_test.cpp
   unit/vortex_kernels_test.cpp unit/numerics_test.cpp)
-kitewake_test(plugin_loader_tests integration/plugin_loader_test.cpp integration/wake_plugins_test.cpp)
+kitewake_test(plugin_loader_tests integration/plugin_loader_test.cpp integration/wake_plugins_test.cpp
+  integration/probe_test.cpp)
 
 add_executable(conformance_tests conformance/conformance_tests.cpp)
 target_link_libraries(conformance_tests PRIVATE kitewake::conformance kitewake_warnings)
@@ -73,3 +74,13 @@ add_test(NAME install.out_of_tree_plugin
     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/out_of_tree)
 set_tests_properties(install.out_of_tree_plugin PROPERTIES TIMEOUT 600)
 add_subdirectory(benchmarks)
+
+# ---- kitewake probe end to end ----
+set(_ex ${PROJECT_SOURCE_DIR}/models/examples)
+cli_test(probe_circle_example 0 "wrote .*probe_circle.csv"
+  ${_kw} probe ${_ex}/probe_circle.yaml --points ${_ex}/probe_points.csv --out ${CMAKE_CURRENT_BINARY_DIR}/probe_circle.csv)
+cli_test(probe_needs_points 2 "--points is required" ${_kw} probe ${_ex}/probe_circle.yaml --out x.csv)
+cli_test(probe_malformed_points 2 "bad_points.csv:3:3: column 'y': 'oops' is not a finite number"
+  ${_kw} probe ${_ex}/probe_circle.yaml --points ${_cfg}/bad_points.csv --out ${CMAKE_CURRENT_BINARY_DIR}/never.csv)
+cli_test(probe_without_section 2 "good.yaml: no 'probe:' section"
+  ${_kw} probe ${_cfg}/good.yaml --points ${_ex}/probe_points.csv --out ${CMAKE_CURRENT_BINARY_DIR}/never.csv)

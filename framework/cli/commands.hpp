@@ -14,5 +14,7 @@ struct GlobalOptions {
 
 // plugins, describe, docs, check
 void add_plugin_commands(CLI::App& app, const GlobalOptions& global, int& exit_code);
+// probe
+void add_probe_command(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace kitewake::cli

@@ -1,5 +1,7 @@
 #include "kitewake/config/scenario.hpp"
 
+#include "kitewake/commands/probe.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
@@ -22,6 +24,7 @@ const ParameterSpec& scenario_spec() {
     s.component("wake", ComponentKind::wake, "", "The wake representation.");
     s.component("convection", ComponentKind::convection, "", "The wake convection law.");
     s.component("solver", ComponentKind::solver, "", "The NLP backend.");
+    s.section("probe", probe_spec(), "Settings of `kitewake probe`.");
     return s;
   }();
   return spec;

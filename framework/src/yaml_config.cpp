@@ -43,8 +43,8 @@ class Validator {
     std::set<std::string> seen;
     if (node && !node.IsNull()) {
       for (auto it = node.begin(); it != node.end(); ++it) {
-        const YAML::Node& key = it->first;
-        const YAML::Node& val = it->second;
+        const YAML::Node key = it->first;  // copies: the iterator yields a temporary
+        const YAML::Node val = it->second;
         if (!key.IsScalar()) {
           error(where(key), path, "keys must be plain names");
           continue;
@@ -85,16 +85,17 @@ class Validator {
         continue;
       }
       Value v = *d.default_value;
-      // A component slot with a default plugin gets that plugin's defaults.
+      // A component slot with a default plugin gets that plugin's defaults;
+      // an absent section stays absent (parameters == nullptr), so a section
+      // with required keys is only required when it is used.
       if (d.type == ParamType::component || d.type == ParamType::section) {
         auto& c = std::get<ComponentConfig>(v);
         c.slot = kpath;
         c.location = {};
-        if (d.type == ParamType::section || !c.type.empty()) {
+        if (d.type == ParamType::component && !c.type.empty()) {
           auto params = std::make_shared<Parameters>();
-          const ParameterSpec* sub = d.type == ParamType::section ? d.section_spec.get()
-                                                                  : spec_of(c.type, d, node, kpath);
-          if (sub) map(YAML::Node(), *sub, kpath, *params, false);
+          const YAML::Node empty;
+          if (const ParameterSpec* sub = spec_of(c.type, d, node, kpath)) map(empty, *sub, kpath, *params, false);
           c.parameters = params;
         }
       }
@@ -216,7 +217,7 @@ class Validator {
         OptionMap opts;
         for (auto it = n.begin(); it != n.end(); ++it) {
           const std::string k = it->first.Scalar();
-          const YAML::Node& v = it->second;
+          const YAML::Node v = it->second;
           if (!v.IsScalar()) {
             error(where(v), path + "." + k, "option values must be scalars");
             continue;

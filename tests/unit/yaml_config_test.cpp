@@ -58,7 +58,9 @@ TEST(YamlConfig, DefaultsAndGivenValues) {
   EXPECT_EQ(p.location("wind").line, 3);
   // The default component gets its plugin's defaults.
   EXPECT_EQ(p.get_component("convection").type, "free");
-  EXPECT_EQ(p.get_component("probe").parameters->get_real("tolerance"), 1e-6);
+  EXPECT_EQ(p.get_component("probe").parameters, nullptr);  // an absent section stays absent
+  const Parameters q = l.load("tether_length: 1\nprobe: {}\n");
+  EXPECT_EQ(q.get_component("probe").parameters->get_real("tolerance"), 1e-6);
 }
 
 TEST(YamlConfig, UnknownKeyNamesFileLineColumnAndNearestKey) {

@@ -20,9 +20,11 @@ struct Scenario {
   Parameters root;
   std::shared_ptr<PluginRegistry> registry;
 
-  // The component in slot `key` (e.g. "wake"); nullptr-like empty type if the
-  // slot was not given.
-  bool has(const std::string& key) const { return !root.get_component(key).type.empty(); }
+  // Whether the file gives the component slot or the section `key`.
+  bool has(const std::string& key) const {
+    const ComponentConfig& c = root.get_component(key);
+    return !c.type.empty() || c.parameters != nullptr;
+  }
 };
 
 // Reads `file`, loads the plugins it can use and validates it. `extra_dirs`

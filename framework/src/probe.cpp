@@ -1,0 +1,170 @@
+#include "kitewake/commands/probe.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "kitewake/core/error.hpp"
+#include "kitewake/io/csv.hpp"
+#include "kitewake/kernels/vortex_dipole.hpp"
+#include "kitewake/kernels/vortex_loop.hpp"
+#include "kitewake/sim/periodic_wake.hpp"
+
+namespace fs = std::filesystem;
+
+namespace kitewake {
+
+ParameterSpec probe_spec() {
+  ParameterSpec s("Settings of `kitewake probe`: the wake to probe, from explicit elements or from a "
+                  "prescribed periodic trajectory.");
+  s.string("elements", "",
+           "Mode (a): CSV of wake elements, header kind,x,y,z,gamma,nx,ny,nz,cx,cy,cz,ds (relative to "
+           "this file).");
+  s.string("trajectory", "",
+           "Mode (b): CSV of one period of the wing's trajectory, header t,x,y,z,CL,psi (psi in rad; "
+           "relative to this file).");
+  s.required_real("span", "m", "Wing span b.", 44.72).above(0);
+  s.real("separation_factor", std::numbers::pi / 4, "1",
+         "Mode (a): trailing-filament separation over span (mode (b) takes it from the wake plugin).")
+      .above(0)
+      .at_most(1);
+  s.real("aspect_ratio", 10, "1", "Mode (b): wing aspect ratio AR.").above(0);
+  s.real("span_efficiency", 1, "1", "Mode (b): span efficiency e of Eq. 29-30.").above(0).at_most(1);
+  s.real("period", 0, "s", "Mode (b): the trajectory's period (required).").at_least(0);
+  s.real_vector("wind", {0, 0, 0}, "m/s", "Mode (b): uniform free-stream wind u_inf (required).").of_size(3);
+  s.real_vector("tether_anchor", {0, 0, 0}, "m", "Mode (b): the point e_r points away from (Eq. 13).").of_size(3);
+  s.real("time", 0, "s", "Mode (b): the evaluation instant t.");
+  s.real("near_wake_cutoff", 0, "s", "Mode (b): lower end of the wake-age range of Eq. 19.").at_least(0);
+  s.real("history", 0, "s", "Mode (b): upper end of the wake-age range (required), e.g. 6.5 periods.").at_least(0);
+  s.real("tolerance", 1e-6, "m/s", "Mode (b): absolute tolerance of the adaptive quadrature per integral.").above(0);
+  s.enumeration("observer", {"other", "own"}, "other",
+                "Mode (b): whose wake the field points see it as: `other` (no near-wake rule) or the "
+                "shedding wing's `own` (the model's near-wake and own-wake rules, e.g. T and T_A).");
+  s.enumeration("apparent_wind", {"kinematic", "with_induction"}, "kinematic",
+                "Mode (b): apparent wind for shedding: u_inf - dq/dt, or with the induced velocity at the "
+                "wing added by fixed-point iteration.");
+  s.integer("convection_samples", 64,
+            "Mode (b): samples per period of the wing's induced velocity, for the far-wake convection "
+            "law and the induced apparent wind.")
+      .at_least(8);
+  return s;
+}
+
+namespace {
+
+fs::path relative_to(const Scenario& sc, const std::string& p) {
+  const fs::path path(p);
+  return path.is_absolute() ? path : fs::absolute(sc.file).parent_path() / path;
+}
+
+std::string key(const Scenario& sc, const Parameters& p, const std::string& name) {
+  const auto& loc = p.location(name);
+  return (loc.file.empty() ? sc.file.string() : loc.to_string()) + ": probe." + name;
+}
+
+Vec3<double> vec(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
+std::vector<Vec3<double>> from_elements(const Scenario& sc, const Parameters& p, const std::vector<Vec3<double>>& pts) {
+  const fs::path file = relative_to(sc, p.get_string("elements"));
+  const CsvTable t = CsvTable::read(file, {"kind", "x", "y", "z", "gamma", "nx", "ny", "nz", "cx", "cy", "cz", "ds"},
+                                    {"kind"});
+  const double width = p.get_real("separation_factor") * p.get_real("span");
+  struct Item {
+    bool loop;
+    WakeElement<double> e;
+    double ds;
+  };
+  std::vector<Item> items;
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    const std::string& kind = t.text(i, "kind");
+    if (kind != "loop" && kind != "dipole")
+      throw InputError(fmt::format("{}: kind '{}' is neither loop nor dipole", t.where(i), kind));
+    WakeElement<double> e;
+    e.position = {t.number(i, "x"), t.number(i, "y"), t.number(i, "z")};
+    e.circulation = t.number(i, "gamma");
+    e.normal = {t.number(i, "nx"), t.number(i, "ny"), t.number(i, "nz")};
+    e.chord = {t.number(i, "cx"), t.number(i, "cy"), t.number(i, "cz")};
+    e.width = width;
+    // Unit, orthogonal frames are required (not silently normalized): a
+    // frame off by more than 1e-6 is a data error worth knowing about.
+    if (std::abs(norm(e.normal) - 1) > 1e-6 || std::abs(norm(e.chord) - 1) > 1e-6)
+      throw InputError(fmt::format("{}: (nx,ny,nz) and (cx,cy,cz) must be unit vectors (norms {:.9g}, {:.9g})",
+                                   t.where(i), norm(e.normal), norm(e.chord)));
+    if (std::abs(dot(e.normal, e.chord)) > 1e-6)
+      throw InputError(fmt::format("{}: e_n and e_c must be orthogonal (e_n . e_c = {:.3g})", t.where(i),
+                                   dot(e.normal, e.chord)));
+    if (!(t.number(i, "ds") >= 0)) throw InputError(fmt::format("{}: ds must not be negative", t.where(i)));
+    items.push_back({kind == "loop", e, t.number(i, "ds")});
+  }
+  std::vector<Vec3<double>> out;
+  for (const auto& q : pts) {
+    Vec3<double> u{};
+    for (const auto& it : items)
+      u += (it.loop ? kernels::loop_element_velocity(q, it.e) : kernels::dipole_element_velocity(q, it.e)) * it.ds;
+    out.push_back(u);
+  }
+  return out;
+}
+
+std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const Parameters& p, const std::vector<Vec3<double>>& pts) {
+  std::vector<std::string> missing;
+  for (const char* k : {"period", "wind", "history"})
+    if (!p.given(k)) missing.push_back(key(sc, p, k) + ": required with a trajectory");
+  if (!sc.has("wake")) missing.push_back(sc.file.string() + ": wake: required with a trajectory (e.g. {type: vortex_loop})");
+  if (!sc.has("convection")) missing.push_back(sc.file.string() + ": convection: required with a trajectory (free, far or near)");
+  if (!missing.empty()) throw InputError(fmt::format("{}", fmt::join(missing, "\n")));
+  if (!(p.get_real("period") > 0)) throw InputError(key(sc, p, "period") + ": must be positive");
+
+  auto wake = sc.registry->create_as<ElementWakeModel>(sc.root.get_component("wake"), ComponentKind::wake,
+                                                        "element wake (vortex loops or dipoles)");
+  auto conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
+                                                    "convection law");
+  PeriodicWakeSettings s;
+  s.wind = vec(p.get_real_vector("wind"));
+  s.tether_anchor = vec(p.get_real_vector("tether_anchor"));
+  s.wing = WingInfo{"wing", p.get_real("span"), p.get_real("aspect_ratio"), p.get_real("span_efficiency")};
+  s.near_wake_cutoff = p.get_real("near_wake_cutoff");
+  s.history = p.get_real("history");
+  s.induction_in_apparent_wind = p.get_string("apparent_wind") == "with_induction";
+  s.quadrature.abs_tol = p.get_real("tolerance");
+  s.quadrature.rel_tol = 1e-10;
+  s.convection_samples = static_cast<int>(p.get_int("convection_samples"));
+  s.fixed_point_tolerance = 10 * p.get_real("tolerance");
+  const fs::path file = relative_to(sc, p.get_string("trajectory"));
+  const PeriodicWake w(PrescribedTrajectory::from_csv(file, p.get_real("period")), wake, conv, s);
+  const bool own = p.get_string("observer") == "own";
+  std::vector<Vec3<double>> out;
+  for (const auto& q : pts) out.push_back(w.induced_velocity(q, p.get_real("time"), own));
+  return out;
+}
+
+}  // namespace
+
+std::vector<Vec3<double>> probe_velocities(const Scenario& sc, const std::vector<Vec3<double>>& points) {
+  const auto& section = sc.root.get_component("probe");
+  if (!section.parameters) throw InputError(sc.file.string() + ": no 'probe:' section");
+  const Parameters& p = *section.parameters;
+  const bool elements = !p.get_string("elements").empty(), trajectory = !p.get_string("trajectory").empty();
+  if (elements == trajectory)
+    throw InputError(sc.file.string() + ": probe: give exactly one of 'elements' (explicit elements) and "
+                                        "'trajectory' (a prescribed periodic trajectory)");
+  auto out = elements ? from_elements(sc, p, points) : from_trajectory(sc, p, points);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z))
+      throw RunError(fmt::format("the induced velocity at point {} ({}, {}, {}) is not finite", i + 1,
+                                 points[i].x, points[i].y, points[i].z));
+  return out;
+}
+
+void run_probe(const Scenario& sc, const fs::path& points_file, const fs::path& out) {
+  const CsvTable t = CsvTable::read(points_file, {"x", "y", "z"});
+  std::vector<Vec3<double>> pts;
+  for (std::size_t i = 0; i < t.rows(); ++i) pts.push_back({t.number(i, "x"), t.number(i, "y"), t.number(i, "z")});
+  const auto u = probe_velocities(sc, pts);
+  std::vector<std::vector<double>> rows;
+  for (std::size_t i = 0; i < pts.size(); ++i) rows.push_back({pts[i].x, pts[i].y, pts[i].z, u[i].x, u[i].y, u[i].z});
+  write_csv(out, {"x", "y", "z", "ux", "uy", "uz"}, rows);
+}
+
+}  // namespace kitewake
