@@ -3,3 +3,5 @@
 find_package(benchmark REQUIRED)
 add_executable(ad_scalar_benchmark ad_scalar_benchmark.cpp)
 target_link_libraries(ad_scalar_benchmark PRIVATE kitewake::framework benchmark::benchmark)
+add_executable(wake_element_benchmark wake_element_benchmark.cpp)
+target_link_libraries(wake_element_benchmark PRIVATE kitewake::framework benchmark::benchmark)
