@@ -8,9 +8,11 @@
 
 #include "kitewake/kernels/biot_savart.hpp"
 #include "kitewake/kernels/elliptic.hpp"
+#include "kitewake/kernels/half_ring.hpp"
 #include "kitewake/kernels/vortex_dipole.hpp"
 #include "kitewake/kernels/vortex_loop.hpp"
 #include "kitewake/kernels/vortex_ring.hpp"
+#include "kitewake/testing/derivative_check.hpp"
 
 using namespace kitewake;
 using namespace kitewake::kernels;
@@ -275,4 +277,123 @@ TEST(VortexRing, OffAxisConvergesToThePolygonOfStraightFilaments) {
   EXPECT_NEAR(e1 / e2, 4.0, 0.05);
   EXPECT_LT(e2, 1e-4);
   EXPECT_THROW(ring_velocity(V{2, 0, 0}, c, n, R, gamma), RunError);
+}
+
+namespace {
+// Composite Gauss-Legendre (5 points) of a scalar function.
+template <class F>
+double gauss(F f, double a, double b, int panels = 2000) {
+  static const double x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                              0.9061798459386640};
+  static const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                              0.4786286704993665, 0.2369268850561891};
+  double sum = 0;
+  for (int p = 0; p < panels; ++p) {
+    const double a0 = a + (b - a) * p / panels, a1 = a + (b - a) * (p + 1) / panels;
+    for (int k = 0; k < 5; ++k) sum += w[k] * 0.5 * (a1 - a0) * f(0.5 * (a0 + a1) + 0.5 * (a1 - a0) * x[k]);
+  }
+  return sum;
+}
+}  // namespace
+
+TEST(Elliptic, IncompleteIntegralsAgreeWithBoostAndWithTheirDefiningIntegrals) {
+  for (double m : {0.0, 0.3, 0.9}) {
+    for (double phi : {0.2, 1.0, 1.5, 2.5, -0.7}) {
+      const auto fe = incomplete_elliptic_fe(phi, m);
+      EXPECT_NEAR(fe.K, boost::math::ellint_1(std::sqrt(m), phi), 1e-14) << m << " " << phi;
+      EXPECT_NEAR(fe.E, boost::math::ellint_2(std::sqrt(m), phi), 1e-14) << m << " " << phi;
+    }
+  }
+  for (double m : {-0.5, -30.0, -4000.0}) {  // paper T: m = 4 (eta - 1) / eta^2 < 0
+    for (double phi : {0.4, 1.5707963, 1.9}) {
+      const auto fe = incomplete_elliptic_fe(phi, m);
+      const double F = gauss([&](double t) { return 1 / std::sqrt(1 - m * std::sin(t) * std::sin(t)); }, 0, phi);
+      const double E = gauss([&](double t) { return std::sqrt(1 - m * std::sin(t) * std::sin(t)); }, 0, phi);
+      EXPECT_NEAR(fe.K, F, 1e-12 * std::abs(F)) << m << " " << phi;
+      EXPECT_NEAR(fe.E, E, 1e-12 * std::abs(E)) << m << " " << phi;
+    }
+  }
+}
+
+TEST(HalfRing, ShapeFactorClosedFormMatchesTheIntegralOfPaperTEq17) {
+  // Paper T Eq. 18 against direct numerical integration of Eq. 17.
+  for (double eta : {-2.0, -0.3, -0.05, 0.04, 0.4, 0.8}) {
+    for (double th : {0.0, 0.1, -0.1, 0.5}) {
+      const double direct = gauss(
+          [&](double t) {
+            const double c = std::cos(t - th);
+            return eta * (1 - eta) * (c - (1 - eta)) / std::pow(1 - 2 * (1 - eta) * c + (1 - eta) * (1 - eta), 1.5);
+          },
+          0, pi, 20000);
+      EXPECT_NEAR(half_ring_shape_factor(eta, th), direct, 1e-9 * std::max(1.0, std::abs(direct)))
+          << "eta " << eta << " theta_j " << th;
+    }
+  }
+  EXPECT_THROW(half_ring_shape_factor(0.0, 0.0), RunError);
+  EXPECT_THROW(half_ring_shape_factor(1.0, 0.0), RunError);
+}
+
+TEST(HalfRing, AxialVelocityMatchesAPolygonOfStraightFilaments) {
+  // The half ring from angle 0 to pi, right-handed about +z, by Biot-Savart
+  // segments (independent of the elliptic closed form).
+  const double Rf = 30, gamma = 12;
+  auto polygon_n = [&](const V& q, int N) {
+    V sum{};
+    for (int i = 0; i < N; ++i) {
+      const double t0 = pi * i / N, t1 = pi * (i + 1) / N;
+      sum += filament_velocity(q, V{Rf * std::cos(t0), Rf * std::sin(t0), 0}, V{Rf * std::cos(t1), Rf * std::sin(t1), 0}, gamma);
+    }
+    return sum;
+  };
+  // The chords converge as O(1/N^2): one Richardson step removes that term.
+  auto polygon = [&](const V& q) {
+    const V a = polygon_n(q, 2000), b = polygon_n(q, 4000);
+    return b + (b - a) / 3.0;
+  };
+  for (double Rj : {20.0, 29.0, 33.0, 60.0}) {
+    for (double th : {0.0, 0.2, -0.15}) {
+      const V q{Rj * std::cos(th), Rj * std::sin(th), 0};
+      const double w = half_ring_axial_velocity(gamma, Rf, Rj, th);
+      EXPECT_NEAR(w, polygon(q).z, 2e-6 * std::abs(w) + 1e-9) << "R_j " << Rj << " theta_j " << th;
+    }
+  }
+}
+
+namespace {
+struct EllipticFn {
+  template <class S>
+  std::vector<S> operator()(std::span<const S> x) const {
+    const auto c = elliptic_ke(x[0]);
+    const auto i = incomplete_elliptic_fe(x[1], x[0]);
+    return {c.K, c.E, i.K, i.E};
+  }
+};
+struct HalfRingFn {
+  template <class S>
+  std::vector<S> operator()(std::span<const S> x) const {
+    return {half_ring_shape_factor(x[0], x[1]), half_ring_axial_velocity(x[2], x[3], x[4], x[1])};
+  }
+};
+struct RingFn {
+  template <class S>
+  std::vector<S> operator()(std::span<const S> x) const {
+    const auto u = ring_velocity(Vec3<S>{x[0], x[1], x[2]}, Vec3<S>{x[3], x[4], x[5]}, Vec3<S>{S(0.0), S(0.6), S(0.8)},
+                                 x[6], x[7]);
+    return {u.x, u.y, u.z};
+  }
+};
+}  // namespace
+
+TEST(KernelDerivatives, EllipticHalfRingAndRingAgreeAcrossScalarTypesAndWithFiniteDifferences) {
+  using kitewake::testing::check_derivatives;
+  for (const std::vector<double>& x : {std::vector<double>{0.4, 0.9}, {-3.0, 1.2}, {-200.0, 1.7}}) {
+    const auto r = check_derivatives(EllipticFn{}, x);
+    EXPECT_TRUE(r.ok()) << r.failures.front();
+  }
+  for (const std::vector<double>& x : {std::vector<double>{-0.2, 0.1, 12, 30, 25}, {0.3, -0.05, 5, 20, 28.6}}) {
+    const auto r = check_derivatives(HalfRingFn{}, x);
+    EXPECT_TRUE(r.ok()) << r.failures.front();
+  }
+  const auto r = check_derivatives(RingFn{}, {1.3, 0.4, 0.7, 0.1, -0.2, 0.05, 2.0, 3.0});
+  EXPECT_TRUE(r.ok()) << r.failures.front();
 }

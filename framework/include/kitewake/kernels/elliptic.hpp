@@ -14,6 +14,7 @@
 // Tests compare against Boost with k = sqrt(m), and against the imaginary-
 // modulus transformation for m < 0.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -57,6 +58,82 @@ EllipticKE<S> elliptic_ke(const S& m) {
   }
   const S K = std::numbers::pi / (2.0 * a);
   return {K, K * (1.0 - sum)};
+}
+
+// Carlson's symmetric integrals R_F(x, y, z) and R_D(x, y, z) by the
+// duplication theorem, templated (the iteration count is decided on values;
+// the final series is differentiated exactly). Arguments must be >= 0 with at
+// most one zero (R_D: z > 0).
+template <class S>
+S carlson_rf(S x, S y, S z) {
+  using std::abs;
+  using std::sqrt;
+  for (int it = 0; it < 60; ++it) {
+    const S sx = sqrt(x), sy = sqrt(y), sz = sqrt(z);
+    const S lambda = sx * (sy + sz) + sy * sz;
+    x = 0.25 * (x + lambda);
+    y = 0.25 * (y + lambda);
+    z = 0.25 * (z + lambda);
+    const double mu = (value_of(x) + value_of(y) + value_of(z)) / 3.0;
+    const double dev = std::max({std::abs(value_of(x) - mu), std::abs(value_of(y) - mu), std::abs(value_of(z) - mu)});
+    if (dev <= 1e-4 * mu) break;  // the series below is then exact to ~1e-21
+  }
+  const S mu = (x + y + z) / 3.0;
+  const S X = 1.0 - x / mu, Y = 1.0 - y / mu, Z = 1.0 - z / mu;
+  const S e2 = X * Y - Z * Z, e3 = X * Y * Z;
+  return (1.0 + (e2 / 24.0 - 0.1 - 3.0 * e3 / 44.0) * e2 + e3 / 14.0) / sqrt(mu);
+}
+
+template <class S>
+S carlson_rd(S x, S y, S z) {
+  using std::sqrt;
+  S sum = S(0.0);
+  double factor = 1.0;
+  for (int it = 0; it < 60; ++it) {
+    const S sx = sqrt(x), sy = sqrt(y), sz = sqrt(z);
+    const S lambda = sx * (sy + sz) + sy * sz;
+    sum = sum + factor / (sz * (z + lambda));
+    factor *= 0.25;
+    x = 0.25 * (x + lambda);
+    y = 0.25 * (y + lambda);
+    z = 0.25 * (z + lambda);
+    const double mu = (value_of(x) + value_of(y) + 3.0 * value_of(z)) / 5.0;
+    const double dev = std::max({std::abs(value_of(x) - mu), std::abs(value_of(y) - mu), std::abs(value_of(z) - mu)});
+    if (dev <= 1e-4 * mu) break;
+  }
+  const S mu = (x + y + 3.0 * z) / 5.0;
+  const S X = 1.0 - x / mu, Y = 1.0 - y / mu, Z = 1.0 - z / mu;
+  const S ea = X * Y, eb = Z * Z, ec = ea - eb, ed = ea - 6.0 * eb, ee = ed + ec + ec;
+  const S series = 1.0 + ed * (-3.0 / 14.0 + 9.0 / 88.0 * ed - 4.5 / 26.0 * Z * ee) +
+                   Z * (ee / 6.0 + Z * (-9.0 / 22.0 * ec + 3.0 / 26.0 * Z * ea));
+  return 3.0 * sum + factor * series / (mu * sqrt(mu));
+}
+
+// Incomplete elliptic integrals F(phi | m) and E(phi | m), parameter m, any
+// real phi (reduced by F(phi + k pi) = F(phi) + 2 k K), for m sin^2 phi < 1;
+// negative m included (paper T Eq. 18 has m = 4 (eta - 1) / eta^2 < 0).
+template <class S>
+EllipticKE<S> incomplete_elliptic_fe(const S& phi, const S& m) {
+  using std::cos;
+  using std::sin;
+  const double k = std::round(value_of(phi) / std::numbers::pi);
+  const S p = phi - k * std::numbers::pi;  // |p| <= pi/2
+  const S sn = sin(p), cs = cos(p);
+  const S s2 = sn * sn;
+  const S y = 1.0 - m * s2;
+  if (!(value_of(y) > 0))
+    throw RunError("incomplete elliptic integrals: 1 - m sin^2(phi) = " + std::to_string(value_of(y)) +
+                   " is not positive (m = " + std::to_string(value_of(m)) + ")");
+  const S rf = carlson_rf(cs * cs, y, S(1.0));
+  const S rd = carlson_rd(cs * cs, y, S(1.0));
+  S F = sn * rf;
+  S E = sn * rf - (m / 3.0) * sn * s2 * rd;
+  if (k != 0.0) {
+    const auto complete = elliptic_ke(m);
+    F = F + (2.0 * k) * complete.K;
+    E = E + (2.0 * k) * complete.E;
+  }
+  return {F, E};  // K field holds F(phi|m), E field E(phi|m)
 }
 
 }  // namespace kitewake::kernels
