@@ -108,9 +108,13 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
     const auto yp = detail::eval_double(f, xp), ym = detail::eval_double(f, xm);
     for (std::size_t r = 0; r < m; ++r) Jfd[r][j] = (yp[r] - ym[r]) / (2 * h);
   }
+  // Per-row scale of the first derivatives: entries are compared relative to
+  // the largest of their row, with a floor tied to the output's magnitude.
+  std::vector<double> row_scale(m);
   for (std::size_t r = 0; r < m; ++r) {
     double scale = 1e-8 * std::max(1.0, std::abs(y[r]));
     for (int j = 0; j < n; ++j) scale = std::max({scale, std::abs(J[r][j]), std::abs(Jfd[r][j])});
+    row_scale[r] = scale;
     for (int j = 0; j < n; ++j) {
       if (!std::isfinite(J[r][j])) {
         fail("d output " + std::to_string(r) + " / d input " + std::to_string(j) + " is not finite");
@@ -149,7 +153,9 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
         for (std::size_t r = 0; r < m; ++r) {
           if (a == 0 && b == 0 && detail::rel_err(y2[r].v.v, y[r], std::max(1.0, std::abs(y[r]))) > opt.value_rtol)
             fail("output " + std::to_string(r) + ": Dual2 value differs from double");
-          double scale = 1e-8;
+          // Floor: finite differences of a gradient carry noise of about
+          // eps |grad| / h, so Hessian entries below 1e-4 |grad| / |x| count as zero.
+          double scale = 1e-4 * row_scale[r] / std::max(1.0, std::abs(x[i]));
           for (std::size_t j = 0; j < gp[r].size(); ++j)
             scale = std::max({scale, std::abs(y2[r].d[i - A0].d[j]), std::abs(gp[r][j] - gm[r][j]) / (2 * h)});
           for (std::size_t j = 0; j < gp[r].size(); ++j) {
@@ -162,7 +168,7 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
                    std::to_string(B0 + j) + ": AD " + std::to_string(ad) + ", finite differences " +
                    std::to_string(fd));
             // The first-order parts of Dual2 must equal the Dual1 Jacobian.
-            if (detail::rel_err(y2[r].v.d[j], J[r][B0 + j], scale + std::abs(J[r][B0 + j])) > 1e-10)
+            if (detail::rel_err(y2[r].v.d[j], J[r][B0 + j], row_scale[r]) > 1e-10)
               fail("output " + std::to_string(r) + ": Dual2 first derivative differs from Dual1");
           }
         }

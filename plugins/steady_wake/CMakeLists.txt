@@ -1,0 +1,1 @@
+kitewake_add_plugin(steady_wake SOURCES register.cpp)
