@@ -18,6 +18,7 @@ add_library(kitewake_framework SHARED
   src/registry.cpp
   src/scenario.cpp
   src/text.cpp
+  src/trevisi_lifting_line.cpp
   src/value.cpp
   src/yaml_config.cpp)
 add_library(kitewake::framework ALIAS kitewake_framework)
