@@ -10,6 +10,7 @@ add_library(kitewake_framework SHARED
   src/atomic_file.cpp
   src/csv.cpp
   src/periodic_spline.cpp
+  src/plot.cpp
   src/describe.cpp
   src/parameter_spec.cpp
   src/periodic_wake.cpp
@@ -17,6 +18,7 @@ add_library(kitewake_framework SHARED
   src/prescribed_trajectory.cpp
   src/registry.cpp
   src/scenario.cpp
+  src/steady.cpp
   src/text.cpp
   src/trevisi_lifting_line.cpp
   src/value.cpp
@@ -36,12 +38,13 @@ target_compile_features(kitewake_framework PUBLIC cxx_std_20)
 target_compile_definitions(kitewake_framework PUBLIC BOOST_DLL_USE_STD_FS)
 target_link_libraries(kitewake_framework
   PUBLIC Eigen3::Eigen Boost::headers
-  PRIVATE yaml-cpp fmt::fmt ${CMAKE_DL_LIBS} kitewake_warnings)
+  PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} kitewake_warnings)
 
 add_executable(kitewake
   cli/main.cpp
   cli/plugin_commands.cpp
-  cli/probe_command.cpp)
+  cli/probe_command.cpp
+  cli/steady_command.cpp)
 target_link_libraries(kitewake PRIVATE kitewake::framework CLI11::CLI11 fmt::fmt kitewake_warnings)
 
 add_subdirectory(testing)

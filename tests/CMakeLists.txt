@@ -84,3 +84,14 @@ cli_test(probe_malformed_points 2 "bad_points.csv:3:3: column 'y': 'oops' is not
   ${_kw} probe ${_ex}/probe_circle.yaml --points ${_cfg}/bad_points.csv --out ${CMAKE_CURRENT_BINARY_DIR}/never.csv)
 cli_test(probe_without_section 2 "good.yaml: no 'probe:' section"
   ${_kw} probe ${_cfg}/good.yaml --points ${_ex}/probe_points.csv --out ${CMAKE_CURRENT_BINARY_DIR}/never.csv)
+
+# ---- kitewake steady end to end ----
+set(_tv ${PROJECT_SOURCE_DIR}/models/trevisi)
+add_test(NAME cli.steady_fig15
+  COMMAND sh -c "\"$1\" steady \"$2\" --out \"$3\" && head -1 \"$3/steady.csv\" | grep -qx 'CL,G_straight,G_explicit,G_implicit,G_implicit_exact,G_gaunaa,lambda0_implicit,a_z,a_r' && test -s \"$3/glide_ratio.png\" && test -s \"$3/reference.csv\" && ! grep -qi nan \"$3/steady.csv\"" _
+    ${_kw} ${_tv}/fig15.yaml ${CMAKE_CURRENT_BINARY_DIR}/steady_fig15)
+foreach(case b1 b2 b3 b4 b5 b6 b7)
+  cli_test(steady_${case} 0 "wrote" ${_kw} steady ${_tv}/${case}.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/steady_${case})
+endforeach()
+cli_test(steady_rejects_nonpositive_cl 2 "steady_bad.yaml:3:26: steady.inverse_turning_ratio: 1.2 is out of range \\(0, 1\\).*steady_bad.yaml:4:22: steady.lift_coefficients: element 1: 0 is out of range \\(0, inf\\)"
+  ${_kw} steady ${_cfg}/steady_bad.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)

@@ -16,5 +16,7 @@ struct GlobalOptions {
 void add_plugin_commands(CLI::App& app, const GlobalOptions& global, int& exit_code);
 // probe
 void add_probe_command(CLI::App& app, const GlobalOptions& global);
+// steady
+void add_steady_command(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace kitewake::cli

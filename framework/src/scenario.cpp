@@ -1,6 +1,7 @@
 #include "kitewake/config/scenario.hpp"
 
 #include "kitewake/commands/probe.hpp"
+#include "kitewake/commands/steady.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -25,6 +26,7 @@ const ParameterSpec& scenario_spec() {
     s.component("convection", ComponentKind::convection, "", "The wake convection law.");
     s.component("solver", ComponentKind::solver, "", "The NLP backend.");
     s.section("probe", probe_spec(), "Settings of `kitewake probe`.");
+    s.section("steady", steady_spec(), "Settings of `kitewake steady`.");
     return s;
   }();
   return spec;

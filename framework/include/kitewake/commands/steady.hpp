@@ -1,0 +1,20 @@
+#pragma once
+// `kitewake steady FILE.yaml --out DIR`: paper T's glide-ratio analysis for
+// given AR, kappa_0, C_D0 over a list or range of C_L (paper T Fig. 15, B1-B7):
+// DIR/steady.csv with the header
+//   CL,G_straight,G_explicit,G_implicit,G_implicit_exact,G_gaunaa,lambda0_implicit,a_z,a_r
+// (a_z, a_r of the implicit closure with the fits), DIR/glide_ratio.png, and,
+// when the file gives published reference points, DIR/reference.csv with the
+// models beside them.
+
+#include <filesystem>
+
+#include "kitewake/config/scenario.hpp"
+
+namespace kitewake {
+
+KITEWAKE_API ParameterSpec steady_spec();
+
+KITEWAKE_API void run_steady(const Scenario& scenario, const std::filesystem::path& out_dir);
+
+}  // namespace kitewake
