@@ -147,3 +147,15 @@ TEST(TrevisiClosures, BadOperatingPointsAreErrorsNotNaN) {
     EXPECT_NE(std::string(e.what()).find("did not converge in 1 iterations (last relative change"), std::string::npos) << e.what();
   }
 }
+
+TEST(TrevisiClosures, AppendixBImplicitBelowGaunaa) {
+  // Paper T App. B: the implicit closure underestimates QBlade's glide ratio
+  // and the Gaunaa model overestimates it, so the first lies below the second
+  // in every case of Fig. 15 and B1-B7 (for C_L above 0.4).
+  for (double ar : {20.0, 10.0})
+    for (double k : {0.15, 0.2})
+      for (double cd0 : {0.05, 0.1})
+        for (double cl = 0.45; cl <= 1.6; cl += 0.05)
+          EXPECT_LT(implicit_closure(cl, k, ar, cd0, false).glide_ratio, gaunaa_model(cl, k, ar, cd0).glide_ratio)
+              << "AR " << ar << " kappa0 " << k << " CD0 " << cd0 << " CL " << cl;
+}
