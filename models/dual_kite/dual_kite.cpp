@@ -1,0 +1,255 @@
+#include "dual_kite.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "kite_physics/tether_drag.hpp"
+#include "kitewake/core/error.hpp"
+#include "kitewake/plugin/registration.hpp"
+
+namespace kitewake::models {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+VariableInfo var(std::string name, std::string unit, double nominal, double scale,
+                 double lo = -std::numeric_limits<double>::infinity(),
+                 double hi = std::numeric_limits<double>::infinity()) {
+  VariableInfo v;
+  v.name = std::move(name);
+  v.unit = std::move(unit);
+  v.nominal = nominal;
+  v.scale = scale;
+  v.lower = lo;
+  v.upper = hi;
+  return v;
+}
+// "a.b" (std::string's operator+ chains trip a false -Wrestrict in g++ 12).
+std::string dotted(const std::string& a, const std::string& b) {
+  std::string s = a;
+  s.append(".").append(b);
+  return s;
+}
+// "q1", "CL2", ...: the base name and a one-digit index.
+std::string numbered(const char* base, int i) {
+  std::string s(base);
+  s.push_back(static_cast<char>('0' + i));
+  return s;
+}
+}  // namespace
+
+ParameterSpec DualKite::parameters() {
+  ParameterSpec s("Point-mass dual-kite system (paper B Sect. 2); defaults are paper B's case "
+                  "(Table 1, AWEbox 'mawero').");
+  s.real("wing_area", 200, "m^2", "Wing area S.").above(0);
+  s.real("aspect_ratio", 10, "1", "Wing aspect ratio AR.").above(0);
+  s.real("span_efficiency", 1.0 / (0.0425 * kPi * 10), "1",
+         "Span efficiency e (paper B Eq. 29); the default makes C_L^2/(pi AR e) = 0.0425 C_L^2.")
+      .above(0)
+      .at_most(1);
+  s.real("cd0", 0.008, "1", "Parasitic drag coefficient C_D0 of the wing.").at_least(0);
+  s.real("wing_mass", 4000, "kg", "Wing mass m_w (20 kg/m^2 times S in paper B).").above(0);
+  s.real("air_density", 1.225, "kg/m^3", "Air density rho.").above(0);
+  s.real("gravity", 9.81, "m/s^2", "Gravitational acceleration g.").at_least(0);
+  WindProfile::declare(s, 11.979113452507281);
+  s.real("tether_density", 1464.23, "kg/m^3", "Tether material density rho_t (4.6 g/m for 2 mm).").at_least(0);
+  s.real("tether_drag_coefficient", 1.2, "1", "Drag coefficient of the tether cross-section.").at_least(0);
+  s.integer("tether_drag_elements", 5, "Drag elements per tether for the lumping onto its end nodes.").at_least(1);
+  s.real("baumgarte", 10, "1/s", "Baumgarte constant kappa of c'' + 2 kappa c' + kappa^2 c = 0.").above(0);
+  s.real("stress_limit", 3.6e9 / 1.5, "Pa", "Allowed tether stress sigma_max / safety factor (Eq. 36).").above(0);
+  s.real("anticollision_factor", 2.2, "1", "Minimum distance between the wings in spans (Eq. 36).").at_least(0);
+  s.boolean("fictitious_forces", false, "Add a force control f_i on each wing (for homotopy from an initial guess).");
+  return s;
+}
+
+DualKite::DualKite(const Parameters& p)
+    : wind_(p),
+      rho_(p.get_real("air_density")),
+      g_(p.get_real("gravity")),
+      tether_density_(p.get_real("tether_density")),
+      tether_cd_(p.get_real("tether_drag_coefficient")),
+      kappa_(p.get_real("baumgarte")),
+      stress_limit_(p.get_real("stress_limit")),
+      anticollision_(p.get_real("anticollision_factor")),
+      tether_elements_(static_cast<int>(p.get_int("tether_drag_elements"))),
+      fictitious_(p.get_bool("fictitious_forces")) {
+  wing_.area = p.get_real("wing_area");
+  wing_.aspect_ratio = p.get_real("aspect_ratio");
+  wing_.span_efficiency = p.get_real("span_efficiency");
+  wing_.cd0 = p.get_real("cd0");
+  wing_.mass = p.get_real("wing_mass");
+
+  // Nominal point: paper B's (AWEbox's) circular initial guess: node 0 at
+  // 600 m along 30 deg elevation, wings on a 25 deg cone of l_s = 120 m at 30 m/s.
+  const double lt = 600, ls = 120, cone = 25 * kPi / 180, el = 30 * kPi / 180, vg = 30;
+  const Vec3<double> axis{std::cos(el), 0, std::sin(el)}, q0 = axis * lt;
+  const double R = ls * std::sin(cone), h = ls * std::cos(cone);
+  const Vec3<double> zr{0, -1, 0}, yr{-std::sin(el), 0, std::cos(el)};
+  auto& L = layout_;
+  const char* xyz[3] = {"x", "y", "z"};
+  auto push3 = [&](std::vector<VariableInfo>& v, const std::string& n, const std::string& unit, const Vec3<double>& nom,
+                   double scale, double zmin = -std::numeric_limits<double>::infinity()) {
+    for (int c = 0; c < 3; ++c)
+      v.push_back(var(dotted(n, xyz[c]), unit, nom[c], scale, c == 2 ? zmin : -std::numeric_limits<double>::infinity()));
+  };
+  push3(L.states, "q0", "m", q0, 100, 200);
+  push3(L.states, "dq0", "m/s", {0, 0, 0}, 30);
+  for (int i = 0; i < 2; ++i) {
+    const double phi = i * kPi;
+    const Vec3<double> er = zr * std::cos(phi) - yr * std::sin(phi);
+    const Vec3<double> et = zr * -std::sin(phi) - yr * std::cos(phi);
+    push3(L.states, numbered("q", i + 1), "m", q0 + axis * h + er * R, 100, 200);
+    push3(L.states, numbered("dq", i + 1), "m/s", et * vg, 30);
+    L.states.push_back(var(numbered("CL", i + 1), "1", 1.0, 1.0, 0.0, 1.0));
+    L.states.push_back(var(numbered("psi", i + 1), "rad", 0.0, 0.5236, -kPi / 6, kPi / 6));
+  }
+  for (int i = 0; i < 2; ++i) {
+    L.controls.push_back(var(numbered("dCL", i + 1), "1/s", 0, 5, -5, 5));
+    L.controls.push_back(var(numbered("dpsi", i + 1), "rad/s", 0, 0.1, -0.1, 0.1));
+  }
+  if (fictitious_)
+    for (int i = 0; i < 2; ++i) push3(L.controls, numbered("f", i + 1), "N", {0, 0, 0}, 4.7885e5);
+  L.algebraics = {var("lambda0", "N/m", 2.6432e5, 2.6432e5, 0), var("lambda1", "N/m", 6.6081e5, 6.6081e5, 0),
+                  var("lambda2", "N/m", 6.6081e5, 6.6081e5, 0)};
+  L.parameters = {var("l_t", "m", lt, lt, 10, 700), var("l_s", "m", ls, ls, 0.01, 1000),
+                  var("d_t", "m", 0.02, 0.02, 1e-4, 0.1), var("d_s", "m", 0.01, 0.01, 1e-4, 0.1)};
+  for (const char* group : {"kinematics", "momentum"})
+    for (const char* n : {"q0", "q1", "q2"})
+      for (int c = 0; c < 3; ++c) L.residuals.push_back(dotted(dotted(group, n), xyz[c]));
+  L.residuals.insert(L.residuals.end(), {"constraint.main", "constraint.secondary1", "constraint.secondary2",
+                                         "controls.CL1", "controls.psi1", "controls.CL2", "controls.psi2"});
+  L.path_constraints = {"stress.main", "stress.secondary1", "stress.secondary2", "anticollision"};
+  L.outputs = {"tether_force", "tension_secondary1", "tension_secondary2", "airspeed1", "airspeed2"};
+  const double b = wing_.span();
+  L.wings = {WingInfo{"wing1", b, wing_.aspect_ratio, wing_.span_efficiency},
+             WingInfo{"wing2", b, wing_.aspect_ratio, wing_.span_efficiency}};
+  // Role reversal (paper B Eq. 60): wing 1's states with wing 2's.
+  L.symmetry.resize(L.states.size());
+  for (int k = 0; k < 6; ++k) L.symmetry[k] = k;
+  for (int k = 0; k < 8; ++k) {
+    L.symmetry[wing_offset(0) + k] = wing_offset(1) + k;
+    L.symmetry[wing_offset(1) + k] = wing_offset(0) + k;
+  }
+}
+
+template <class S>
+struct DualKite::Forces {
+  Vec3<S> node0, wing[2];  // external forces: aerodynamics, tether drag, fictitious
+  WingAero<S> aero[2];
+};
+
+template <class S>
+DualKite::Forces<S> DualKite::forces(const DaeArguments<S>& a) const {
+  auto vec = [&](std::span<const S> v, int k) { return Vec3<S>{v[k], v[k + 1], v[k + 2]}; };
+  Forces<S> f;
+  const Vec3<S> q0 = vec(a.x, kQ0), v0 = vec(a.x, kDq0), zero{};
+  const S dt = a.theta[2], ds = a.theta[3];
+  // Main tether: ground (fixed) to node 0; its lower share goes to the ground.
+  f.node0 += lumped_tether_drag(zero, zero, q0, v0, dt, tether_cd_, rho_, tether_elements_, wind_).upper;
+  for (int i = 0; i < 2; ++i) {
+    const int o = wing_offset(i);
+    const Vec3<S> qi = vec(a.x, o), vi = vec(a.x, o + 3);
+    const auto td = lumped_tether_drag(q0, v0, qi, vi, ds, tether_cd_, rho_, tether_elements_, wind_);
+    f.node0 += td.lower;
+    const Vec3<S> er = (qi - q0) / norm(qi - q0);  // Eq. 13
+    f.aero[i] = wing_aerodynamics(wing_, rho_, wind_.at(qi), a.induced[i], vi, er, a.x[o + 6], a.x[o + 7]);
+    f.wing[i] = f.aero[i].force + td.upper;
+    if (fictitious_) f.wing[i] += vec(a.u, 4 + 3 * i);
+  }
+  return f;
+}
+
+template <class S>
+void DualKite::dae_residual(const DaeArguments<S>& a, std::span<S> r) const {
+  auto vec = [&](std::span<const S> v, int k) { return Vec3<S>{v[k], v[k + 1], v[k + 2]}; };
+  const S lt = a.theta[0], ls = a.theta[1], dt = a.theta[2], ds = a.theta[3];
+  const Vec3<S> q0 = vec(a.x, kQ0), v0 = vec(a.x, kDq0), a0 = vec(a.xdot, kDq0);
+  const Vec3<S> ez{S(0.0), S(0.0), S(1.0)};
+  // Tether inertia (Eq. 8): M_t = mu_t l_t / 3, M_s = mu_s l_s / 3, mu = rho_t pi d^2 / 4.
+  const S Mt = tether_density_ * kPi / 4 * dt * dt * lt / 3.0;
+  const S Ms = tether_density_ * kPi / 4 * ds * ds * ls / 3.0;
+  const auto f = forces(a);
+  Vec3<S> q[2], v[2], acc[2];
+  for (int i = 0; i < 2; ++i) {
+    const int o = wing_offset(i);
+    q[i] = vec(a.x, o), v[i] = vec(a.x, o + 3), acc[i] = vec(a.xdot, o + 3);
+  }
+  // Kinematics: dq/dt = v.
+  for (int c = 0; c < 3; ++c) r[c] = a.xdot[kQ0 + c] - a.x[kDq0 + c];
+  for (int i = 0; i < 2; ++i)
+    for (int c = 0; c < 3; ++c) r[3 + 3 * i + c] = a.xdot[wing_offset(i) + c] - a.x[wing_offset(i) + 3 + c];
+  // Momentum (Eq. 7-9): M ddq - F_ext + grad(c)^T lambda = 0.
+  const S l0 = a.z[0];
+  const Vec3<S> r1 = q[0] - q0, r2 = q[1] - q0;
+  const Vec3<S> m0 = a0 * (Mt + 2.0 * Ms) + (acc[0] + acc[1]) * (0.5 * Ms) - f.node0 + ez * (1.5 * g_ * (Mt + 2.0 * Ms)) +
+                     q0 * l0 - r1 * a.z[1] - r2 * a.z[2];
+  for (int c = 0; c < 3; ++c) r[9 + c] = m0[c];
+  for (int i = 0; i < 2; ++i) {
+    const Vec3<S> ri = i == 0 ? r1 : r2;
+    const Vec3<S> mi = a0 * (0.5 * Ms) + acc[i] * (Ms + wing_.mass) - f.wing[i] + ez * (g_ * (wing_.mass + 1.5 * Ms)) +
+                       ri * a.z[1 + i];
+    for (int c = 0; c < 3; ++c) r[12 + 3 * i + c] = mi[c];
+  }
+  // Holonomic constraints (Eq. 5), index-reduced with Baumgarte stabilization.
+  const double k = kappa_, k2 = kappa_ * kappa_;
+  r[18] = dot(q0, a0) + dot(v0, v0) + 2.0 * k * dot(q0, v0) + k2 * 0.5 * (dot(q0, q0) - lt * lt);
+  for (int i = 0; i < 2; ++i) {
+    const Vec3<S> ri = i == 0 ? r1 : r2, vi = v[i] - v0, ai = acc[i] - a0;
+    r[19 + i] = dot(ri, ai) + dot(vi, vi) + 2.0 * k * dot(ri, vi) + k2 * 0.5 * (dot(ri, ri) - ls * ls);
+  }
+  // Lift coefficient and roll driven by their rates.
+  for (int i = 0; i < 2; ++i) {
+    const int o = wing_offset(i);
+    r[21 + 2 * i] = a.xdot[o + 6] - a.u[2 * i];
+    r[22 + 2 * i] = a.xdot[o + 7] - a.u[2 * i + 1];
+  }
+}
+
+template <class S>
+void DualKite::dae_path_constraints(const DaeArguments<S>& a, std::span<S> h) const {
+  auto vec = [&](std::span<const S> v, int k) { return Vec3<S>{v[k], v[k + 1], v[k + 2]}; };
+  const Vec3<S> q0 = vec(a.x, kQ0), q1 = vec(a.x, wing_offset(0)), q2 = vec(a.x, wing_offset(1));
+  const S dt = a.theta[2], ds = a.theta[3];
+  // Tether stress (Eq. 36), tension = lambda times the segment length.
+  h[0] = kPi * dt * dt * stress_limit_ - 4.0 * a.z[0] * norm(q0);
+  h[1] = kPi * ds * ds * stress_limit_ - 4.0 * a.z[1] * norm(q1 - q0);
+  h[2] = kPi * ds * ds * stress_limit_ - 4.0 * a.z[2] * norm(q2 - q0);
+  // Anticollision: the wings at least anticollision_factor spans apart (Eq. 36
+  // prints the difference the other way round).
+  const double dmin = anticollision_ * wing_.span();
+  h[3] = dot(q2 - q1, q2 - q1) - dmin * dmin;
+}
+
+template <class S>
+void DualKite::dae_outputs(const DaeArguments<S>& a, std::span<S> o) const {
+  auto vec = [&](std::span<const S> v, int k) { return Vec3<S>{v[k], v[k + 1], v[k + 2]}; };
+  const Vec3<S> q0 = vec(a.x, kQ0);
+  o[0] = a.z[0] * a.theta[0];  // F_t = lambda_0 l_t (Eq. 35)
+  const auto f = forces(a);
+  for (int i = 0; i < 2; ++i) {
+    o[1 + i] = a.z[1 + i] * norm(vec(a.x, wing_offset(i)) - q0);
+    o[3 + i] = norm(f.aero[i].apparent_wind);
+  }
+}
+
+template <class S>
+void DualKite::dae_wing_states(const DaeArguments<S>& a, std::span<WingState<S>> w) const {
+  auto vec = [&](std::span<const S> v, int k) { return Vec3<S>{v[k], v[k + 1], v[k + 2]}; };
+  const auto f = forces(a);
+  for (int i = 0; i < 2; ++i) {
+    const int o = wing_offset(i);
+    w[i].position = vec(a.x, o);
+    w[i].velocity = vec(a.x, o + 3);
+    w[i].apparent_wind = f.aero[i].apparent_wind;
+    w[i].lift_direction = f.aero[i].lift_direction;
+    w[i].wind = wind_.at(w[i].position);
+    w[i].lift_coefficient = a.x[o + 6];
+  }
+}
+
+}  // namespace kitewake::models
+
+KITEWAKE_PLUGIN_LIBRARY(registrar) {
+  registrar.add<kitewake::models::DualKite>("dual_kite", "1.0.0",
+                                            "Point-mass dual-kite system, index-reduced Lagrangian DAE (paper B Sect. 2)");
+}
