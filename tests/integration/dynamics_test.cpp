@@ -1,0 +1,121 @@
+// Kite dynamics against states solved by hand: every residual row vanishes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "kitewake/config/yaml_config.hpp"
+#include "kitewake/interfaces/kite_dynamics.hpp"
+#include "kitewake/plugin/registry.hpp"
+
+using namespace kitewake;
+using V = Vec3<double>;
+
+namespace {
+struct Model {
+  PluginRegistry registry;
+  std::shared_ptr<KiteDynamics> m;
+  explicit Model(const std::string& yaml) {
+    registry.discover(plugin_search_path());
+    ParameterSpec slot("test");
+    slot.component("dynamics", ComponentKind::dynamics, "", "model");
+    const Parameters p = load_yaml_text("dynamics: " + yaml, "test.yaml", slot, registry);
+    m = registry.create_as<KiteDynamics>(p.get_component("dynamics"), ComponentKind::dynamics, "kite dynamics");
+  }
+  std::vector<double> residual(const std::vector<double>& xdot, const std::vector<double>& x,
+                               const std::vector<double>& u, const std::vector<double>& z,
+                               const std::vector<double>& theta) const {
+    const std::vector<V> w(m->layout().wings.size());
+    DaeArguments<double> a;
+    a.xdot = xdot, a.x = x, a.u = u, a.z = z, a.theta = theta, a.induced = w;
+    std::vector<double> r(m->layout().residuals.size());
+    m->residual(a, r);
+    return r;
+  }
+};
+
+// x for the dual kite: q0, dq0, (q_i, dq_i, CL_i, psi_i) for i = 1, 2.
+std::vector<double> dual_state(const V& q0, const V& v0, const V q[2], const V v[2], double cl) {
+  std::vector<double> x{q0.x, q0.y, q0.z, v0.x, v0.y, v0.z};
+  for (int i = 0; i < 2; ++i) x.insert(x.end(), {q[i].x, q[i].y, q[i].z, v[i].x, v[i].y, v[i].z, cl, 0.0});
+  return x;
+}
+std::vector<double> dual_rates(const V& a0, const V v0, const V a[2], const V v[2]) {
+  std::vector<double> xd{v0.x, v0.y, v0.z, a0.x, a0.y, a0.z};
+  for (int i = 0; i < 2; ++i) xd.insert(xd.end(), {v[i].x, v[i].y, v[i].z, a[i].x, a[i].y, a[i].z, 0.0, 0.0});
+  return xd;
+}
+void expect_zero(const std::vector<double>& r, const KiteDynamics& m, double tol) {
+  for (std::size_t i = 0; i < r.size(); ++i) EXPECT_NEAR(r[i], 0.0, tol) << m.layout().residuals[i];
+}
+}  // namespace
+
+TEST(DualKite, SteadyCircularOrbitSolvedByHand) {
+  // Massless, drag-free tethers, no gravity, no aerodynamic force (C_L = C_D0
+  // = 0): the wings circle node 0 in opposition at radius l_s with rate omega.
+  // Force balance: lambda_i l_s = m_w omega^2 l_s, so lambda_i = m_w omega^2;
+  // node 0 feels nothing, lambda_0 = 0.
+  Model M("{type: dual_kite, gravity: 0, cd0: 0, tether_density: 0, tether_drag_coefficient: 0, wind_speed: 0}");
+  const double lt = 600, ls = 120, w = 0.4, mw = 4000;
+  const V q0{0, 0, lt}, e1{1, 0, 0}, e2{0, 1, 0};
+  const V q[2] = {q0 + e1 * ls, q0 - e1 * ls}, v[2] = {e2 * (w * ls), e2 * (-w * ls)};
+  const V a[2] = {e1 * (-w * w * ls), e1 * (w * w * ls)};
+  const auto r = M.residual(dual_rates({}, {}, a, v), dual_state(q0, {}, q, v, 0.0), {0, 0, 0, 0},
+                            {0.0, mw * w * w, mw * w * w}, {lt, ls, 0.02, 0.01});
+  expect_zero(r, *M.m, 1e-9);
+}
+
+TEST(DualKite, HangingStaticWeightsFollowPaperBEq9) {
+  // Everything vertical and at rest, no wind: the secondary tethers carry
+  // m_w + m_s/2 each, the main tether (at node 0) the wings, both secondary
+  // tethers and the upper half of itself: lambda < 0 (compression) here since
+  // nothing lifts; the balance is what Eq. 9 must give.
+  Model M("{type: dual_kite, wind_speed: 0, cd0: 0, tether_drag_coefficient: 0}");
+  const double lt = 600, ls = 120, dt = 0.02, ds = 0.01, g = 9.81, mw = 4000, rho_t = 1464.23;
+  const double mt = rho_t * std::numbers::pi / 4 * dt * dt * lt, ms = rho_t * std::numbers::pi / 4 * ds * ds * ls;
+  const V ez{0, 0, 1}, q0 = ez * lt;
+  const V q[2] = {q0 + ez * ls, q0 + ez * ls}, v[2] = {};
+  const V a[2] = {};
+  const double li = -g * (mw + ms / 2) / ls;
+  const double l0 = -(g * (mt / 2 + ms) + 2 * g * (mw + ms / 2)) / lt;
+  // With no wind and no motion the lift frame is undefined (u_a = 0): a
+  // negligible induced velocity defines it; C_L = C_D0 = 0 makes it forceless.
+  std::vector<double> x = dual_state(q0, {}, q, v, 0.0);
+  DaeArguments<double> args;
+  const std::vector<double> xd = dual_rates({}, {}, a, v), u{0, 0, 0, 0}, z{l0, li, li}, th{lt, ls, dt, ds};
+  const std::vector<V> w{{1e-9, 0, 0}, {1e-9, 0, 0}};
+  args.xdot = xd, args.x = x, args.u = u, args.z = z, args.theta = th, args.induced = w;
+  std::vector<double> r(M.m->layout().residuals.size());
+  M.m->residual(args, r);
+  expect_zero(r, *M.m, 1e-6);
+}
+
+TEST(DualKite, WingsHeldStillInTheWindBalanceLiftDragWeightAndTension) {
+  // Uniform wind U along x, wings at rest on tethers in the x-z plane at
+  // elevation beta: lift is +z, drag +x (paper B Eq. 10-14), so
+  // tan(beta) = (L - m g) / D and lambda l_s = |(D, 0, L - m g)|, with
+  // L = 1/2 rho S C_L U^2, D = 1/2 rho S (C_D0 + C_L^2/(pi AR e)) U^2.
+  // (At 25 m/s the lift exceeds the weight, so the tethers point upwards and
+  // the lift, the part of e_r normal to u_a, is +z.)
+  Model M("{type: dual_kite, tether_density: 0, tether_drag_coefficient: 0, wind_speed: 25}");
+  const double U = 25, rho = 1.225, S = 200, AR = 10, e = 1.0 / (0.0425 * std::numbers::pi * 10), cl = 0.8, mw = 4000;
+  const double L = 0.5 * rho * S * cl * U * U, D = 0.5 * rho * S * (0.008 + cl * cl / (std::numbers::pi * AR * e)) * U * U;
+  const double beta = std::atan2(L - mw * 9.81, D), lt = 600, ls = 120;
+  const V dir{std::cos(beta), 0, std::sin(beta)};
+  const double li = std::hypot(D, L - mw * 9.81) / ls, l0 = 2 * li * ls / lt;
+  const V q0 = dir * lt, q[2] = {q0 + dir * ls, q0 + dir * ls}, v[2] = {}, a[2] = {};
+  const auto r = M.residual(dual_rates({}, {}, a, v), dual_state(q0, {}, q, v, cl), {0, 0, 0, 0}, {l0, li, li},
+                            {lt, ls, 0.02, 0.01});
+  expect_zero(r, *M.m, 1e-6);
+}
+
+TEST(DualKite, RoleReversalMapSwapsTheWings) {
+  Model M("dual_kite");
+  const auto& l = M.m->layout();
+  ASSERT_EQ(l.states.size(), 22u);
+  EXPECT_EQ(l.states[l.symmetry[6]].name, "q2.x");
+  EXPECT_EQ(l.states[l.symmetry[14]].name, "q1.x");
+  EXPECT_EQ(l.states[l.symmetry[20]].name, "CL1");
+  EXPECT_EQ(l.symmetry[0], 0);
+  EXPECT_EQ(l.residuals.size(), 25u);
+}
