@@ -8,7 +8,7 @@ add_subdirectory(example_plugins)
 add_subdirectory(bad_plugins)
 configure_file(unit/test_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.hpp @ONLY)
 
-set(_all_plugins ${KITEWAKE_EXAMPLE_PLUGINS} ${KITEWAKE_BAD_PLUGINS} convection vortex_wake steady_wake dual_kite ipopt nlopt)
+set(_all_plugins ${KITEWAKE_EXAMPLE_PLUGINS} ${KITEWAKE_BAD_PLUGINS} convection vortex_wake steady_wake dual_kite single_kite ipopt nlopt)
 
 function(kitewake_test name)
   add_executable(${name} ${ARGN})

@@ -119,3 +119,45 @@ TEST(DualKite, RoleReversalMapSwapsTheWings) {
   EXPECT_EQ(l.symmetry[0], 0);
   EXPECT_EQ(l.residuals.size(), 25u);
 }
+
+TEST(SingleKite, ConicalPendulumSolvedByHand) {
+  // No aerodynamic force, massless tether, the wing swinging on a horizontal
+  // circle below the anchor: omega^2 = g / h and lambda = m g / h (tension
+  // m g L / h along a tether of length L).
+  Model M("{type: single_kite, cd0: 0, tether_density: 0, tether_drag_coefficient: 0, wind_speed: 0}");
+  const double m = 40, g = 9.81, R = 30, h = 40, L = 50, w = std::sqrt(g / h);
+  const std::vector<double> x{R, 0, -h, 0, w * R, 0, 0.0, 0.0};
+  const std::vector<double> xd{0, w * R, 0, -w * w * R, 0, 0, 0, 0};
+  expect_zero(M.residual(xd, x, {0, 0}, {m * g / h}, {L, 0.01}), *M.m, 1e-10);
+}
+
+TEST(SingleKite, HeldStillInTheWind) {
+  const double U = 15, rho = 1.225, S = 20, AR = 10, cl = 1.0, m = 40;
+  const double Lf = 0.5 * rho * S * cl * U * U, D = 0.5 * rho * S * (0.01 + cl * cl / (std::numbers::pi * AR)) * U * U;
+  const double beta = std::atan2(Lf - m * 9.81, D), l = 300;
+  Model M("{type: single_kite, tether_density: 0, tether_drag_coefficient: 0, wind_speed: 15}");
+  const std::vector<double> x{l * std::cos(beta), 0, l * std::sin(beta), 0, 0, 0, cl, 0};
+  const std::vector<double> xd(8, 0.0);
+  expect_zero(M.residual(xd, x, {0, 0}, {std::hypot(D, Lf - m * 9.81) / l}, {l, 0.01}), *M.m, 1e-8);
+}
+
+TEST(SingleKite, ReelingOutAtConstantSpeedKeepsTheConstraintRowsZero) {
+  // Radial reel-out at constant speed with no forces: c = c' = c'' = 0 holds
+  // only with the reeling terms -l' l' - l l'' of c''.
+  Model M("{type: single_kite, reeling: true, cd0: 0, gravity: 0, tether_density: 0, tether_drag_coefficient: 0, wind_speed: 0}");
+  const double l = 250, dl = 4;
+  const std::vector<double> er{0.6, 0.0, 0.8};
+  // u_a would be radial, along e_r, leaving the lift frame undefined: a
+  // negligible tangential induced velocity defines it (C_L = 0: no force).
+  std::vector<double> x{l * er[0], 0, l * er[2], dl * er[0], 0, dl * er[2], 0.0, 0.0, l, dl};
+  std::vector<double> xd{dl * er[0], 0, dl * er[2], 0, 0, 0, 0, 0, dl, 0};
+  const std::vector<V> w{{0, 1e-6, 0}};
+  DaeArguments<double> a;
+  const std::vector<double> u{0, 0, 0}, z{0}, th{0.01};
+  a.xdot = xd, a.x = x, a.u = u, a.z = z, a.theta = th, a.induced = w;
+  std::vector<double> r(M.m->layout().residuals.size());
+  M.m->residual(a, r);
+  expect_zero(r, *M.m, 1e-9);
+  EXPECT_EQ(M.m->layout().states.size(), 10u);
+  EXPECT_EQ(r.size(), 11u);
+}

@@ -1,0 +1,190 @@
+// `single_kite`: one point-mass wing on one tether from the ground station at
+// the origin, with the building blocks of `dual_kite` (paper B Sect. 2): the
+// index-reduced Lagrangian form with Baumgarte stabilization, lift and drag
+// with roll, tether drag lumped on the end nodes, tether inertia and weight.
+// Fixed tether length (theta: l, d), or, with `reeling: true`, the tether
+// length as a state driven by its acceleration (pumping airborne wind energy):
+//   c = (|q|^2 - l^2) / 2,  c' = q.v - l l',  c'' = q.a + v.v - l'^2 - l l''.
+// The tether's mass is taken at its current length; the momentum flux of
+// reeled tether (AWEbox's small open-system correction) is neglected.
+//
+// States x: q, dq, C_L, psi (and l, dl when reeling).
+// Controls u: dC_L/dt, dpsi/dt (and ddl when reeling; f with fictitious_forces).
+// Algebraic z: lambda (tension per unit length). Parameters theta: l (fixed only), d.
+
+#include <cmath>
+#include <numbers>
+
+#include "kite_physics/tether_drag.hpp"
+#include "kite_physics/wind_profile.hpp"
+#include "kite_physics/wing_aerodynamics.hpp"
+#include "kitewake/interfaces/kite_dynamics.hpp"
+#include "kitewake/plugin/registration.hpp"
+
+namespace kitewake::models {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+VariableInfo var(const char* name, const char* unit, double nominal, double scale, double lo = -kInf, double hi = kInf) {
+  VariableInfo v;
+  v.name = name, v.unit = unit, v.nominal = nominal, v.scale = scale, v.lower = lo, v.upper = hi;
+  return v;
+}
+}  // namespace
+
+class SingleKite final : public KiteDynamicsT<SingleKite> {
+ public:
+  explicit SingleKite(const Parameters& p)
+      : wind_(p),
+        rho_(p.get_real("air_density")),
+        g_(p.get_real("gravity")),
+        tether_density_(p.get_real("tether_density")),
+        tether_cd_(p.get_real("tether_drag_coefficient")),
+        kappa_(p.get_real("baumgarte")),
+        stress_limit_(p.get_real("stress_limit")),
+        elements_(static_cast<int>(p.get_int("tether_drag_elements"))),
+        reeling_(p.get_bool("reeling")),
+        fictitious_(p.get_bool("fictitious_forces")) {
+    wing_.area = p.get_real("wing_area");
+    wing_.aspect_ratio = p.get_real("aspect_ratio");
+    wing_.span_efficiency = p.get_real("span_efficiency");
+    wing_.cd0 = p.get_real("cd0");
+    wing_.mass = p.get_real("wing_mass");
+    // Nominal: 400 m of tether at 30 deg elevation, crosswind at 40 m/s.
+    const double l = 400, el = kPi / 6, v = 40;
+    auto& L = layout_;
+    L.states = {var("q.x", "m", l * std::cos(el), 100), var("q.y", "m", 0, 100), var("q.z", "m", l * std::sin(el), 100, 0),
+                var("dq.x", "m/s", 0, 30), var("dq.y", "m/s", v, 30), var("dq.z", "m/s", 0, 30),
+                var("CL", "1", 1.0, 1.0, 0.0, 1.5), var("psi", "rad", 0.0, 0.5236, -kPi / 6, kPi / 6)};
+    L.controls = {var("dCL", "1/s", 0, 5, -5, 5), var("dpsi", "rad/s", 0, 0.1, -0.1, 0.1)};
+    L.algebraics = {var("lambda", "N/m", 50, 50, 0)};
+    L.residuals = {"kinematics.x", "kinematics.y", "kinematics.z", "momentum.x", "momentum.y", "momentum.z",
+                   "constraint", "controls.CL", "controls.psi"};
+    if (reeling_) {
+      L.states.push_back(var("l", "m", l, l, 10));
+      L.states.push_back(var("dl", "m/s", 2, 5, -15, 15));
+      L.controls.push_back(var("ddl", "m/s^2", 0, 1, -5, 5));
+      L.residuals.insert(L.residuals.end(), {"reeling.l", "reeling.dl"});
+    } else {
+      L.parameters.push_back(var("l", "m", l, l, 10, 2000));
+    }
+    L.parameters.push_back(var("d", "m", 0.01, 0.01, 1e-4, 0.1));
+    if (fictitious_)
+      for (const char* n : {"f.x", "f.y", "f.z"}) L.controls.push_back(var(n, "N", 0, 1e4));
+    L.path_constraints = {"stress"};
+    L.outputs = {"tether_force", "airspeed", "reel_out_power"};
+    L.wings = {WingInfo{"wing", wing_.span(), wing_.aspect_ratio, wing_.span_efficiency}};
+  }
+
+  static ParameterSpec parameters() {
+    ParameterSpec s("One point-mass wing on one tether (fixed length or reeling).");
+    s.real("wing_area", 20, "m^2", "Wing area S.").above(0);
+    s.real("aspect_ratio", 10, "1", "Wing aspect ratio AR.").above(0);
+    s.real("span_efficiency", 1.0, "1", "Span efficiency e.").above(0).at_most(1);
+    s.real("cd0", 0.01, "1", "Parasitic drag coefficient C_D0.").at_least(0);
+    s.real("wing_mass", 40, "kg", "Wing mass.").above(0);
+    s.real("air_density", 1.225, "kg/m^3", "Air density.").above(0);
+    s.real("gravity", 9.81, "m/s^2", "Gravitational acceleration.").at_least(0);
+    WindProfile::declare(s, 10.0);
+    s.real("tether_density", 970, "kg/m^3", "Tether material density (Dyneema about 970).").at_least(0);
+    s.real("tether_drag_coefficient", 1.2, "1", "Drag coefficient of the tether cross-section.").at_least(0);
+    s.integer("tether_drag_elements", 5, "Drag elements for the lumping onto the tether's end nodes.").at_least(1);
+    s.real("baumgarte", 10, "1/s", "Baumgarte constant kappa.").above(0);
+    s.real("stress_limit", 3.6e9 / 1.5, "Pa", "Allowed tether stress.").above(0);
+    s.boolean("reeling", false, "Tether length as a state with reel-out speed and acceleration.");
+    s.boolean("fictitious_forces", false, "Add a force control f on the wing (for homotopies).");
+    return s;
+  }
+
+  const DaeLayout& layout() const override { return layout_; }
+
+  template <class S>
+  struct State {
+    Vec3<S> q, v, a;
+    S l, dl, ddl, d;
+  };
+  template <class S>
+  State<S> state(const DaeArguments<S>& a) const {
+    State<S> s;
+    s.q = {a.x[0], a.x[1], a.x[2]};
+    s.v = {a.x[3], a.x[4], a.x[5]};
+    s.a = {a.xdot[3], a.xdot[4], a.xdot[5]};
+    if (reeling_) {
+      s.l = a.x[8], s.dl = a.x[9], s.ddl = a.u[2], s.d = a.theta[0];
+    } else {
+      s.l = a.theta[0], s.dl = S(0.0), s.ddl = S(0.0), s.d = a.theta[1];
+    }
+    return s;
+  }
+  template <class S>
+  WingAero<S> aero(const DaeArguments<S>& a, const State<S>& s) const {
+    return wing_aerodynamics(wing_, rho_, wind_.at(s.q), a.induced[0], s.v, s.q / norm(s.q), a.x[6], a.x[7]);
+  }
+
+  template <class S>
+  void dae_residual(const DaeArguments<S>& a, std::span<S> r) const {
+    const State<S> s = state(a);
+    const S mt = tether_density_ * kPi / 4 * s.d * s.d * s.l;
+    const Vec3<S> zero{};
+    Vec3<S> f = aero(a, s).force + lumped_tether_drag(zero, zero, s.q, s.v, s.d, tether_cd_, rho_, elements_, wind_).upper;
+    if (fictitious_) {
+      const int k = reeling_ ? 3 : 2;
+      f += Vec3<S>{a.u[k], a.u[k + 1], a.u[k + 2]};
+    }
+    const Vec3<S> ez{S(0.0), S(0.0), S(1.0)};
+    const S lambda = a.z[0];
+    for (int c = 0; c < 3; ++c) r[c] = a.xdot[c] - a.x[3 + c];
+    const Vec3<S> m = s.a * (wing_.mass + mt / 3.0) - f + ez * (g_ * (wing_.mass + 0.5 * mt)) + s.q * lambda;
+    for (int c = 0; c < 3; ++c) r[3 + c] = m[c];
+    const S c = 0.5 * (dot(s.q, s.q) - s.l * s.l);
+    const S cdot = dot(s.q, s.v) - s.l * s.dl;
+    const S cddot = dot(s.q, s.a) + dot(s.v, s.v) - s.dl * s.dl - s.l * s.ddl;
+    r[6] = cddot + 2.0 * kappa_ * cdot + kappa_ * kappa_ * c;
+    r[7] = a.xdot[6] - a.u[0];
+    r[8] = a.xdot[7] - a.u[1];
+    if (reeling_) {
+      r[9] = a.xdot[8] - a.x[9];
+      r[10] = a.xdot[9] - a.u[2];
+    }
+  }
+  template <class S>
+  void dae_path_constraints(const DaeArguments<S>& a, std::span<S> h) const {
+    const State<S> s = state(a);
+    h[0] = kPi * s.d * s.d * stress_limit_ - 4.0 * a.z[0] * norm(s.q);
+  }
+  template <class S>
+  void dae_outputs(const DaeArguments<S>& a, std::span<S> o) const {
+    const State<S> s = state(a);
+    o[0] = a.z[0] * norm(s.q);
+    o[1] = norm(aero(a, s).apparent_wind);
+    o[2] = o[0] * s.dl;
+  }
+  template <class S>
+  void dae_wing_states(const DaeArguments<S>& a, std::span<WingState<S>> w) const {
+    const State<S> s = state(a);
+    const auto ae = aero(a, s);
+    w[0].position = s.q;
+    w[0].velocity = s.v;
+    w[0].apparent_wind = ae.apparent_wind;
+    w[0].lift_direction = ae.lift_direction;
+    w[0].wind = wind_.at(s.q);
+    w[0].lift_coefficient = a.x[6];
+  }
+
+ private:
+  WingProperties wing_;
+  WindProfile wind_;
+  double rho_, g_, tether_density_, tether_cd_, kappa_, stress_limit_;
+  int elements_;
+  bool reeling_, fictitious_;
+  DaeLayout layout_;
+};
+
+}  // namespace kitewake::models
+
+KITEWAKE_PLUGIN_LIBRARY(registrar) {
+  registrar.add<kitewake::models::SingleKite>("single_kite", "1.0.0",
+                                              "One point-mass wing on one tether, fixed length or reeling");
+}
