@@ -41,43 +41,25 @@ std::string numbered(const char* base, int i) {
 ParameterSpec DualKite::parameters() {
   ParameterSpec s("Point-mass dual-kite system (paper B Sect. 2); defaults are paper B's case "
                   "(Table 1, AWEbox 'mawero').");
-  s.real("wing_area", 200, "m^2", "Wing area S.").above(0);
-  s.real("aspect_ratio", 10, "1", "Wing aspect ratio AR.").above(0);
-  s.real("span_efficiency", 1.0 / (0.0425 * kPi * 10), "1",
-         "Span efficiency e (paper B Eq. 29); the default makes C_L^2/(pi AR e) = 0.0425 C_L^2.")
-      .above(0)
-      .at_most(1);
-  s.real("cd0", 0.008, "1", "Parasitic drag coefficient C_D0 of the wing.").at_least(0);
-  s.real("wing_mass", 4000, "kg", "Wing mass m_w (20 kg/m^2 times S in paper B).").above(0);
-  s.real("air_density", 1.225, "kg/m^3", "Air density rho.").above(0);
-  s.real("gravity", 9.81, "m/s^2", "Gravitational acceleration g.").at_least(0);
+  KiteParameters::declare(s, {200, 10, 1.0 / (0.0425 * kPi * 10), 0.008, 4000, 1464.23});
   WindProfile::declare(s, 11.979113452507281);
-  s.real("tether_density", 1464.23, "kg/m^3", "Tether material density rho_t (4.6 g/m for 2 mm).").at_least(0);
-  s.real("tether_drag_coefficient", 1.2, "1", "Drag coefficient of the tether cross-section.").at_least(0);
-  s.integer("tether_drag_elements", 5, "Drag elements per tether for the lumping onto its end nodes.").at_least(1);
-  s.real("baumgarte", 10, "1/s", "Baumgarte constant kappa of c'' + 2 kappa c' + kappa^2 c = 0.").above(0);
-  s.real("stress_limit", 3.6e9 / 1.5, "Pa", "Allowed tether stress sigma_max / safety factor (Eq. 36).").above(0);
   s.real("anticollision_factor", 2.2, "1", "Minimum distance between the wings in spans (Eq. 36).").at_least(0);
-  s.boolean("fictitious_forces", false, "Add a force control f_i on each wing (for homotopy from an initial guess).");
   return s;
 }
 
 DualKite::DualKite(const Parameters& p)
-    : wind_(p),
-      rho_(p.get_real("air_density")),
-      g_(p.get_real("gravity")),
-      tether_density_(p.get_real("tether_density")),
-      tether_cd_(p.get_real("tether_drag_coefficient")),
-      kappa_(p.get_real("baumgarte")),
-      stress_limit_(p.get_real("stress_limit")),
+    : k_(p),
+      wing_(k_.wing),
+      wind_(p),
+      rho_(k_.air_density),
+      g_(k_.gravity),
+      tether_density_(k_.tether_density),
+      tether_cd_(k_.tether_drag_coefficient),
+      kappa_(k_.baumgarte),
+      stress_limit_(k_.stress_limit),
       anticollision_(p.get_real("anticollision_factor")),
-      tether_elements_(static_cast<int>(p.get_int("tether_drag_elements"))),
-      fictitious_(p.get_bool("fictitious_forces")) {
-  wing_.area = p.get_real("wing_area");
-  wing_.aspect_ratio = p.get_real("aspect_ratio");
-  wing_.span_efficiency = p.get_real("span_efficiency");
-  wing_.cd0 = p.get_real("cd0");
-  wing_.mass = p.get_real("wing_mass");
+      tether_elements_(k_.tether_drag_elements),
+      fictitious_(k_.fictitious_forces) {
 
   // Nominal point: paper B's (AWEbox's) circular initial guess: node 0 at
   // 600 m along 30 deg elevation, wings on a 25 deg cone of l_s = 120 m at 30 m/s.

@@ -17,6 +17,7 @@
 #include "kitewake/interfaces/kite_dynamics.hpp"
 #include "kitewake/params/parameter_spec.hpp"
 #include "kitewake/params/value.hpp"
+#include "kite_physics/kite_parameters.hpp"
 #include "kite_physics/wind_profile.hpp"
 #include "kite_physics/wing_aerodynamics.hpp"
 
@@ -47,6 +48,7 @@ class DualKite final : public KiteDynamicsT<DualKite> {
   template <class S>
   Forces<S> forces(const DaeArguments<S>& a) const;
 
+  KiteParameters k_;
   WingProperties wing_;
   WindProfile wind_;
   double rho_, g_, tether_density_, tether_cd_, kappa_, stress_limit_, anticollision_;

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "kite_physics/kite_parameters.hpp"
 #include "kite_physics/tether_drag.hpp"
 #include "kite_physics/wind_profile.hpp"
 #include "kite_physics/wing_aerodynamics.hpp"
@@ -37,21 +38,18 @@ VariableInfo var(const char* name, const char* unit, double nominal, double scal
 class SingleKite final : public KiteDynamicsT<SingleKite> {
  public:
   explicit SingleKite(const Parameters& p)
-      : wind_(p),
-        rho_(p.get_real("air_density")),
-        g_(p.get_real("gravity")),
-        tether_density_(p.get_real("tether_density")),
-        tether_cd_(p.get_real("tether_drag_coefficient")),
-        kappa_(p.get_real("baumgarte")),
-        stress_limit_(p.get_real("stress_limit")),
-        elements_(static_cast<int>(p.get_int("tether_drag_elements"))),
+      : k_(p),
+        wing_(k_.wing),
+        wind_(p),
+        rho_(k_.air_density),
+        g_(k_.gravity),
+        tether_density_(k_.tether_density),
+        tether_cd_(k_.tether_drag_coefficient),
+        kappa_(k_.baumgarte),
+        stress_limit_(k_.stress_limit),
+        elements_(k_.tether_drag_elements),
         reeling_(p.get_bool("reeling")),
-        fictitious_(p.get_bool("fictitious_forces")) {
-    wing_.area = p.get_real("wing_area");
-    wing_.aspect_ratio = p.get_real("aspect_ratio");
-    wing_.span_efficiency = p.get_real("span_efficiency");
-    wing_.cd0 = p.get_real("cd0");
-    wing_.mass = p.get_real("wing_mass");
+        fictitious_(k_.fictitious_forces) {
     // Nominal: 400 m of tether at 30 deg elevation, crosswind at 40 m/s.
     const double l = 400, el = kPi / 6, v = 40;
     auto& L = layout_;
@@ -80,21 +78,9 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
 
   static ParameterSpec parameters() {
     ParameterSpec s("One point-mass wing on one tether (fixed length or reeling).");
-    s.real("wing_area", 20, "m^2", "Wing area S.").above(0);
-    s.real("aspect_ratio", 10, "1", "Wing aspect ratio AR.").above(0);
-    s.real("span_efficiency", 1.0, "1", "Span efficiency e.").above(0).at_most(1);
-    s.real("cd0", 0.01, "1", "Parasitic drag coefficient C_D0.").at_least(0);
-    s.real("wing_mass", 40, "kg", "Wing mass.").above(0);
-    s.real("air_density", 1.225, "kg/m^3", "Air density.").above(0);
-    s.real("gravity", 9.81, "m/s^2", "Gravitational acceleration.").at_least(0);
+    KiteParameters::declare(s, {20, 10, 1.0, 0.01, 40, 970});
     WindProfile::declare(s, 10.0);
-    s.real("tether_density", 970, "kg/m^3", "Tether material density (Dyneema about 970).").at_least(0);
-    s.real("tether_drag_coefficient", 1.2, "1", "Drag coefficient of the tether cross-section.").at_least(0);
-    s.integer("tether_drag_elements", 5, "Drag elements for the lumping onto the tether's end nodes.").at_least(1);
-    s.real("baumgarte", 10, "1/s", "Baumgarte constant kappa.").above(0);
-    s.real("stress_limit", 3.6e9 / 1.5, "Pa", "Allowed tether stress.").above(0);
     s.boolean("reeling", false, "Tether length as a state with reel-out speed and acceleration.");
-    s.boolean("fictitious_forces", false, "Add a force control f on the wing (for homotopies).");
     return s;
   }
 
@@ -174,6 +160,7 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
   }
 
  private:
+  KiteParameters k_;
   WingProperties wing_;
   WindProfile wind_;
   double rho_, g_, tether_density_, tether_cd_, kappa_, stress_limit_;

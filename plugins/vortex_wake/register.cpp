@@ -1,8 +1,7 @@
 // The continuous vortex wakes of paper B Sect. 3.
 #include "hybrid_wake.hpp"
 #include "kitewake/plugin/registration.hpp"
-#include "vortex_dipole_wake.hpp"
-#include "vortex_loop_wake.hpp"
+#include "single_form_wake.hpp"
 
 KITEWAKE_PLUGIN_LIBRARY(registrar) {
   using namespace kitewake::plugins;
