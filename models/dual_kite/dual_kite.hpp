@@ -19,7 +19,7 @@
 #include "kitewake/params/value.hpp"
 #include "kite_physics/kite_parameters.hpp"
 #include "kite_physics/wind_profile.hpp"
-#include "kite_physics/wing_aerodynamics.hpp"
+#include "kitewake/kernels/wing_aerodynamics.hpp"
 
 namespace kitewake::models {
 

@@ -5,11 +5,15 @@
 
 #include <numbers>
 
-#include "kite_physics/wing_aerodynamics.hpp"
+#include "kitewake/kernels/wing_aerodynamics.hpp"
 #include "kitewake/params/parameter_spec.hpp"
 #include "kitewake/params/value.hpp"
 
 namespace kitewake::models {
+
+using kernels::WingAero;
+using kernels::WingProperties;
+using kernels::wing_aerodynamics;  // shared with the framework's prescribed-orbit simulation
 
 struct KiteParameterDefaults {
   double wing_area, aspect_ratio, span_efficiency, cd0, wing_mass, tether_density;

@@ -18,7 +18,7 @@
 #include "kite_physics/kite_parameters.hpp"
 #include "kite_physics/tether_drag.hpp"
 #include "kite_physics/wind_profile.hpp"
-#include "kite_physics/wing_aerodynamics.hpp"
+#include "kitewake/kernels/wing_aerodynamics.hpp"
 #include "kitewake/interfaces/kite_dynamics.hpp"
 #include "kitewake/plugin/registration.hpp"
 

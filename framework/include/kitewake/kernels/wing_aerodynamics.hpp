@@ -1,5 +1,6 @@
 #pragma once
-// Point-mass wing aerodynamics (paper B Eq. 10-14, 29): apparent wind
+// Point-mass wing aerodynamics (paper B Eq. 10-14, 29), shared by the kite models and the
+// simulation of prescribed orbits: apparent wind
 // u_a = u_inf + w - dq/dt, the lift frame from the tether direction,
 //   e_T = u_a x e_r / |.|,  e_L = e_T x u_a / |.|,
 //   F_L = 1/2 rho S C_L |u_a|^2 (cos psi e_L - sin psi e_T),
@@ -11,7 +12,7 @@
 
 #include "kitewake/core/vec3.hpp"
 
-namespace kitewake::models {
+namespace kitewake::kernels {
 
 struct WingProperties {
   double area = 200;              // S, m^2
@@ -47,4 +48,4 @@ WingAero<S> wing_aerodynamics(const WingProperties& w, double rho, const Vec3<S>
   return a;
 }
 
-}  // namespace kitewake::models
+}  // namespace kitewake::kernels
