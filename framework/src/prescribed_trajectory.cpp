@@ -25,13 +25,32 @@ PrescribedTrajectory PrescribedTrajectory::from_csv(const std::filesystem::path&
     throw InputError(fmt::format("{}: the samples span {} s, a period or more (period {} s); sample one "
                                  "period without repeating its first point",
                                  file.string(), ts.back() - ts.front(), period));
-  PrescribedTrajectory p;
-  p.x_ = PeriodicSpline(ts, xs, period);
-  p.y_ = PeriodicSpline(ts, ys, period);
-  p.z_ = PeriodicSpline(ts, zs, period);
-  p.cl_ = PeriodicSpline(ts, cls, period);
-  p.psi_ = PeriodicSpline(ts, psis, period);
-  return p;
+  std::vector<Vec3<double>> q;
+  for (std::size_t i = 0; i < ts.size(); ++i) q.push_back({xs[i], ys[i], zs[i]});
+  return PrescribedTrajectory(ts, q, cls, psis, period);
+}
+
+namespace {
+std::vector<double> component(const std::vector<Vec3<double>>& v, int c) {
+  std::vector<double> out;
+  for (const auto& p : v) out.push_back(p[c]);
+  return out;
+}
+}  // namespace
+
+PrescribedTrajectory::PrescribedTrajectory(const std::vector<double>& t, const std::vector<Vec3<double>>& q,
+                                           const std::vector<double>& cl, const std::vector<double>& psi, double period)
+    : x_(t, component(q, 0), period),
+      y_(t, component(q, 1), period),
+      z_(t, component(q, 2), period),
+      cl_(t, cl, period),
+      psi_(t, psi, period) {}
+
+void PrescribedTrajectory::set_anchor(const std::vector<double>& t, const std::vector<Vec3<double>>& path, double period) {
+  ax_ = PeriodicSpline(t, component(path, 0), period);
+  ay_ = PeriodicSpline(t, component(path, 1), period);
+  az_ = PeriodicSpline(t, component(path, 2), period);
+  anchor_moves_ = true;
 }
 
 }  // namespace kitewake

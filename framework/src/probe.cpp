@@ -122,8 +122,6 @@ std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const Parameters& 
                                                     "convection law");
   PeriodicWakeSettings s;
   s.wind = vec(p.get_real_vector("wind"));
-  s.tether_anchor = vec(p.get_real_vector("tether_anchor"));
-  s.wing = WingInfo{"wing", p.get_real("span"), p.get_real("aspect_ratio"), p.get_real("span_efficiency")};
   s.near_wake_cutoff = p.get_real("near_wake_cutoff");
   s.history = p.get_real("history");
   s.induction_in_apparent_wind = p.get_string("apparent_wind") == "with_induction";
@@ -132,10 +130,13 @@ std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const Parameters& 
   s.convection_samples = static_cast<int>(p.get_int("convection_samples"));
   s.fixed_point_tolerance = 10 * p.get_real("tolerance");
   const fs::path file = relative_to(sc, p.get_string("trajectory"));
-  const PeriodicWake w(PrescribedTrajectory::from_csv(file, p.get_real("period")), wake, conv, s);
-  const bool own = p.get_string("observer") == "own";
+  PeriodicWing wing{PrescribedTrajectory::from_csv(file, p.get_real("period")),
+                    WingInfo{"wing", p.get_real("span"), p.get_real("aspect_ratio"), p.get_real("span_efficiency")}};
+  wing.trajectory.set_anchor(vec(p.get_real_vector("tether_anchor")));
+  const PeriodicWake w({wing}, wake, conv, s);
+  const int observer = p.get_string("observer") == "own" ? 0 : -1;
   std::vector<Vec3<double>> out;
-  for (const auto& q : pts) out.push_back(w.induced_velocity(q, p.get_real("time"), own));
+  for (const auto& q : pts) out.push_back(w.induced_velocity(q, p.get_real("time"), observer));
   return out;
 }
 

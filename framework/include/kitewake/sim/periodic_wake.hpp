@@ -1,6 +1,6 @@
 #pragma once
-// The analytic periodic wake of one wing on a prescribed periodic trajectory
-// (paper B Eq. 18-19): the element of age tau at time t was shed at
+// The analytic periodic wake of one or more wings on prescribed periodic
+// trajectories (paper B Eq. 18-19): the element of age tau at time t was shed at
 // t_s = t - tau by the shedding law of the wake model (Eq. 22/30) and has
 // since moved rigidly with the convection velocity fixed at shedding
 // (Eq. 21, 31-33):
@@ -9,11 +9,13 @@
 // tau of u'(p, y(t, tau)) |u_a(t_s)| (Eq. 19, 23, 26), split where the model
 // changes an element's form (hybrid, Eq. 28).
 //
+// Each wing sheds its own wake; the velocity seen by wing i sums its own wake
+// (the model's near-wake and own-wake rules apply) and the others' (Eq. 19).
 // The apparent wind for shedding is the kinematic one, u_inf - dq/dt, or
 // optionally includes the induced velocity at the wing. When the convection
-// law or the apparent wind depends on the induced velocity at the wing (the
-// `far` law of Eq. 32), that velocity is found by fixed-point iteration on a
-// periodic table of samples over one period.
+// law or the apparent wind depends on the induced velocity at the wings (the
+// `far` law of Eq. 32), those velocities are found by fixed-point iteration
+// on periodic tables of samples over one period.
 
 #include <memory>
 
@@ -27,10 +29,13 @@
 
 namespace kitewake {
 
+struct PeriodicWing {
+  PrescribedTrajectory trajectory;  // with its tether anchor (Eq. 13)
+  WingInfo wing;                    // span, AR, e
+};
+
 struct PeriodicWakeSettings {
   Vec3<double> wind;            // uniform free stream u_inf
-  Vec3<double> tether_anchor;   // e_r points from here to the wing (Eq. 13)
-  WingInfo wing;                // span, AR, e
   double near_wake_cutoff = 0;  // tau range of Eq. 19: [near_wake_cutoff, history]
   double history = 0;
   bool induction_in_apparent_wind = false;
@@ -45,32 +50,36 @@ class KITEWAKE_API PeriodicWake {
   // Solves the fixed point (if any) at construction. Throws RunError if it
   // does not converge (with the last change) and InputError for unusable
   // settings (zero airspeed, an anchor at the wing, tau range empty).
-  PeriodicWake(PrescribedTrajectory trajectory, std::shared_ptr<const ElementWakeModel> wake,
+  PeriodicWake(std::vector<PeriodicWing> tracks, std::shared_ptr<const ElementWakeModel> wake,
                std::shared_ptr<const ConvectionLaw> convection, PeriodicWakeSettings settings);
 
-  // Induced velocity at `point` at time t. `own_wake`: the observer is the
-  // shedding wing itself (the model's near-wake and own-wake rules apply).
-  Vec3<double> induced_velocity(const Vec3<double>& point, double t, bool own_wake) const;
-  // The induced velocity at the wing itself at time t.
-  Vec3<double> induced_at_wing(double t) const;
+  // Induced velocity of all wakes at `point` at time t, seen by wing
+  // `observer` (its own wake gets the own-wake rules), or by no wing (-1).
+  Vec3<double> induced_velocity(const Vec3<double>& point, double t, int observer) const;
+  // The induced velocity of one wing's wake alone.
+  Vec3<double> wake_velocity(int wing, const Vec3<double>& point, double t, bool own_wake) const;
+  // The induced velocity at wing i itself at time t.
+  Vec3<double> induced_at_wing(int wing, double t) const;
 
-  WakeElement<double> element(double t, double tau) const;
-  Vec3<double> apparent_wind(double t_shed) const;
+  WakeElement<double> element(int wing, double t, double tau) const;
+  Vec3<double> apparent_wind(int wing, double t_shed) const;
   int fixed_point_iterations() const { return iterations_; }
-  const PrescribedTrajectory& trajectory() const { return trajectory_; }
+  int wings() const { return static_cast<int>(wings_.size()); }
+  const PeriodicWing& wing(int i) const { return wings_[i]; }
+  const PeriodicWakeSettings& settings() const { return s_; }
 
  private:
-  Vec3<double> wing_induction(double t) const;  // the table, interpolated
-  Vec3<double> convection_velocity(double t_shed) const;
+  Vec3<double> wing_induction(int wing, double t) const;  // the table, interpolated
+  Vec3<double> convection_velocity(int wing, double t_shed) const;
   std::vector<double> split_ages(bool own_wake) const;
 
-  PrescribedTrajectory trajectory_;
+  std::vector<PeriodicWing> wings_;
   std::shared_ptr<const ElementWakeModel> wake_;
   std::shared_ptr<const ConvectionLaw> convection_;
   PeriodicWakeSettings s_;
   bool uses_induction_ = false;
   std::vector<double> table_t_;
-  std::vector<PeriodicSpline> table_;  // x, y, z of the induced velocity at the wing
+  std::vector<std::vector<PeriodicSpline>> table_;  // per wing: x, y, z of the induced velocity at it
   std::vector<double> splits_own_, splits_other_;
   int iterations_ = 0;
 };
