@@ -18,10 +18,12 @@ add_library(kitewake_framework SHARED
   src/prescribed_trajectory.cpp
   src/registry.cpp
   src/scenario.cpp
+  src/simulate.cpp
   src/steady.cpp
   src/text.cpp
   src/trevisi_lifting_line.cpp
   src/value.cpp
+  src/vtk.cpp
   src/yaml_config.cpp)
 add_library(kitewake::framework ALIAS kitewake_framework)
 set_target_properties(kitewake_framework PROPERTIES
@@ -44,6 +46,7 @@ add_executable(kitewake
   cli/main.cpp
   cli/plugin_commands.cpp
   cli/probe_command.cpp
+  cli/simulate_command.cpp
   cli/steady_command.cpp)
 target_link_libraries(kitewake PRIVATE kitewake::framework CLI11::CLI11 fmt::fmt kitewake_warnings)
 

@@ -21,7 +21,7 @@ endfunction()
 kitewake_test(unit_tests unit/dual_test.cpp unit/parameter_spec_test.cpp unit/yaml_config_test.cpp
   unit/vortex_kernels_test.cpp unit/numerics_test.cpp unit/trevisi_test.cpp)
 kitewake_test(plugin_loader_tests integration/plugin_loader_test.cpp integration/wake_plugins_test.cpp
-  integration/probe_test.cpp integration/dynamics_test.cpp)
+  integration/probe_test.cpp integration/dynamics_test.cpp integration/simulate_test.cpp)
 
 add_executable(conformance_tests conformance/conformance_tests.cpp)
 target_link_libraries(conformance_tests PRIVATE kitewake::conformance kitewake_warnings)
@@ -95,3 +95,13 @@ foreach(case b1 b2 b3 b4 b5 b6 b7)
 endforeach()
 cli_test(steady_rejects_nonpositive_cl 2 "steady_bad.yaml:3:26: steady.inverse_turning_ratio: 1.2 is out of range \\(0, 1\\).*steady_bad.yaml:4:22: steady.lift_coefficients: element 1: 0 is out of range \\(0, inf\\)"
   ${_kw} steady ${_cfg}/steady_bad.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+
+# ---- kitewake simulate end to end ----
+add_test(NAME cli.simulate_dual_kite_circle
+  COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && for f in timeseries.csv summary.json induced_velocity.png loads.png wake.vtk; do test -s \"$3/$f\" || exit 1; done && ! grep -qi nan \"$3/timeseries.csv\" && grep -q 'DATASET POLYDATA' \"$3/wake.vtk\"" _
+    ${_kw} ${_ex}/simulate_dual_kite_circle.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_circle)
+add_test(NAME cli.simulate_field_map
+  COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && for f in field.csv field.vtk field.png summary.json; do test -s \"$3/$f\" || exit 1; done && grep -q 'DIMENSIONS 41 41 1' \"$3/field.vtk\"" _
+    ${_kw} ${_ex}/simulate_field_map.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_field)
+cli_test(simulate_reports_missing_keys 2 "simulate.period: required.*simulate.near_wake_cutoff: required.*convection: required"
+  ${_kw} simulate ${_cfg}/simulate_bad.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)

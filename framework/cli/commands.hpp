@@ -18,5 +18,7 @@ void add_plugin_commands(CLI::App& app, const GlobalOptions& global, int& exit_c
 void add_probe_command(CLI::App& app, const GlobalOptions& global);
 // steady
 void add_steady_command(CLI::App& app, const GlobalOptions& global);
+// simulate
+void add_simulate_command(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace kitewake::cli

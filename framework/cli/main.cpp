@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   kitewake::cli::add_plugin_commands(app, global, exit_code);
   kitewake::cli::add_probe_command(app, global);
   kitewake::cli::add_steady_command(app, global);
+  kitewake::cli::add_simulate_command(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

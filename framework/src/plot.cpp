@@ -25,11 +25,35 @@ import matplotlib.pyplot as plt
 fig = json.load(open(sys.argv[1]))
 styles = {"line": dict(linestyle="-"), "dashed": dict(linestyle="--"), "dotted": dict(linestyle=":"),
           "markers": dict(linestyle="none", marker="s", markersize=7, markerfacecolor="none", markeredgewidth=1.5)}
-f, ax = plt.subplots(figsize=(7, 4.8))
-for s in fig["series"]:
-    ax.plot(s["x"], s["y"], label=s["label"], **styles.get(s["style"], {}))
-ax.set_title(fig["title"]); ax.set_xlabel(fig["xlabel"]); ax.set_ylabel(fig["ylabel"])
-ax.grid(True, alpha=0.3); ax.legend(fontsize=8)
+def draw(ax, series):
+    for s in series:
+        ax.plot(s["x"], s["y"], label=s["label"], **styles.get(s["style"], {}))
+    ax.grid(True, alpha=0.3)
+    if series: ax.legend(fontsize=8)
+if fig["images"]:
+    n = len(fig["images"])
+    f, axes = plt.subplots(1, n, figsize=(5.5 * n, 4.6), squeeze=False)
+    for ax, im in zip(axes[0], fig["images"]):
+        import numpy as np
+        v = np.array(im["values"]).reshape(im["nv"], im["nu"])
+        # Symmetric colour limits at the 98th percentile: points next to a
+        # vortex filament would otherwise wash out the rest of the map.
+        lim = float(np.percentile(np.abs(v), 98)) or 1.0
+        h = ax.imshow(v, origin="lower", extent=[im["u0"], im["u1"], im["v0"], im["v1"]], cmap="RdBu_r",
+                      aspect="equal", vmin=-lim, vmax=lim, interpolation="bilinear")
+        f.colorbar(h, ax=ax, label=im["label"]); ax.set_xlabel(fig["xlabel"]); ax.set_ylabel(fig["ylabel"])
+        ax.set_title(im["label"])
+    f.suptitle(fig["title"])
+elif fig["panels"]:
+    n = len(fig["panels"])
+    f, axes = plt.subplots(n, 1, figsize=(8, 2.6 * n), sharex=True, squeeze=False)
+    for ax, p in zip(axes[:, 0], fig["panels"]):
+        draw(ax, p["series"]); ax.set_ylabel(p["ylabel"])
+    axes[-1, 0].set_xlabel(fig["xlabel"]); axes[0, 0].set_title(fig["title"])
+else:
+    f, ax = plt.subplots(figsize=(7, 4.8))
+    draw(ax, fig["series"])
+    ax.set_title(fig["title"]); ax.set_xlabel(fig["xlabel"]); ax.set_ylabel(fig["ylabel"])
 f.tight_layout(); f.savefig(sys.argv[2], dpi=120, format="png")
 )PY";
 }  // namespace
@@ -39,8 +63,18 @@ void write_plot_png(const std::filesystem::path& file, const PlotFigure& figure)
   j["title"] = figure.title;
   j["xlabel"] = figure.xlabel;
   j["ylabel"] = figure.ylabel;
-  j["series"] = nlohmann::json::array();
-  for (const auto& s : figure.series) j["series"].push_back({{"label", s.label}, {"x", s.x}, {"y", s.y}, {"style", s.style}});
+  auto series_json = [](const std::vector<PlotSeries>& list) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& s : list) a.push_back({{"label", s.label}, {"x", s.x}, {"y", s.y}, {"style", s.style}});
+    return a;
+  };
+  j["series"] = series_json(figure.series);
+  j["panels"] = nlohmann::json::array();
+  for (const auto& p : figure.panels) j["panels"].push_back({{"ylabel", p.ylabel}, {"series", series_json(p.series)}});
+  j["images"] = nlohmann::json::array();
+  for (const auto& im : figure.images)
+    j["images"].push_back({{"nu", im.nu}, {"nv", im.nv}, {"values", im.values}, {"u0", im.u0}, {"u1", im.u1},
+                           {"v0", im.v0}, {"v1", im.v1}, {"label", im.label}});
   const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : ".";
   std::filesystem::create_directories(dir);
   const std::string stem = fmt::format(".{}.{}", file.filename().string(), ::getpid());

@@ -1,6 +1,7 @@
 #include "kitewake/config/scenario.hpp"
 
 #include "kitewake/commands/probe.hpp"
+#include "kitewake/commands/simulate.hpp"
 #include "kitewake/commands/steady.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -27,6 +28,7 @@ const ParameterSpec& scenario_spec() {
     s.component("solver", ComponentKind::solver, "", "The NLP backend.");
     s.section("probe", probe_spec(), "Settings of `kitewake probe`.");
     s.section("steady", steady_spec(), "Settings of `kitewake steady`.");
+    s.section("simulate", simulate_spec(), "Settings of `kitewake simulate`.");
     return s;
   }();
   return spec;

@@ -18,9 +18,24 @@ struct PlotSeries {
   std::string style = "line";  // "line", "dashed", "dotted", "markers" (squares)
 };
 
+struct PlotPanel {
+  std::string ylabel;
+  std::vector<PlotSeries> series;
+};
+
+// A colour map of values on an nu x nv grid (u fastest) over [u0, u1] x [v0, v1].
+struct PlotImage {
+  int nu = 0, nv = 0;
+  std::vector<double> values;
+  double u0 = 0, u1 = 1, v0 = 0, v1 = 1;
+  std::string label;  // colour bar
+};
+
 struct PlotFigure {
   std::string title, xlabel, ylabel;
-  std::vector<PlotSeries> series;
+  std::vector<PlotSeries> series;  // one panel, or
+  std::vector<PlotPanel> panels;   // several stacked panels sharing the x axis, or
+  std::vector<PlotImage> images;   // colour maps side by side (xlabel/ylabel: the grid axes)
 };
 
 KITEWAKE_API void write_plot_png(const std::filesystem::path& file, const PlotFigure& figure);

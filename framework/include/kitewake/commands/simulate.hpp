@@ -1,0 +1,25 @@
+#pragma once
+// `kitewake simulate FILE.yaml --out DIR`: the wake of one or two wings on a
+// prescribed periodic orbit (paper B Sect. 4).
+//  - periodic_orbit: the periodic analytic wake (Eq. 18-19) with the chosen
+//    convection law; over one period, the induced velocity at each wing and
+//    at its pitot probe l_p ahead along the chord (Eq. 34) and the resulting
+//    aerodynamic loads (Eq. 10-14). DIR/timeseries.csv, summary.json,
+//    induced_velocity.png, loads.png, wake.vtk (the wake at t = time).
+//  - field_map: the induction factors a = u / |u_inf| of the whole wake on a
+//    plane grid at t = time (Fig. 7). DIR/field.csv, field.vtk, field.png.
+// The trajectory CSV has the header t,x1,y1,z1,CL1,psi1[,x2,y2,z2,CL2,psi2]
+// and, with `anchor: moving`, xa,ya,za (the point each tether direction e_r
+// points away from, e.g. the dual kite's junction node).
+
+#include <filesystem>
+
+#include "kitewake/config/scenario.hpp"
+
+namespace kitewake {
+
+KITEWAKE_API ParameterSpec simulate_spec();
+
+KITEWAKE_API void run_simulate(const Scenario& scenario, const std::filesystem::path& out_dir);
+
+}  // namespace kitewake

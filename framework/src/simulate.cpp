@@ -1,0 +1,311 @@
+#include "kitewake/commands/simulate.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "kitewake/core/atomic_file.hpp"
+#include "kitewake/core/error.hpp"
+#include "kitewake/io/csv.hpp"
+#include "kitewake/io/plot.hpp"
+#include "kitewake/io/vtk.hpp"
+#include "kitewake/kernels/wing_aerodynamics.hpp"
+#include "kitewake/sim/periodic_wake.hpp"
+
+namespace fs = std::filesystem;
+
+namespace kitewake {
+
+ParameterSpec simulate_spec() {
+  ParameterSpec s("Settings of `kitewake simulate`: wings on a prescribed periodic orbit and their wake.");
+  s.enumeration("mode", {"periodic_orbit", "field_map"}, "periodic_orbit",
+                "periodic_orbit: induced velocities and loads over one period of the periodic wake; field_map: "
+                "induction factors on a plane at one instant.");
+  s.string("trajectory", "", "CSV of one period of the orbit (header: see `kitewake simulate --help`), relative to this file.");
+  s.integer("wings", 1, "Number of wings in the trajectory file (1 or 2).").at_least(1).at_most(2);
+  s.enumeration("anchor", {"fixed", "moving"}, "fixed",
+                "The point e_r points away from (Eq. 13): `tether_anchor` (fixed) or the columns xa,ya,za (moving).");
+  s.real_vector("tether_anchor", {0, 0, 0}, "m", "Fixed tether anchor (anchor: fixed).").of_size(3);
+  s.real("period", 0, "s", "The orbit's period (required).").at_least(0);
+  s.real_vector("wind", {0, 0, 0}, "m/s", "Uniform free-stream wind u_inf (required).").of_size(3);
+  s.real("wing_area", 200, "m^2", "Wing area S (loads).").above(0);
+  s.real("aspect_ratio", 10, "1", "Wing aspect ratio AR; the span is sqrt(S AR).").above(0);
+  s.real("span_efficiency", 0.749, "1", "Span efficiency e (Eq. 29-30).").above(0).at_most(1);
+  s.real("cd0", 0.008, "1", "Parasitic drag coefficient C_D0 (loads).").at_least(0);
+  s.real("air_density", 1.225, "kg/m^3", "Air density rho.").above(0);
+  s.real("near_wake_cutoff", 0, "s", "T of Eq. 19: each wing ignores its own wake younger than this (required, > 0).")
+      .at_least(0);
+  s.real("periods", 6.5, "1", "Wake history in periods (paper B Sect. 4.2 uses 6.5).").above(0);
+  s.real("pitot_length", 0.9, "1", "Pitot probe length l_p in spans, ahead of the wing along the chord (Eq. 34).")
+      .at_least(0);
+  s.integer("samples", 64, "Output instants per period (periodic_orbit).").at_least(4);
+  s.real("time", 0, "s", "Instant of the wake geometry (wake.vtk) and of the field map.");
+  s.real("tolerance", 1e-5, "m/s", "Absolute tolerance of the wake quadrature.").above(0);
+  s.real_vector("plane_origin", {0, 0, 0}, "m", "field_map: a corner of the plane.").of_size(3);
+  s.real_vector("plane_u", {0, 1, 0}, "m", "field_map: the plane's first edge (direction and length).").of_size(3);
+  s.real_vector("plane_v", {0, 0, 1}, "m", "field_map: the plane's second edge.").of_size(3);
+  s.integer("resolution_u", 41, "field_map: grid points along plane_u.").at_least(2);
+  s.integer("resolution_v", 41, "field_map: grid points along plane_v.").at_least(2);
+  return s;
+}
+
+namespace {
+
+Vec3<double> vec(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
+std::string key(const Scenario& sc, const Parameters& p, const std::string& name) {
+  const auto& loc = p.location(name);
+  return (loc.file.empty() ? sc.file.string() : loc.to_string()) + ": simulate." + name;
+}
+
+std::vector<PeriodicWing> read_orbit(const Scenario& sc, const Parameters& p, const WingInfo& info) {
+  const int n = static_cast<int>(p.get_int("wings"));
+  const bool moving = p.get_string("anchor") == "moving";
+  std::vector<std::string> cols{"t"};
+  for (int i = 1; i <= n; ++i)
+    for (const char* c : {"x", "y", "z", "CL", "psi"}) cols.push_back(fmt::format("{}{}", c, i));
+  if (moving) cols.insert(cols.end(), {"xa", "ya", "za"});
+  const fs::path rel(p.get_string("trajectory"));
+  const fs::path file = rel.is_absolute() ? rel : fs::absolute(sc.file).parent_path() / rel;
+  const CsvTable t = CsvTable::read(file, cols);
+  const double period = p.get_real("period");
+  std::vector<double> ts;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    if (r > 0 && !(t.number(r, "t") > ts.back()))
+      throw InputError(fmt::format("{}: t = {} does not increase", t.where(r), t.number(r, "t")));
+    ts.push_back(t.number(r, "t"));
+  }
+  if (ts.size() < 4) throw InputError(file.string() + ": a periodic orbit needs at least 4 samples");
+  if (!(ts.back() - ts.front() < period))
+    throw InputError(fmt::format("{}: the samples span {} s, a period or more (period {} s)", file.string(),
+                                 ts.back() - ts.front(), period));
+  std::vector<PeriodicWing> wings;
+  for (int i = 1; i <= n; ++i) {
+    std::vector<Vec3<double>> q;
+    std::vector<double> cl, psi;
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      q.push_back({t.number(r, fmt::format("x{}", i)), t.number(r, fmt::format("y{}", i)), t.number(r, fmt::format("z{}", i))});
+      cl.push_back(t.number(r, fmt::format("CL{}", i)));
+      psi.push_back(t.number(r, fmt::format("psi{}", i)));
+    }
+    PeriodicWing w{PrescribedTrajectory(ts, q, cl, psi, period), info};
+    w.wing.name = fmt::format("wing{}", i);
+    if (moving) {
+      std::vector<Vec3<double>> a;
+      for (std::size_t r = 0; r < t.rows(); ++r) a.push_back({t.number(r, "xa"), t.number(r, "ya"), t.number(r, "za")});
+      w.trajectory.set_anchor(ts, a, period);
+    } else {
+      w.trajectory.set_anchor(vec(p.get_real_vector("tether_anchor")));
+    }
+    wings.push_back(std::move(w));
+  }
+  return wings;
+}
+
+// Prints progress to stderr for runs longer than a few seconds.
+class Progress {
+ public:
+  explicit Progress(std::string what) : what_(std::move(what)), start_(std::chrono::steady_clock::now()) {}
+  void update(std::size_t done, std::size_t total) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (s < 3 || done == total) return;
+    if (s - last_ < 1) return;
+    last_ = s;
+    std::fprintf(stderr, "\r%s: %zu/%zu (%.0f%%), %.0f s elapsed, about %.0f s left   ", what_.c_str(), done, total,
+                 100.0 * done / total, s, s * (total - done) / std::max<std::size_t>(done, 1));
+    shown_ = true;
+  }
+  ~Progress() {
+    if (shown_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::string what_;
+  std::chrono::steady_clock::time_point start_;
+  double last_ = 0;
+  bool shown_ = false;
+};
+
+void write_wake_vtk(const fs::path& file, const PeriodicWake& w, double t) {
+  std::vector<Vec3<double>> pts, normals, chords;
+  std::vector<double> gamma, age, wing_index;
+  std::vector<std::vector<int>> lines;
+  const auto& s = w.settings();
+  const int n = 400;
+  for (int i = 0; i < w.wings(); ++i) {
+    std::vector<int> line;
+    for (int k = 0; k <= n; ++k) {
+      const double tau = s.near_wake_cutoff + (s.history - s.near_wake_cutoff) * k / n;
+      const auto e = w.element(i, t, tau);
+      line.push_back(static_cast<int>(pts.size()));
+      pts.push_back(e.position);
+      normals.push_back(e.normal);
+      chords.push_back(e.chord);
+      gamma.push_back(e.circulation);
+      age.push_back(tau);
+      wing_index.push_back(i + 1);
+    }
+    lines.push_back(line);
+  }
+  write_vtk_polylines(file, fmt::format("kitewake wake at t = {} s", t), pts, lines,
+                      {{"circulation", gamma, {}}, {"age", age, {}}, {"wing", wing_index, {}},
+                       {"normal", {}, normals}, {"chord", {}, chords}});
+}
+
+}  // namespace
+
+void run_simulate(const Scenario& sc, const fs::path& out) {
+  const auto& section = sc.root.get_component("simulate");
+  if (!section.parameters) throw InputError(sc.file.string() + ": no 'simulate:' section");
+  const Parameters& p = *section.parameters;
+  std::vector<std::string> missing;
+  for (const char* k : {"trajectory", "period", "wind", "near_wake_cutoff"})
+    if (!p.given(k)) missing.push_back(key(sc, p, k) + ": required");
+  if (!sc.has("wake")) missing.push_back(sc.file.string() + ": wake: required (e.g. {type: hybrid})");
+  if (!sc.has("convection")) missing.push_back(sc.file.string() + ": convection: required (free, far or near)");
+  if (!missing.empty()) throw InputError(fmt::format("{}", fmt::join(missing, "\n")));
+  if (!(p.get_real("period") > 0)) throw InputError(key(sc, p, "period") + ": must be positive");
+  if (!(p.get_real("near_wake_cutoff") > 0))
+    throw InputError(key(sc, p, "near_wake_cutoff") + ": must be positive (the own wake at the wing is singular at tau = 0)");
+
+  kernels::WingProperties wp;
+  wp.area = p.get_real("wing_area");
+  wp.aspect_ratio = p.get_real("aspect_ratio");
+  wp.span_efficiency = p.get_real("span_efficiency");
+  wp.cd0 = p.get_real("cd0");
+  const WingInfo info{"wing", wp.span(), wp.aspect_ratio, wp.span_efficiency};
+  auto wake = sc.registry->create_as<ElementWakeModel>(sc.root.get_component("wake"), ComponentKind::wake,
+                                                        "element wake (vortex loops or dipoles)");
+  auto conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
+                                                    "convection law");
+  const double period = p.get_real("period");
+  PeriodicWakeSettings s;
+  s.wind = vec(p.get_real_vector("wind"));
+  s.near_wake_cutoff = p.get_real("near_wake_cutoff");
+  s.history = p.get_real("periods") * period;
+  s.quadrature.abs_tol = p.get_real("tolerance");
+  s.quadrature.rel_tol = 1e-9;
+  s.fixed_point_tolerance = 10 * p.get_real("tolerance");
+  const auto t0 = std::chrono::steady_clock::now();
+  const PeriodicWake w(read_orbit(sc, p, info), wake, conv, s);
+  const double wind_speed = norm(s.wind);
+  const double t_snap = p.get_real("time");
+  nlohmann::json summary;
+  summary["mode"] = p.get_string("mode");
+  summary["wings"] = w.wings();
+  summary["period_s"] = period;
+  summary["history_s"] = s.history;
+  summary["fixed_point_iterations"] = w.fixed_point_iterations();
+  summary["wake"] = sc.root.get_component("wake").type;
+  summary["convection"] = sc.root.get_component("convection").type;
+
+  if (p.get_string("mode") == "field_map") {
+    const Vec3<double> o = vec(p.get_real_vector("plane_origin")), du = vec(p.get_real_vector("plane_u")),
+                       dv = vec(p.get_real_vector("plane_v"));
+    const int nu = static_cast<int>(p.get_int("resolution_u")), nv = static_cast<int>(p.get_int("resolution_v"));
+    std::vector<Vec3<double>> pts, a;
+    std::vector<std::vector<double>> rows;
+    Progress progress("field map");
+    for (int j = 0; j < nv; ++j)
+      for (int i = 0; i < nu; ++i) {
+        const Vec3<double> q = o + du * (double(i) / (nu - 1)) + dv * (double(j) / (nv - 1));
+        const Vec3<double> u = w.induced_velocity(q, t_snap, -1) / wind_speed;
+        pts.push_back(q);
+        a.push_back(u);
+        rows.push_back({q.x, q.y, q.z, u.x, u.y, u.z});
+        progress.update(pts.size(), static_cast<std::size_t>(nu) * nv);
+      }
+    write_csv(out / "field.csv", {"x", "y", "z", "a_x", "a_y", "a_z"}, rows);
+    std::vector<double> ax, az;
+    for (const auto& v : a) ax.push_back(v.x), az.push_back(v.z);
+    write_vtk_grid(out / "field.vtk", fmt::format("kitewake induction factors at t = {} s", t_snap), nu, nv, pts,
+                   {{"induction", {}, a}, {"a_x", ax, {}}, {"a_z", az, {}}});
+    summary["cpu_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+    PlotFigure fig;
+    fig.title = fmt::format("Induction factors at t = {} s", t_snap);
+    fig.xlabel = "along plane_u [m]";
+    fig.ylabel = "along plane_v [m]";
+    fig.images = {{nu, nv, ax, 0, norm(du), 0, norm(dv), "a_x = u_x / |u_inf|"},
+                  {nu, nv, az, 0, norm(du), 0, norm(dv), "a_z = u_z / |u_inf|"}};
+    write_plot_png(out / "field.png", fig);
+    return;
+  }
+
+  // periodic_orbit
+  const int n = static_cast<int>(p.get_int("samples"));
+  const double lp = p.get_real("pitot_length") * wp.span(), rho = p.get_real("air_density");
+  std::vector<std::string> cols{"t"};
+  for (int i = 1; i <= w.wings(); ++i)
+    for (const char* c : {"u_x", "u_y", "u_z", "pitot_u_x", "pitot_u_y", "pitot_u_z", "F_x", "F_y", "F_z", "airspeed"})
+      cols.push_back(fmt::format("{}_{}", c, i));
+  std::vector<std::vector<double>> rows;
+  Progress progress("periodic orbit");
+  for (int k = 0; k < n; ++k) {
+    const double t = period * k / n;
+    std::vector<double> row{t};
+    for (int i = 0; i < w.wings(); ++i) {
+      const auto& tr = w.wing(i).trajectory;
+      const Vec3<double> q = tr.position(t);
+      const Vec3<double> u = w.induced_velocity(q, t, i);
+      // Pitot probe l_p ahead of the wing along the chord (Eq. 34): the body's
+      // forward chord axis is against the kinematic apparent wind.
+      const Vec3<double> ua0 = s.wind - tr.velocity(t);
+      const Vec3<double> up = w.induced_velocity(q - ua0 * (lp / norm(ua0)), t, i);
+      const Vec3<double> r = q - tr.anchor(t);
+      const auto aero = kernels::wing_aerodynamics(wp, rho, s.wind, u, tr.velocity(t), r / norm(r),
+                                                   tr.lift_coefficient(t), tr.roll(t));
+      row.insert(row.end(), {u.x, u.y, u.z, up.x, up.y, up.z, aero.force.x, aero.force.y, aero.force.z,
+                             norm(aero.apparent_wind)});
+    }
+    rows.push_back(row);
+    progress.update(k + 1, n);
+  }
+  write_csv(out / "timeseries.csv", cols, rows);
+  write_wake_vtk(out / "wake.vtk", w, t_snap);
+  const std::size_t per = 10;
+  for (int i = 0; i < w.wings(); ++i) {
+    nlohmann::json wing;
+    for (int c = 0; c < 10; ++c) {
+      double mean = 0;
+      for (const auto& r : rows) mean += r[1 + per * i + c];
+      wing["mean_" + cols[1 + per * i + c].substr(0, cols[1 + per * i + c].size() - 2)] = mean / rows.size();
+    }
+    summary["wing" + std::to_string(i + 1)] = wing;
+  }
+  summary["cpu_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+
+  auto column = [&](std::size_t c) {
+    std::vector<double> v;
+    for (const auto& r : rows) v.push_back(r[c]);
+    return v;
+  };
+  auto scaled = [&](std::size_t c, double f) {
+    auto v = column(c);
+    for (auto& x : v) x *= f;
+    return v;
+  };
+  PlotFigure iv, ld;
+  iv.title = "Induced velocity over one period (periodic wake)";
+  iv.xlabel = ld.xlabel = "t [s]";
+  ld.title = "Aerodynamic loads over one period";
+  const char* comp[3] = {"x", "y", "z"};
+  for (int c = 0; c < 3; ++c) {
+    PlotPanel a{fmt::format("u_{} / |u_inf|", comp[c]), {}}, f{fmt::format("F_{} [kN]", comp[c]), {}};
+    for (int i = 0; i < w.wings(); ++i) {
+      a.series.push_back({fmt::format("wing {} at the wing", i + 1), column(0), scaled(1 + per * i + c, 1 / wind_speed), "line"});
+      a.series.push_back({fmt::format("wing {} at the pitot probe", i + 1), column(0), scaled(4 + per * i + c, 1 / wind_speed), "dashed"});
+      f.series.push_back({fmt::format("wing {}", i + 1), column(0), scaled(7 + per * i + c, 1e-3), "line"});
+    }
+    iv.panels.push_back(a);
+    ld.panels.push_back(f);
+  }
+  write_plot_png(out / "induced_velocity.png", iv);
+  write_plot_png(out / "loads.png", ld);
+}
+
+}  // namespace kitewake
