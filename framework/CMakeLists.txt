@@ -24,6 +24,7 @@ add_library(kitewake_framework SHARED
   src/trevisi_lifting_line.cpp
   src/value.cpp
   src/vtk.cpp
+  src/wake_marcher.cpp
   src/yaml_config.cpp)
 add_library(kitewake::framework ALIAS kitewake_framework)
 set_target_properties(kitewake_framework PROPERTIES

@@ -105,3 +105,6 @@ add_test(NAME cli.simulate_field_map
     ${_kw} ${_ex}/simulate_field_map.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_field)
 cli_test(simulate_reports_missing_keys 2 "simulate.period: required.*simulate.near_wake_cutoff: required.*convection: required"
   ${_kw} simulate ${_cfg}/simulate_bad.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME cli.simulate_wake_buildup
+  COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && for f in buildup.csv buildup.png summary.json; do test -s \"$3/$f\" || exit 1; done && grep -q last_period_max_difference \"$3/summary.json\"" _
+    ${_kw} ${_ex}/simulate_wake_buildup.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_buildup)

@@ -13,9 +13,9 @@ PeriodicWake::PeriodicWake(std::vector<PeriodicWing> tracks, std::shared_ptr<con
                            std::shared_ptr<const ConvectionLaw> convection, PeriodicWakeSettings settings)
     : wings_(std::move(tracks)), wake_(std::move(wake)), convection_(std::move(convection)), s_(std::move(settings)) {
   if (wings_.empty()) throw InputError("a periodic wake needs at least one wing");
-  if (!(s_.history > s_.near_wake_cutoff))
+  if (!(s_.history > s_.near_wake_cutoff) || !(s_.history > s_.other_wake_start))
     throw InputError(fmt::format("history ({} s) must exceed near_wake_cutoff ({} s)", s_.history,
-                                 s_.near_wake_cutoff));
+                                 std::max(s_.near_wake_cutoff, s_.other_wake_start)));
   const double P = wings_[0].trajectory.period();
   for (const auto& w : wings_)
     if (std::abs(w.trajectory.period() - P) > 1e-12 * P) throw InputError("all wings must share one period");
@@ -120,12 +120,13 @@ WakeElement<double> PeriodicWake::element(int i, double t, double tau) const {
 
 std::vector<double> PeriodicWake::split_ages(bool own) const {
   // Where the model changes an element's form, located by sampling and bisection.
-  std::vector<double> cuts{s_.near_wake_cutoff};
+  const double start = own ? s_.near_wake_cutoff : s_.other_wake_start;
+  std::vector<double> cuts{start};
   const int n = 4096;
-  double prev_age = s_.near_wake_cutoff;
+  double prev_age = start;
   ElementForm prev = wake_->element_form({prev_age, own});
   for (int i = 1; i <= n; ++i) {
-    const double age = s_.near_wake_cutoff + (s_.history - s_.near_wake_cutoff) * i / n;
+    const double age = start + (s_.history - start) * i / n;
     const ElementForm f = wake_->element_form({age, own});
     if (f != prev) {
       double lo = prev_age, hi = age;

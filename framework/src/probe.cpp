@@ -123,6 +123,7 @@ std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const Parameters& 
   PeriodicWakeSettings s;
   s.wind = vec(p.get_real_vector("wind"));
   s.near_wake_cutoff = p.get_real("near_wake_cutoff");
+  s.other_wake_start = s.near_wake_cutoff;  // the probe's tau range applies to the whole wake
   s.history = p.get_real("history");
   s.induction_in_apparent_wind = p.get_string("apparent_wind") == "with_induction";
   s.quadrature.abs_tol = p.get_real("tolerance");

@@ -14,6 +14,7 @@
 #include "kitewake/io/vtk.hpp"
 #include "kitewake/kernels/wing_aerodynamics.hpp"
 #include "kitewake/sim/periodic_wake.hpp"
+#include "kitewake/sim/wake_marcher.hpp"
 
 namespace fs = std::filesystem;
 
@@ -21,9 +22,12 @@ namespace kitewake {
 
 ParameterSpec simulate_spec() {
   ParameterSpec s("Settings of `kitewake simulate`: wings on a prescribed periodic orbit and their wake.");
-  s.enumeration("mode", {"periodic_orbit", "field_map"}, "periodic_orbit",
+  s.enumeration("mode", {"periodic_orbit", "field_map", "wake_buildup"}, "periodic_orbit",
                 "periodic_orbit: induced velocities and loads over one period of the periodic wake; field_map: "
-                "induction factors on a plane at one instant.");
+                "induction factors on a plane at one instant; wake_buildup: the wake marched from a vortex-free "
+                "start over `periods` periods, beside the periodic wake (paper B Fig. 6).");
+  s.integer("steps_per_period", 200, "wake_buildup: time steps per period (one element shed per wing and step).")
+      .at_least(8);
   s.string("trajectory", "", "CSV of one period of the orbit (header: see `kitewake simulate --help`), relative to this file.");
   s.integer("wings", 1, "Number of wings in the trajectory file (1 or 2).").at_least(1).at_most(2);
   s.enumeration("anchor", {"fixed", "moving"}, "fixed",
@@ -201,6 +205,61 @@ void run_simulate(const Scenario& sc, const fs::path& out) {
   summary["fixed_point_iterations"] = w.fixed_point_iterations();
   summary["wake"] = sc.root.get_component("wake").type;
   summary["convection"] = sc.root.get_component("convection").type;
+
+  if (p.get_string("mode") == "wake_buildup") {
+    const int steps = static_cast<int>(p.get_int("steps_per_period"));
+    const double dt = period / steps;
+    const int total = static_cast<int>(std::ceil(p.get_real("periods") * steps));
+    const int every = std::max(1, steps / static_cast<int>(p.get_int("samples")));
+    WakeMarcher m(read_orbit(sc, p, info), wake, conv, s.wind, s.near_wake_cutoff, dt);
+    std::vector<std::string> cols{"t"};
+    for (int i = 1; i <= w.wings(); ++i)
+      for (const char* c : {"u_x", "u_y", "u_z", "periodic_u_x", "periodic_u_y", "periodic_u_z"})
+        cols.push_back(fmt::format("{}_{}", c, i));
+    std::vector<std::vector<double>> rows;
+    Progress progress("wake build-up");
+    double last_period_diff = 0;
+    for (int k = 1; k <= total; ++k) {
+      m.step();
+      progress.update(k, total);
+      if (k % every != 0) continue;
+      const double t = m.time();
+      std::vector<double> row{t};
+      for (int i = 0; i < w.wings(); ++i) {
+        const Vec3<double> q = w.wing(i).trajectory.position(t);
+        const Vec3<double> um = m.induced_velocity(q, i), up = w.induced_velocity(q, t, i);
+        row.insert(row.end(), {um.x, um.y, um.z, up.x, up.y, up.z});
+        if (t > (p.get_real("periods") - 1) * period) last_period_diff = std::max(last_period_diff, norm(um - up));
+      }
+      rows.push_back(row);
+    }
+    write_csv(out / "buildup.csv", cols, rows);
+    summary["steps_per_period"] = steps;
+    summary["elements"] = m.elements();
+    summary["last_period_max_difference_mps"] = last_period_diff;
+    summary["last_period_max_difference_over_wind"] = last_period_diff / wind_speed;
+    summary["cpu_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+    PlotFigure fig;
+    fig.title = "Wake build-up from a vortex-free start (solid) and the periodic wake (dashed)";
+    fig.xlabel = "t [s]";
+    const char* comp[3] = {"x", "y", "z"};
+    for (int c = 0; c < 3; ++c) {
+      PlotPanel panel{fmt::format("u_{} / |u_inf|", comp[c]), {}};
+      for (int i = 0; i < w.wings(); ++i) {
+        PlotSeries a{fmt::format("wing {}, marched", i + 1), {}, {}, "line"}, b{fmt::format("wing {}, periodic", i + 1), {}, {}, "dashed"};
+        for (const auto& r : rows) {
+          a.x.push_back(r[0]), b.x.push_back(r[0]);
+          a.y.push_back(r[1 + 6 * i + c] / wind_speed), b.y.push_back(r[4 + 6 * i + c] / wind_speed);
+        }
+        panel.series.push_back(a);
+        panel.series.push_back(b);
+      }
+      fig.panels.push_back(panel);
+    }
+    write_plot_png(out / "buildup.png", fig);
+    return;
+  }
 
   if (p.get_string("mode") == "field_map") {
     const Vec3<double> o = vec(p.get_real_vector("plane_origin")), du = vec(p.get_real_vector("plane_u")),

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 
@@ -9,7 +10,10 @@
 
 #include "kitewake/commands/simulate.hpp"
 #include "kitewake/io/csv.hpp"
+#include "kitewake/config/yaml_config.hpp"
 #include "kitewake/kernels/vortex_loop.hpp"
+#include "kitewake/plugin/registry.hpp"
+#include "kitewake/sim/wake_marcher.hpp"
 
 using namespace kitewake;
 using V = Vec3<double>;
@@ -58,4 +62,84 @@ TEST(Simulate, StillWingInducedVelocityAndLoadsMatchTheClosedForms) {
     EXPECT_NEAR(t.number(r, "F_z_1"), F.z, 1e-6 * norm(F));
     EXPECT_NEAR(t.number(r, "airspeed_1"), norm(ua), 1e-9);
   }
+}
+
+namespace {
+// One wing on the circular orbit of models/examples/circle_trajectory.csv.
+PeriodicWing circle_wing() {
+  const double R = 50, v = 30, P = 2 * pi * R / v;
+  std::vector<double> t, cl, psi;
+  std::vector<V> q;
+  for (int i = 0; i < 48; ++i) {
+    const double a = 2 * pi * i / 48;
+    t.push_back(P * i / 48), q.push_back({0, R * std::cos(a), 200 + R * std::sin(a)}), cl.push_back(1), psi.push_back(0);
+  }
+  PeriodicWing w{PrescribedTrajectory(t, q, cl, psi, P), WingInfo{"wing", 44.72, 10, 0.75}};
+  w.trajectory.set_anchor(V{-400, 0, 0});
+  return w;
+}
+
+struct Components {
+  PluginRegistry registry;
+  std::shared_ptr<ElementWakeModel> wake;
+  std::shared_ptr<ConvectionLaw> conv;
+  explicit Components(const std::string& yaml) {
+    registry.discover(plugin_search_path());
+    ParameterSpec s("test");
+    s.component("wake", ComponentKind::wake, "", "w");
+    s.component("convection", ComponentKind::convection, "", "c");
+    const Parameters p = load_yaml_text(yaml, "test.yaml", s, registry);
+    wake = registry.create_as<ElementWakeModel>(p.get_component("wake"), ComponentKind::wake, "wake");
+    conv = registry.create_as<ConvectionLaw>(p.get_component("convection"), ComponentKind::convection, "conv");
+  }
+};
+}  // namespace
+
+TEST(WakeBuildup, MarchedWakeConvergesToThePeriodicWakeWithSecondOrder) {
+  // After N periods the wake marched from a vortex-free start holds exactly
+  // the ages [0, N P] of the periodic wake with N periods of history; with
+  // free convection the two differ only by the midpoint rule in the age, so
+  // the difference falls as dt^2 (the near-wake cutoff is a whole number of
+  // steps at both resolutions).
+  Components c("wake: vortex_loop\nconvection: free\n");
+  const PeriodicWing wing = circle_wing();
+  const double P = wing.trajectory.period(), N = 3, cutoff = 8 * P / 96;
+  PeriodicWakeSettings s;
+  s.wind = {12, 0, 0};
+  s.near_wake_cutoff = cutoff;
+  s.history = N * P;
+  s.quadrature.abs_tol = 1e-10;
+  s.quadrature.rel_tol = 1e-12;
+  const PeriodicWake periodic({wing}, c.wake, c.conv, s);
+  auto difference = [&](int steps) {
+    WakeMarcher m({wing}, c.wake, c.conv, s.wind, cutoff, P / steps);
+    for (int k = 0; k < N * steps; ++k) m.step();
+    const V q = wing.trajectory.position(m.time());
+    return norm(m.induced_velocity(q, 0) - periodic.induced_velocity(q, m.time(), 0));
+  };
+  const double e1 = difference(96), e2 = difference(192);
+  std::printf("marched vs periodic at the wing: %.3e m/s (96 steps), %.3e m/s (192 steps)\n", e1, e2);
+  EXPECT_NEAR(e1 / e2, 4.0, 0.4);
+  EXPECT_LT(e2, 2e-3);
+}
+
+TEST(WakeBuildup, FarConvectionSettlesNearThePeriodicFixedPoint) {
+  // With `far` convection the early elements move with the induction of a
+  // wake not yet built; after 6 periods the marched induced velocity at the
+  // wing is within the tolerance we measured of the periodic fixed point.
+  Components c("wake: vortex_loop\nconvection: far\n");
+  const PeriodicWing wing = circle_wing();
+  const double P = wing.trajectory.period(), N = 6, cutoff = 8 * P / 96;
+  PeriodicWakeSettings s;
+  s.wind = {12, 0, 0};
+  s.near_wake_cutoff = cutoff;
+  s.history = N * P;
+  s.quadrature.abs_tol = 1e-8;
+  const PeriodicWake periodic({wing}, c.wake, c.conv, s);
+  WakeMarcher m({wing}, c.wake, c.conv, s.wind, cutoff, P / 96);
+  for (int k = 0; k < N * 96; ++k) m.step();
+  const V q = wing.trajectory.position(m.time());
+  const V um = m.induced_velocity(q, 0), up = periodic.induced_velocity(q, m.time(), 0);
+  std::printf("far convection after 6 periods: %.3e m/s of %.3e m/s\n", norm(um - up), norm(up));
+  EXPECT_LT(norm(um - up), 0.01 * norm(up));
 }

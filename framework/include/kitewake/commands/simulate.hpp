@@ -8,6 +8,9 @@
 //    induced_velocity.png, loads.png, wake.vtk (the wake at t = time).
 //  - field_map: the induction factors a = u / |u_inf| of the whole wake on a
 //    plane grid at t = time (Fig. 7). DIR/field.csv, field.vtk, field.png.
+//  - wake_buildup: the wake marched from a vortex-free start (sim/wake_marcher.hpp)
+//    beside the periodic wake, as DUST's build-up in Fig. 6. DIR/buildup.csv,
+//    buildup.png, summary.json (with the last period's largest difference).
 // The trajectory CSV has the header t,x1,y1,z1,CL1,psi1[,x2,y2,z2,CL2,psi2]
 // and, with `anchor: moving`, xa,ya,za (the point each tether direction e_r
 // points away from, e.g. the dual kite's junction node).

@@ -36,7 +36,8 @@ struct PeriodicWing {
 
 struct PeriodicWakeSettings {
   Vec3<double> wind;            // uniform free stream u_inf
-  double near_wake_cutoff = 0;  // tau range of Eq. 19: [near_wake_cutoff, history]
+  double near_wake_cutoff = 0;  // T of Eq. 19: a wing sees its own wake for tau in [T, history]
+  double other_wake_start = 0;  // ... and the other wings' wakes (and a field point all wakes) from here
   double history = 0;
   bool induction_in_apparent_wind = false;
   QuadratureOptions quadrature;
