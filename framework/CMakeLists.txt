@@ -9,6 +9,7 @@ add_library(kitewake_framework SHARED
   src/adaptive_quadrature.cpp
   src/atomic_file.cpp
   src/csv.cpp
+  src/dae_integrator.cpp
   src/periodic_spline.cpp
   src/plot.cpp
   src/describe.cpp

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "kitewake/config/yaml_config.hpp"
@@ -160,4 +161,55 @@ TEST(SingleKite, ReelingOutAtConstantSpeedKeepsTheConstraintRowsZero) {
   expect_zero(r, *M.m, 1e-9);
   EXPECT_EQ(M.m->layout().states.size(), 10u);
   EXPECT_EQ(r.size(), 11u);
+}
+
+#include "kitewake/sim/dae_integrator.hpp"
+
+namespace {
+DaeIntegrator integrator(const Model& M, std::vector<double> theta, DaeIntegratorOptions opt = {}) {
+  DaeInputs in;
+  const std::size_t nu = M.m->layout().controls.size(), nw = M.m->layout().wings.size();
+  in.controls = [nu](double, std::span<double> u) { std::fill(u.begin(), u.end(), 0.0); (void)nu; };
+  in.induced = [nw](double) { return std::vector<V>(nw); };
+  in.theta = std::move(theta);
+  return DaeIntegrator(*M.m, in, opt);
+}
+}  // namespace
+
+TEST(DaeIntegrator, ConicalPendulumStaysOnItsCircleWithFifthOrderAccuracy) {
+  // The hand-solved conical pendulum, integrated for two revolutions: the
+  // wing must come back to the closed-form position, and the tether length
+  // must hold (Baumgarte-stabilized constraint, paper B Eq. 7).
+  Model M("{type: single_kite, cd0: 0, tether_density: 0, tether_drag_coefficient: 0, wind_speed: 0}");
+  const double g = 9.81, R = 30, h = 40, L = 50, w = std::sqrt(g / h), T = 2 * 2 * std::numbers::pi / w;
+  auto run = [&](double rtol) {
+    DaeIntegratorOptions opt;
+    opt.rtol = opt.atol = rtol;
+    const DaeIntegrator I = integrator(M, {L, 0.01}, opt);
+    std::vector<double> x{R, 0, -h, 0, w * R, 0, 0.0, 0.0}, z{40 * g / h};
+    double t = 0, step = 0.01, drift = 0;
+    while (t < T - 1e-12) {
+      double hh = std::min(step, T - t);
+      I.advance(t, x, z, hh);
+      step = hh;
+      drift = std::max(drift, std::abs(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - L));
+    }
+    const double err = std::hypot(x[0] - R * std::cos(w * t), x[1] - R * std::sin(w * t), x[2] + h);
+    return std::pair{err, drift};
+  };
+  const auto [e1, d1] = run(1e-6);
+  const auto [e2, d2] = run(1e-9);
+  std::printf("pendulum after two revolutions: error %.2e / %.2e m, drift %.2e / %.2e m (rtol 1e-6 / 1e-9)\n", e1, e2, d1, d2);
+  EXPECT_LT(e1, 1e-3);
+  EXPECT_LT(e2, 1e-6);
+  EXPECT_LT(d1, 1e-5);  // constraint drift over two revolutions, m
+  EXPECT_LT(d2, 1e-8);
+}
+
+TEST(DaeIntegrator, InconsistentStateIsAClearError) {
+  // A wing at the ground station (zero tether length): F = 0 cannot be solved.
+  Model M("{type: single_kite}");
+  const DaeIntegrator I = integrator(M, {100, 0.01});
+  std::vector<double> x{0, 0, 0, 0, 0, 0, 1.0, 0.0}, xd(8, 0.0), z{1.0};
+  EXPECT_THROW(I.initialize(0, x, xd, z), RunError);
 }
