@@ -102,6 +102,7 @@ DualKite::DualKite(const Parameters& p)
                                          "controls.CL1", "controls.psi1", "controls.CL2", "controls.psi2"});
   L.path_constraints = {"stress.main", "stress.secondary1", "stress.secondary2", "anticollision"};
   L.outputs = {"tether_force", "tension_secondary1", "tension_secondary2", "airspeed1", "airspeed2"};
+  L.invariants = {"length_error.main", "length_error.secondary1", "length_error.secondary2"};
   const double b = wing_.span();
   L.wings = {WingInfo{"wing1", b, wing_.aspect_ratio, wing_.span_efficiency},
              WingInfo{"wing2", b, wing_.aspect_ratio, wing_.span_efficiency}};
@@ -111,6 +112,15 @@ DualKite::DualKite(const Parameters& p)
   for (int k = 0; k < 8; ++k) {
     L.symmetry[wing_offset(0) + k] = wing_offset(1) + k;
     L.symmetry[wing_offset(1) + k] = wing_offset(0) + k;
+  }
+}
+
+void DualKite::invariants(std::span<const double> x, std::span<const double> theta, std::span<double> out) const {
+  const Vec3<double> q0{x[0], x[1], x[2]};
+  out[0] = norm(q0) - theta[0];
+  for (int i = 0; i < 2; ++i) {
+    const int o = wing_offset(i);
+    out[1 + i] = norm(Vec3<double>{x[o], x[o + 1], x[o + 2]} - q0) - theta[1];
   }
 }
 

@@ -28,6 +28,7 @@ class DualKite final : public KiteDynamicsT<DualKite> {
   explicit DualKite(const Parameters& p);
   static ParameterSpec parameters();
   const DaeLayout& layout() const override { return layout_; }
+  void invariants(std::span<const double> x, std::span<const double> theta, std::span<double> out) const override;
 
   template <class S>
   void dae_residual(const DaeArguments<S>& a, std::span<S> r) const;

@@ -73,6 +73,7 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
       for (const char* n : {"f.x", "f.y", "f.z"}) L.controls.push_back(var(n, "N", 0, 1e4));
     L.path_constraints = {"stress"};
     L.outputs = {"tether_force", "airspeed", "reel_out_power"};
+    L.invariants = {"length_error"};
     L.wings = {WingInfo{"wing", wing_.span(), wing_.aspect_ratio, wing_.span_efficiency}};
   }
 
@@ -85,6 +86,9 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
   }
 
   const DaeLayout& layout() const override { return layout_; }
+  void invariants(std::span<const double> x, std::span<const double> theta, std::span<double> out) const override {
+    out[0] = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - (reeling_ ? x[8] : theta[0]);
+  }
 
   template <class S>
   struct State {

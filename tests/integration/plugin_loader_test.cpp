@@ -56,7 +56,7 @@ TEST(PluginLoader, NotASharedObjectAtAll) {
 TEST(PluginLoader, AbiMismatchNamesBothVersions) {
   EXPECT_THAT(discover_error({bad("abi_mismatch")}),
               HasSubstr("kitewake_bad_abi_mismatch.so: ABI mismatch: plugin built for kitewake ABI 999, "
-                        "this kitewake " KITEWAKE_VERSION_STRING " has ABI 1; rebuild the plugin"));
+                        "this kitewake " KITEWAKE_VERSION_STRING " has ABI " + std::to_string(kAbiVersion) + "; rebuild the plugin"));
 }
 
 TEST(PluginLoader, EntryWithoutHandshakeIsNotAPlugin) {

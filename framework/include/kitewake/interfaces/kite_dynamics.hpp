@@ -45,6 +45,9 @@ struct DaeLayout {
   std::vector<std::string> residuals;    // names of the rows of F; states + algebraics many
   std::vector<std::string> path_constraints;  // names of h >= 0
   std::vector<std::string> outputs;           // names of scalar outputs (e.g. tether force)
+  // Position-level holonomic constraints, as length errors in m (|r| - l):
+  // what the index reduction no longer enforces, monitored as drift.
+  std::vector<std::string> invariants;
   std::vector<WingInfo> wings;                // the wake sources, in order
   // Role reversal (paper B Eq. 60): state i at t = T matches state symmetry[i]
   // at t = 0. Empty when the model has no such symmetry.
@@ -84,6 +87,10 @@ class KITEWAKE_API KiteDynamics : public Component {
   virtual void wing_states(const DaeArguments<S>& a, std::span<WingState<S>> out) const = 0;
   KITEWAKE_FOR_EACH_SCALAR(KITEWAKE_DYNAMICS_VIRTUALS)
 #undef KITEWAKE_DYNAMICS_VIRTUALS
+  // layout().invariants.size() values; for monitoring only (double).
+  virtual void invariants(std::span<const double> x, std::span<const double> theta, std::span<double> out) const {
+    (void)x, (void)theta, (void)out;
+  }
 };
 
 // What a plugin author derives from: four templates in the derived class,

@@ -17,7 +17,7 @@
 
 namespace kitewake {
 
-inline constexpr std::uint32_t kAbiVersion = 1;
+inline constexpr std::uint32_t kAbiVersion = 2;  // 2: KiteDynamics::invariants
 inline constexpr std::uint32_t kHandshakeMagic = 0x4b57504cu;  // "KWPL"
 // The single exported symbol of a plugin library.
 inline constexpr const char* kEntrySymbol = "kitewake_plugin_entry_v1";
