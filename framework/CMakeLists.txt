@@ -20,6 +20,7 @@ add_library(kitewake_framework SHARED
   src/registry.cpp
   src/scenario.cpp
   src/simulate.cpp
+  src/simulate_marching.cpp
   src/steady.cpp
   src/text.cpp
   src/trevisi_lifting_line.cpp

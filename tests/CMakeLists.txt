@@ -108,3 +108,10 @@ cli_test(simulate_reports_missing_keys 2 "simulate.period: required.*simulate.ne
 add_test(NAME cli.simulate_wake_buildup
   COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && for f in buildup.csv buildup.png summary.json; do test -s \"$3/$f\" || exit 1; done && grep -q last_period_max_difference \"$3/summary.json\"" _
     ${_kw} ${_ex}/simulate_wake_buildup.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_buildup)
+add_test(NAME cli.simulate_time_marching
+  COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && for f in timeseries.csv timeseries.png summary.json; do test -s \"$3/$f\" || exit 1; done && grep -q '\"status\": \"ok\"' \"$3/summary.json\" && ! grep -qi nan \"$3/timeseries.csv\"" _
+    ${_kw} ${_ex}/single_kite_marching.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_marching)
+cli_test(simulate_inconsistent_initial_state 2 "simulate.initial_state: the initial state violates length_error by"
+  ${_kw} simulate ${_cfg}/simulate_inconsistent.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+cli_test(simulate_unknown_initial_state_name 2 "simulate.initial_state: 'qx' is neither a state nor a parameter of single_kite"
+  ${_kw} simulate ${_cfg}/simulate_unknown_state.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)

@@ -22,10 +22,20 @@ namespace kitewake {
 
 ParameterSpec simulate_spec() {
   ParameterSpec s("Settings of `kitewake simulate`: wings on a prescribed periodic orbit and their wake.");
-  s.enumeration("mode", {"periodic_orbit", "field_map", "wake_buildup"}, "periodic_orbit",
+  s.enumeration("mode", {"periodic_orbit", "field_map", "wake_buildup", "time_marching"}, "periodic_orbit",
                 "periodic_orbit: induced velocities and loads over one period of the periodic wake; field_map: "
                 "induction factors on a plane at one instant; wake_buildup: the wake marched from a vortex-free "
-                "start over `periods` periods, beside the periodic wake (paper B Fig. 6).");
+                "start over `periods` periods, beside the periodic wake (paper B Fig. 6); time_marching: the "
+                "scenario's dynamics integrated in time (Radau IIA) with controls from a time series, coupled with "
+                "the wake it sheds when wake and convection are given.");
+  s.real("duration", 0, "s", "time_marching: simulated time (required).").at_least(0);
+  s.real("output_interval", 0.05, "s", "time_marching: interval of the rows of timeseries.csv.").above(0);
+  s.string("controls", "", "time_marching: CSV with t and the model's control names (default: all zero).");
+  s.options("initial_state", "time_marching: initial values of states and parameters by name (others: the "
+                              "model's nominal values), e.g. {q.x: 300, l: 400}.");
+  s.real("rtol", 1e-6, "1", "time_marching: relative tolerance of the integrator.").above(0);
+  s.real("atol", 1e-6, "1", "time_marching: absolute tolerance of the integrator.").above(0);
+  s.real("max_step", 0.05, "s", "time_marching: largest integrator step.").above(0);
   s.integer("steps_per_period", 200, "wake_buildup: time steps per period (one element shed per wing and step).")
       .at_least(8);
   s.string("trajectory", "", "CSV of one period of the orbit (header: see `kitewake simulate --help`), relative to this file.");
@@ -161,10 +171,13 @@ void write_wake_vtk(const fs::path& file, const PeriodicWake& w, double t) {
 
 }  // namespace
 
+void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& out);  // simulate_marching.cpp
+
 void run_simulate(const Scenario& sc, const fs::path& out) {
   const auto& section = sc.root.get_component("simulate");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'simulate:' section");
   const Parameters& p = *section.parameters;
+  if (p.get_string("mode") == "time_marching") return run_time_marching(sc, p, out);
   std::vector<std::string> missing;
   for (const char* k : {"trajectory", "period", "wind", "near_wake_cutoff"})
     if (!p.given(k)) missing.push_back(key(sc, p, k) + ": required");

@@ -213,3 +213,23 @@ TEST(DaeIntegrator, InconsistentStateIsAClearError) {
   std::vector<double> x{0, 0, 0, 0, 0, 0, 1.0, 0.0}, xd(8, 0.0), z{1.0};
   EXPECT_THROW(I.initialize(0, x, xd, z), RunError);
 }
+
+TEST(DaeIntegrator, BaumgarteKeepsTheConstraintDriftBoundedOverManyRevolutions) {
+  // 50 revolutions of the conical pendulum at rtol 1e-6: the tether-length
+  // error (paper B Eq. 5) stays below 1e-8 m and does not grow.
+  Model M("{type: single_kite, cd0: 0, tether_density: 0, tether_drag_coefficient: 0, wind_speed: 0}");
+  const double g = 9.81, R = 30, h = 40, L = 50, w = std::sqrt(g / h), rev = 2 * std::numbers::pi / w;
+  const DaeIntegrator I = integrator(M, {L, 0.01});
+  std::vector<double> x{R, 0, -h, 0, w * R, 0, 0.0, 0.0}, z{40 * g / h};
+  double t = 0, step = 0.01, early = 0, late = 0;
+  while (t < 50 * rev) {
+    double hh = step;
+    I.advance(t, x, z, hh);
+    step = hh;
+    const double drift = std::abs(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - L);
+    (t < 10 * rev ? early : late) = std::max(t < 10 * rev ? early : late, drift);
+  }
+  std::printf("constraint drift: first 10 revolutions %.2e m, last 40 %.2e m\n", early, late);
+  EXPECT_LT(late, 1e-8);
+  EXPECT_LT(late, 2 * early + 1e-12);
+}

@@ -1,0 +1,263 @@
+// kitewake simulate, mode time_marching: the kite DAE integrated in time
+// (sim/dae_integrator.hpp) with controls from a time series, coupled with
+// the wake it sheds from a vortex-free start (paper B Eq. 18-23 in discrete
+// form: one element per wing and step, rigid convection fixed at shedding).
+// The induced velocity at each wing is held over a step (explicit coupling).
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "kitewake/commands/simulate.hpp"
+#include "kitewake/core/atomic_file.hpp"
+#include "kitewake/core/error.hpp"
+#include "kitewake/io/csv.hpp"
+#include "kitewake/io/plot.hpp"
+#include "kitewake/sim/dae_integrator.hpp"
+
+namespace fs = std::filesystem;
+
+namespace kitewake {
+
+namespace {
+
+struct ShedElement {
+  WakeElement<double> e;
+  Vec3<double> velocity;
+  double ds, born;
+  int wing;
+};
+
+// Linear interpolation of a controls table, held constant outside it.
+class ControlSeries {
+ public:
+  ControlSeries(const fs::path& file, const std::vector<VariableInfo>& controls) {
+    std::vector<std::string> cols{"t"};
+    for (const auto& c : controls) cols.push_back(c.name);
+    const CsvTable t = CsvTable::read(file, cols);
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      if (r > 0 && !(t.number(r, "t") > t_.back()))
+        throw InputError(fmt::format("{}: t = {} does not increase", t.where(r), t.number(r, "t")));
+      t_.push_back(t.number(r, "t"));
+      std::vector<double> row;
+      for (const auto& c : controls) row.push_back(t.number(r, c.name));
+      u_.push_back(row);
+    }
+    if (t_.empty()) throw InputError(file.string() + ": no control samples");
+  }
+  void at(double t, std::span<double> u) const {
+    const auto it = std::upper_bound(t_.begin(), t_.end(), t);
+    if (it == t_.begin()) return std::copy(u_.front().begin(), u_.front().end(), u.begin()), void();
+    if (it == t_.end()) return std::copy(u_.back().begin(), u_.back().end(), u.begin()), void();
+    const std::size_t i = static_cast<std::size_t>(it - t_.begin());
+    const double s = (t - t_[i - 1]) / (t_[i] - t_[i - 1]);
+    for (std::size_t k = 0; k < u.size(); ++k) u[k] = (1 - s) * u_[i - 1][k] + s * u_[i][k];
+  }
+
+ private:
+  std::vector<double> t_;
+  std::vector<std::vector<double>> u_;
+};
+
+}  // namespace
+
+void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& out) {
+  auto key = [&](const std::string& name) {
+    const auto& loc = p.location(name);
+    return (loc.file.empty() ? sc.file.string() : loc.to_string()) + ": simulate." + name;
+  };
+  if (!sc.has("dynamics")) throw InputError(sc.file.string() + ": dynamics: required for time_marching (e.g. single_kite)");
+  if (!p.given("duration")) throw InputError(key("duration") + ": required for time_marching");
+  const bool coupled = sc.has("wake") || sc.has("convection");
+  if (coupled && (!sc.has("wake") || !sc.has("convection")))
+    throw InputError(sc.file.string() + ": time_marching with a wake needs both wake and convection");
+  if (coupled && !(p.get_real("near_wake_cutoff") > 0))
+    throw InputError(key("near_wake_cutoff") + ": must be positive when the wake is coupled");
+
+  auto model = sc.registry->create_as<KiteDynamics>(sc.root.get_component("dynamics"), ComponentKind::dynamics,
+                                                    "kite dynamics");
+  const DaeLayout& L = model->layout();
+  std::shared_ptr<ElementWakeModel> wake;
+  std::shared_ptr<ConvectionLaw> conv;
+  if (coupled) {
+    wake = sc.registry->create_as<ElementWakeModel>(sc.root.get_component("wake"), ComponentKind::wake, "element wake");
+    conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
+                                                 "convection law");
+  }
+  // Initial state and parameters: nominal values, overridden by name.
+  std::vector<double> x, theta;
+  for (const auto& v : L.states) x.push_back(v.nominal);
+  for (const auto& v : L.parameters) theta.push_back(v.nominal);
+  for (const auto& [name, value] : p.get_options("initial_state")) {
+    const double* d = std::get_if<double>(&value);
+    const std::int64_t* i = std::get_if<std::int64_t>(&value);
+    if (!d && !i) throw InputError(key("initial_state") + "." + name + ": expected a number");
+    const double v = d ? *d : static_cast<double>(*i);
+    bool found = false;
+    for (std::size_t k = 0; k < L.states.size(); ++k)
+      if (L.states[k].name == name) x[k] = v, found = true;
+    for (std::size_t k = 0; k < L.parameters.size(); ++k)
+      if (L.parameters[k].name == name) theta[k] = v, found = true;
+    if (!found) throw InputError(key("initial_state") + ": '" + name + "' is neither a state nor a parameter of " +
+                                 sc.root.get_component("dynamics").type);
+  }
+  // Inconsistent initial positions (constraints violated) are refused.
+  std::vector<double> inv(L.invariants.size());
+  model->invariants(x, theta, inv);
+  for (std::size_t k = 0; k < inv.size(); ++k)
+    if (std::abs(inv[k]) > 1e-3)
+      throw InputError(fmt::format("{}: the initial state violates {} by {:.4g} m (tolerance 1e-3 m)", key("initial_state"),
+                                   L.invariants[k], inv[k]));
+
+  std::unique_ptr<ControlSeries> controls;
+  if (!p.get_string("controls").empty()) {
+    const fs::path rel(p.get_string("controls"));
+    controls = std::make_unique<ControlSeries>(rel.is_absolute() ? rel : fs::absolute(sc.file).parent_path() / rel, L.controls);
+  }
+  std::vector<Vec3<double>> induced(L.wings.size());
+  DaeInputs in;
+  in.controls = [&](double t, std::span<double> u) {
+    if (controls) controls->at(t, u);
+    else std::fill(u.begin(), u.end(), 0.0);
+  };
+  in.induced = [&](double) { return induced; };
+  in.theta = theta;
+  DaeIntegratorOptions opt;
+  opt.rtol = p.get_real("rtol");
+  opt.atol = p.get_real("atol");
+  opt.max_step = p.get_real("max_step");
+  const DaeIntegrator integ(*model, in, opt);
+  std::vector<double> xdot(L.states.size(), 0.0), z;
+  for (const auto& v : L.algebraics) z.push_back(v.nominal);
+  integ.initialize(0.0, x, xdot, z);
+
+  std::vector<std::string> cols{"t"};
+  for (const auto* g : {&L.states, &L.algebraics})
+    for (const auto& v : *g) cols.push_back(v.name);
+  for (const auto& o : L.outputs) cols.push_back(o);
+  for (const auto& i : L.invariants) cols.push_back(i);
+  for (std::size_t i = 0; i < L.wings.size(); ++i)
+    for (const char* c : {"x", "y", "z"}) cols.push_back(fmt::format("induced_{}_{}", c, i + 1));
+  std::vector<std::vector<double>> rows;
+  std::vector<ShedElement> elements;
+  const double cutoff = p.get_real("near_wake_cutoff");
+  std::vector<double> u(L.controls.size()), outputs(L.outputs.size());
+  std::vector<WingState<double>> ws(L.wings.size());
+  auto args_at = [&](double t, const std::vector<double>& xs, const std::vector<double>& zs) {
+    in.controls(t, u);
+    DaeArguments<double> a;
+    a.time = t, a.xdot = xdot, a.x = xs, a.u = u, a.z = zs, a.theta = theta, a.induced = induced;
+    return a;
+  };
+  auto args = [&](double t) { return args_at(t, x, z); };
+  auto record = [&](double t) {
+    std::vector<double> row{t};
+    row.insert(row.end(), x.begin(), x.end());
+    row.insert(row.end(), z.begin(), z.end());
+    model->outputs(args(t), outputs);
+    row.insert(row.end(), outputs.begin(), outputs.end());
+    model->invariants(x, theta, inv);
+    row.insert(row.end(), inv.begin(), inv.end());
+    for (const auto& w : induced) row.insert(row.end(), {w.x, w.y, w.z});
+    rows.push_back(row);
+  };
+  auto induced_at = [&](const Vec3<double>& q, int observer, double t) {
+    Vec3<double> s{};
+    for (const auto& el : elements) {
+      const double age = t - el.born;
+      const bool own = el.wing == observer;
+      if (own && age < cutoff) continue;
+      s += wake->element_velocity(q, el.e, ElementTag{age, own}) * el.ds;
+    }
+    return s;
+  };
+
+  const double duration = p.get_real("duration"), every = p.get_real("output_interval");
+  double t = 0, h = std::min(0.01, opt.max_step), next_out = 0, max_drift = 0;
+  int steps = 0;
+  nlohmann::json summary;
+  summary["mode"] = "time_marching";
+  summary["dynamics"] = sc.root.get_component("dynamics").type;
+  summary["wake_coupled"] = coupled;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto finish = [&](const std::string& status) {
+    write_csv(out / "timeseries.csv", cols, rows);
+    summary["status"] = status;
+    summary["final_time_s"] = t;
+    summary["steps"] = steps;
+    summary["elements"] = elements.size();
+    summary["max_constraint_drift_m"] = max_drift;
+    summary["cpu_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  };
+  try {
+    while (t < duration - 1e-12) {
+      if (t >= next_out - 1e-12) {
+        record(t);
+        next_out += every;
+      }
+      if (coupled) {
+        model->wing_states(args(t), ws);
+        for (std::size_t i = 0; i < ws.size(); ++i) induced[i] = induced_at(ws[i].position, static_cast<int>(i), t);
+      }
+      const double t_old = t;
+      const std::vector<double> x_old = x, z_old = z;
+      double h_try = std::min({h, duration - t, next_out - t + 1e-12});
+      if (h_try < 1e-12) h_try = std::min(h, duration - t);
+      const double taken = integ.advance(t, x, z, h_try);
+      h = h_try;
+      ++steps;
+      model->invariants(x, theta, inv);
+      for (double v : inv) max_drift = std::max(max_drift, std::abs(v));
+      if (coupled) {
+        // Shed the step's elements from the state at its start (kinematic
+        // apparent wind plus the induction held over the step).
+        model->wing_states(args_at(t_old, x_old, z_old), ws);
+        for (auto& el : elements) el.e.position += el.velocity * taken;
+        for (std::size_t i = 0; i < ws.size(); ++i) {
+          SheddingInput<double> si;
+          si.wing_position = ws[i].position;
+          si.apparent_wind = ws[i].apparent_wind;
+          si.lift_direction = ws[i].lift_direction;
+          si.lift_coefficient = ws[i].lift_coefficient;
+          si.span = L.wings[i].span;
+          si.aspect_ratio = L.wings[i].aspect_ratio;
+          si.span_efficiency = L.wings[i].span_efficiency;
+          ConvectionInput<double> ci;
+          ci.wind = ws[i].wind;
+          ci.induced = induced[i];
+          ci.lift_coefficient = ws[i].lift_coefficient;
+          ci.airspeed = norm(ws[i].apparent_wind);
+          ci.aspect_ratio = si.aspect_ratio;
+          ci.span_efficiency = si.span_efficiency;
+          ShedElement el{wake->shed(si), conv->convection_velocity(ci), norm(ws[i].apparent_wind) * taken,
+                         t_old + 0.5 * taken, static_cast<int>(i)};
+          el.e.position += el.velocity * (0.5 * taken);
+          elements.push_back(el);
+        }
+      }
+    }
+    record(t);
+  } catch (const RunError& e) {
+    summary["error"] = e.what();
+    finish("failed");
+    throw RunError(fmt::format("time marching stopped at t = {:.6g} s: {} (results up to then are in {})", t, e.what(),
+                               out.string()));
+  }
+  finish("ok");
+  PlotFigure fig;
+  fig.title = fmt::format("{} over {} s", sc.root.get_component("dynamics").type, duration);
+  fig.xlabel = "t [s]";
+  const std::size_t first_output = 1 + L.states.size() + L.algebraics.size();
+  for (std::size_t k = 0; k < L.outputs.size() + L.invariants.size(); ++k) {
+    PlotSeries s{cols[first_output + k], {}, {}, "line"};
+    for (const auto& r : rows) s.x.push_back(r[0]), s.y.push_back(r[first_output + k]);
+    fig.panels.push_back({cols[first_output + k], {s}});
+  }
+  write_plot_png(out / "timeseries.png", fig);
+}
+
+}  // namespace kitewake

@@ -1,0 +1,5 @@
+dynamics: single_kite
+simulate:
+  mode: time_marching
+  duration: 1
+  initial_state: {qx: 500}
