@@ -115,3 +115,5 @@ cli_test(simulate_inconsistent_initial_state 2 "simulate.initial_state: the init
   ${_kw} simulate ${_cfg}/simulate_inconsistent.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 cli_test(simulate_unknown_initial_state_name 2 "simulate.initial_state: 'qx' is neither a state nor a parameter of single_kite"
   ${_kw} simulate ${_cfg}/simulate_unknown_state.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+cli_test(simulate_zero_airspeed 2 "simulate.initial_state: no consistent start: t = 0 s: the model's residual is not finite at this state \\(e.g. zero airspeed"
+  ${_kw} simulate ${_cfg}/simulate_zero_airspeed.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)

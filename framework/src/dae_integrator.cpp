@@ -79,7 +79,9 @@ void DaeIntegrator::initialize(double t, std::span<const double> x, std::span<do
   for (int it = 0; it < 30; ++it) {
     const auto r = residual(t, xdot, x, z);
     Eigen::VectorXd R = Eigen::Map<const Eigen::VectorXd>(r.data(), m);
-    if (!finite(R)) throw RunError(fmt::format("t = {} s: the residual is not finite at this state", t));
+    if (!finite(R))
+      throw RunError(fmt::format("t = {} s: the model's residual is not finite at this state (e.g. zero airspeed: "
+                                 "no lift direction; or a wing at its tether anchor)", t));
     jacobians(t, xdot, x, z, Fxdot, Fx, Fz);
     Eigen::MatrixXd J(m, m);
     for (std::size_t i = 0; i < m; ++i) {

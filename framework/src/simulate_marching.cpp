@@ -132,7 +132,11 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
   const DaeIntegrator integ(*model, in, opt);
   std::vector<double> xdot(L.states.size(), 0.0), z;
   for (const auto& v : L.algebraics) z.push_back(v.nominal);
-  integ.initialize(0.0, x, xdot, z);
+  try {
+    integ.initialize(0.0, x, xdot, z);
+  } catch (const RunError& e) {
+    throw InputError(key("initial_state") + ": no consistent start: " + e.what());
+  }
 
   std::vector<std::string> cols{"t"};
   for (const auto* g : {&L.states, &L.algebraics})

@@ -8,3 +8,6 @@ target_link_libraries(wake_element_benchmark PRIVATE kitewake::framework benchma
 add_executable(dynamics_benchmark dynamics_benchmark.cpp)
 target_link_libraries(dynamics_benchmark PRIVATE kitewake::framework benchmark::benchmark)
 add_dependencies(dynamics_benchmark dual_kite)
+add_executable(simulation_benchmark simulation_benchmark.cpp)
+target_link_libraries(simulation_benchmark PRIVATE kitewake::framework benchmark::benchmark)
+add_dependencies(simulation_benchmark single_kite vortex_wake convection)
