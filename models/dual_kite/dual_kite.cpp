@@ -49,18 +49,9 @@ ParameterSpec DualKite::parameters() {
 
 DualKite::DualKite(const Parameters& p)
     : k_(p),
-      wing_(k_.wing),
       wind_(p),
-      rho_(k_.air_density),
-      g_(k_.gravity),
-      tether_density_(k_.tether_density),
-      tether_cd_(k_.tether_drag_coefficient),
-      kappa_(k_.baumgarte),
-      stress_limit_(k_.stress_limit),
       anticollision_(p.get_real("anticollision_factor")),
-      tether_elements_(k_.tether_drag_elements),
       fictitious_(k_.fictitious_forces) {
-
   // Nominal point: paper B's (AWEbox's) circular initial guess: node 0 at
   // 600 m along 30 deg elevation, wings on a 25 deg cone of l_s = 120 m at 30 m/s.
   const double lt = 600, ls = 120, cone = 25 * kPi / 180, el = 30 * kPi / 180, vg = 30;
@@ -103,9 +94,9 @@ DualKite::DualKite(const Parameters& p)
   L.path_constraints = {"stress.main", "stress.secondary1", "stress.secondary2", "anticollision"};
   L.outputs = {"tether_force", "tension_secondary1", "tension_secondary2", "airspeed1", "airspeed2"};
   L.invariants = {"length_error.main", "length_error.secondary1", "length_error.secondary2"};
-  const double b = wing_.span();
-  L.wings = {WingInfo{"wing1", b, wing_.aspect_ratio, wing_.span_efficiency},
-             WingInfo{"wing2", b, wing_.aspect_ratio, wing_.span_efficiency}};
+  const double b = k_.wing.span();
+  L.wings = {WingInfo{"wing1", b, k_.wing.aspect_ratio, k_.wing.span_efficiency},
+             WingInfo{"wing2", b, k_.wing.aspect_ratio, k_.wing.span_efficiency}};
   // Role reversal (paper B Eq. 60): wing 1's states with wing 2's.
   L.symmetry.resize(L.states.size());
   for (int k = 0; k < 6; ++k) L.symmetry[k] = k;
@@ -137,14 +128,14 @@ DualKite::Forces<S> DualKite::forces(const DaeArguments<S>& a) const {
   const Vec3<S> q0 = vec(a.x, kQ0), v0 = vec(a.x, kDq0), zero{};
   const S dt = a.theta[2], ds = a.theta[3];
   // Main tether: ground (fixed) to node 0; its lower share goes to the ground.
-  f.node0 += lumped_tether_drag(zero, zero, q0, v0, dt, tether_cd_, rho_, tether_elements_, wind_).upper;
+  f.node0 += lumped_tether_drag(zero, zero, q0, v0, dt, k_.tether_drag_coefficient, k_.air_density, k_.tether_drag_elements, wind_).upper;
   for (int i = 0; i < 2; ++i) {
     const int o = wing_offset(i);
     const Vec3<S> qi = vec(a.x, o), vi = vec(a.x, o + 3);
-    const auto td = lumped_tether_drag(q0, v0, qi, vi, ds, tether_cd_, rho_, tether_elements_, wind_);
+    const auto td = lumped_tether_drag(q0, v0, qi, vi, ds, k_.tether_drag_coefficient, k_.air_density, k_.tether_drag_elements, wind_);
     f.node0 += td.lower;
     const Vec3<S> er = (qi - q0) / norm(qi - q0);  // Eq. 13
-    f.aero[i] = wing_aerodynamics(wing_, rho_, wind_.at(qi), a.induced[i], vi, er, a.x[o + 6], a.x[o + 7]);
+    f.aero[i] = wing_aerodynamics(k_.wing, k_.air_density, wind_.at(qi), a.induced[i], vi, er, a.x[o + 6], a.x[o + 7]);
     f.wing[i] = f.aero[i].force + td.upper;
     if (fictitious_) f.wing[i] += vec(a.u, 4 + 3 * i);
   }
@@ -158,8 +149,8 @@ void DualKite::dae_residual(const DaeArguments<S>& a, std::span<S> r) const {
   const Vec3<S> q0 = vec(a.x, kQ0), v0 = vec(a.x, kDq0), a0 = vec(a.xdot, kDq0);
   const Vec3<S> ez{S(0.0), S(0.0), S(1.0)};
   // Tether inertia (Eq. 8): M_t = mu_t l_t / 3, M_s = mu_s l_s / 3, mu = rho_t pi d^2 / 4.
-  const S Mt = tether_density_ * kPi / 4 * dt * dt * lt / 3.0;
-  const S Ms = tether_density_ * kPi / 4 * ds * ds * ls / 3.0;
+  const S Mt = k_.tether_density * kPi / 4 * dt * dt * lt / 3.0;
+  const S Ms = k_.tether_density * kPi / 4 * ds * ds * ls / 3.0;
   const auto f = forces(a);
   Vec3<S> q[2], v[2], acc[2];
   for (int i = 0; i < 2; ++i) {
@@ -173,17 +164,17 @@ void DualKite::dae_residual(const DaeArguments<S>& a, std::span<S> r) const {
   // Momentum (Eq. 7-9): M ddq - F_ext + grad(c)^T lambda = 0.
   const S l0 = a.z[0];
   const Vec3<S> r1 = q[0] - q0, r2 = q[1] - q0;
-  const Vec3<S> m0 = a0 * (Mt + 2.0 * Ms) + (acc[0] + acc[1]) * (0.5 * Ms) - f.node0 + ez * (1.5 * g_ * (Mt + 2.0 * Ms)) +
+  const Vec3<S> m0 = a0 * (Mt + 2.0 * Ms) + (acc[0] + acc[1]) * (0.5 * Ms) - f.node0 + ez * (1.5 * k_.gravity * (Mt + 2.0 * Ms)) +
                      q0 * l0 - r1 * a.z[1] - r2 * a.z[2];
   for (int c = 0; c < 3; ++c) r[9 + c] = m0[c];
   for (int i = 0; i < 2; ++i) {
     const Vec3<S> ri = i == 0 ? r1 : r2;
-    const Vec3<S> mi = a0 * (0.5 * Ms) + acc[i] * (Ms + wing_.mass) - f.wing[i] + ez * (g_ * (wing_.mass + 1.5 * Ms)) +
+    const Vec3<S> mi = a0 * (0.5 * Ms) + acc[i] * (Ms + k_.wing.mass) - f.wing[i] + ez * (k_.gravity * (k_.wing.mass + 1.5 * Ms)) +
                        ri * a.z[1 + i];
     for (int c = 0; c < 3; ++c) r[12 + 3 * i + c] = mi[c];
   }
   // Holonomic constraints (Eq. 5), index-reduced with Baumgarte stabilization.
-  const double k = kappa_, k2 = kappa_ * kappa_;
+  const double k = k_.baumgarte, k2 = k_.baumgarte * k_.baumgarte;
   r[18] = dot(q0, a0) + dot(v0, v0) + 2.0 * k * dot(q0, v0) + k2 * 0.5 * (dot(q0, q0) - lt * lt);
   for (int i = 0; i < 2; ++i) {
     const Vec3<S> ri = i == 0 ? r1 : r2, vi = v[i] - v0, ai = acc[i] - a0;
@@ -203,12 +194,12 @@ void DualKite::dae_path_constraints(const DaeArguments<S>& a, std::span<S> h) co
   const Vec3<S> q0 = vec(a.x, kQ0), q1 = vec(a.x, wing_offset(0)), q2 = vec(a.x, wing_offset(1));
   const S dt = a.theta[2], ds = a.theta[3];
   // Tether stress (Eq. 36), tension = lambda times the segment length.
-  h[0] = kPi * dt * dt * stress_limit_ - 4.0 * a.z[0] * norm(q0);
-  h[1] = kPi * ds * ds * stress_limit_ - 4.0 * a.z[1] * norm(q1 - q0);
-  h[2] = kPi * ds * ds * stress_limit_ - 4.0 * a.z[2] * norm(q2 - q0);
+  h[0] = kPi * dt * dt * k_.stress_limit - 4.0 * a.z[0] * norm(q0);
+  h[1] = kPi * ds * ds * k_.stress_limit - 4.0 * a.z[1] * norm(q1 - q0);
+  h[2] = kPi * ds * ds * k_.stress_limit - 4.0 * a.z[2] * norm(q2 - q0);
   // Anticollision: the wings at least anticollision_factor spans apart (Eq. 36
   // prints the difference the other way round).
-  const double dmin = anticollision_ * wing_.span();
+  const double dmin = anticollision_ * k_.wing.span();
   h[3] = dot(q2 - q1, q2 - q1) - dmin * dmin;
 }
 

@@ -50,10 +50,8 @@ class DualKite final : public KiteDynamicsT<DualKite> {
   Forces<S> forces(const DaeArguments<S>& a) const;
 
   KiteParameters k_;
-  WingProperties wing_;
   WindProfile wind_;
-  double rho_, g_, tether_density_, tether_cd_, kappa_, stress_limit_, anticollision_;
-  int tether_elements_;
+  double anticollision_;
   bool fictitious_;
   DaeLayout layout_;
 };

@@ -38,18 +38,7 @@ VariableInfo var(const char* name, const char* unit, double nominal, double scal
 class SingleKite final : public KiteDynamicsT<SingleKite> {
  public:
   explicit SingleKite(const Parameters& p)
-      : k_(p),
-        wing_(k_.wing),
-        wind_(p),
-        rho_(k_.air_density),
-        g_(k_.gravity),
-        tether_density_(k_.tether_density),
-        tether_cd_(k_.tether_drag_coefficient),
-        kappa_(k_.baumgarte),
-        stress_limit_(k_.stress_limit),
-        elements_(k_.tether_drag_elements),
-        reeling_(p.get_bool("reeling")),
-        fictitious_(k_.fictitious_forces) {
+      : k_(p), wind_(p), reeling_(p.get_bool("reeling")), fictitious_(k_.fictitious_forces) {
     // Nominal: 400 m of tether at 30 deg elevation, crosswind at 40 m/s.
     const double l = 400, el = kPi / 6, v = 40;
     auto& L = layout_;
@@ -74,7 +63,7 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
     L.path_constraints = {"stress"};
     L.outputs = {"tether_force", "airspeed", "reel_out_power"};
     L.invariants = {"length_error"};
-    L.wings = {WingInfo{"wing", wing_.span(), wing_.aspect_ratio, wing_.span_efficiency}};
+    L.wings = {WingInfo{"wing", k_.wing.span(), k_.wing.aspect_ratio, k_.wing.span_efficiency}};
   }
 
   static ParameterSpec parameters() {
@@ -110,15 +99,15 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
   }
   template <class S>
   WingAero<S> aero(const DaeArguments<S>& a, const State<S>& s) const {
-    return wing_aerodynamics(wing_, rho_, wind_.at(s.q), a.induced[0], s.v, s.q / norm(s.q), a.x[6], a.x[7]);
+    return wing_aerodynamics(k_.wing, k_.air_density, wind_.at(s.q), a.induced[0], s.v, s.q / norm(s.q), a.x[6], a.x[7]);
   }
 
   template <class S>
   void dae_residual(const DaeArguments<S>& a, std::span<S> r) const {
     const State<S> s = state(a);
-    const S mt = tether_density_ * kPi / 4 * s.d * s.d * s.l;
+    const S mt = k_.tether_density * kPi / 4 * s.d * s.d * s.l;
     const Vec3<S> zero{};
-    Vec3<S> f = aero(a, s).force + lumped_tether_drag(zero, zero, s.q, s.v, s.d, tether_cd_, rho_, elements_, wind_).upper;
+    Vec3<S> f = aero(a, s).force + lumped_tether_drag(zero, zero, s.q, s.v, s.d, k_.tether_drag_coefficient, k_.air_density, k_.tether_drag_elements, wind_).upper;
     if (fictitious_) {
       const int k = reeling_ ? 3 : 2;
       f += Vec3<S>{a.u[k], a.u[k + 1], a.u[k + 2]};
@@ -126,12 +115,12 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
     const Vec3<S> ez{S(0.0), S(0.0), S(1.0)};
     const S lambda = a.z[0];
     for (int c = 0; c < 3; ++c) r[c] = a.xdot[c] - a.x[3 + c];
-    const Vec3<S> m = s.a * (wing_.mass + mt / 3.0) - f + ez * (g_ * (wing_.mass + 0.5 * mt)) + s.q * lambda;
+    const Vec3<S> m = s.a * (k_.wing.mass + mt / 3.0) - f + ez * (k_.gravity * (k_.wing.mass + 0.5 * mt)) + s.q * lambda;
     for (int c = 0; c < 3; ++c) r[3 + c] = m[c];
     const S c = 0.5 * (dot(s.q, s.q) - s.l * s.l);
     const S cdot = dot(s.q, s.v) - s.l * s.dl;
     const S cddot = dot(s.q, s.a) + dot(s.v, s.v) - s.dl * s.dl - s.l * s.ddl;
-    r[6] = cddot + 2.0 * kappa_ * cdot + kappa_ * kappa_ * c;
+    r[6] = cddot + 2.0 * k_.baumgarte * cdot + k_.baumgarte * k_.baumgarte * c;
     r[7] = a.xdot[6] - a.u[0];
     r[8] = a.xdot[7] - a.u[1];
     if (reeling_) {
@@ -142,7 +131,7 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
   template <class S>
   void dae_path_constraints(const DaeArguments<S>& a, std::span<S> h) const {
     const State<S> s = state(a);
-    h[0] = kPi * s.d * s.d * stress_limit_ - 4.0 * a.z[0] * norm(s.q);
+    h[0] = kPi * s.d * s.d * k_.stress_limit - 4.0 * a.z[0] * norm(s.q);
   }
   template <class S>
   void dae_outputs(const DaeArguments<S>& a, std::span<S> o) const {
@@ -165,10 +154,7 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
 
  private:
   KiteParameters k_;
-  WingProperties wing_;
   WindProfile wind_;
-  double rho_, g_, tether_density_, tether_cd_, kappa_, stress_limit_;
-  int elements_;
   bool reeling_, fictitious_;
   DaeLayout layout_;
 };
