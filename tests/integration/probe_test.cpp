@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 
@@ -18,7 +19,12 @@ using V = Vec3<double>;
 constexpr double pi = std::numbers::pi;
 
 namespace {
-std::string dir() { return ::testing::TempDir(); }
+// A directory of this test's own: ctest runs the tests in parallel.
+std::string dir() {
+  const std::string d = ::testing::TempDir() + "kitewake_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "/";
+  std::filesystem::create_directories(d);
+  return d;
+}
 std::string write(const std::string& name, const std::string& text) {
   std::ofstream(dir() + name) << text;
   return dir() + name;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 
@@ -20,9 +21,15 @@ using V = Vec3<double>;
 constexpr double pi = std::numbers::pi;
 
 namespace {
+// A directory of this test's own: ctest runs the tests in parallel.
+std::string dir() {
+  const std::string d = ::testing::TempDir() + "kitewake_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "/";
+  std::filesystem::create_directories(d);
+  return d;
+}
 std::string write(const std::string& name, const std::string& text) {
-  std::ofstream(::testing::TempDir() + name) << text;
-  return ::testing::TempDir() + name;
+  std::ofstream(dir() + name) << text;
+  return dir() + name;
 }
 }  // namespace
 
@@ -38,7 +45,7 @@ TEST(Simulate, StillWingInducedVelocityAndLoadsMatchTheClosedForms) {
                                                      "  wing_area: {}\n  aspect_ratio: {}\n  span_efficiency: {}\n  cd0: 0.01\n"
                                                      "  near_wake_cutoff: {}\n  periods: {}\n  samples: 4\n  tolerance: 1.0e-9\n",
                                                      P, U, S, AR, e, T, periods));
-  const std::string out = ::testing::TempDir() + "still_out";
+  const std::string out = dir() + "still_out";
   run_simulate(load_scenario(yaml), out);
   const auto t = CsvTable::read(out + "/timeseries.csv",
                                 {"t", "u_x_1", "u_y_1", "u_z_1", "pitot_u_x_1", "pitot_u_y_1", "pitot_u_z_1", "F_x_1",

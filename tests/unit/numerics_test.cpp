@@ -80,7 +80,8 @@ TEST(AdaptiveQuadrature, ClosedFormIntegrals) {
 
 namespace {
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  // Per test: ctest runs the tests in parallel.
+  const std::string path = ::testing::TempDir() + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
   std::ofstream(path) << text;
   return path;
 }
