@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
     }
   }
   int n = static_cast<int>(rest.size());
+  rest.push_back(nullptr);  // GoogleTest, like main, expects argv[argc] == nullptr
   ::testing::InitGoogleTest(&n, rest.data());
   kitewake::PluginRegistry registry;
   try {
