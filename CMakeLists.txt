@@ -15,6 +15,11 @@ endif()
 
 option(KITEWAKE_BUILD_TESTS "Build the test suite" ON)
 option(KITEWAKE_WERROR "Treat warnings as errors" OFF)
+option(KITEWAKE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(KITEWAKE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 # Build tree mirrors the install tree: bin/, lib/, lib/kitewake/plugins/. The
