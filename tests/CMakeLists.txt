@@ -13,7 +13,7 @@ set(_all_plugins ${KITEWAKE_EXAMPLE_PLUGINS} ${KITEWAKE_BAD_PLUGINS} convection 
 function(kitewake_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE kitewake::framework fmt::fmt GTest::gtest GTest::gmock GTest::gtest_main kitewake_warnings)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/support)
   add_dependencies(${name} ${_all_plugins})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
 endfunction()

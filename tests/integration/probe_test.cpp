@@ -12,6 +12,7 @@
 #include "kitewake/commands/probe.hpp"
 #include "kitewake/core/error.hpp"
 #include "kitewake/kernels/vortex_loop.hpp"
+#include "test_files.hpp"
 
 using namespace kitewake;
 using ::testing::HasSubstr;
@@ -19,16 +20,8 @@ using V = Vec3<double>;
 constexpr double pi = std::numbers::pi;
 
 namespace {
-// A directory of this test's own: ctest runs the tests in parallel.
-std::string dir() {
-  const std::string d = ::testing::TempDir() + "kitewake_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "/";
-  std::filesystem::create_directories(d);
-  return d;
-}
-std::string write(const std::string& name, const std::string& text) {
-  std::ofstream(dir() + name) << text;
-  return dir() + name;
-}
+using test_files::dir;
+using test_files::write;
 double rel(const V& a, const V& b) { return norm(a - b) / norm(b); }
 std::string error_of(const std::string& yaml_file) {
   try {

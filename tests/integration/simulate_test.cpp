@@ -15,22 +15,15 @@
 #include "kitewake/kernels/vortex_loop.hpp"
 #include "kitewake/plugin/registry.hpp"
 #include "kitewake/sim/wake_marcher.hpp"
+#include "test_files.hpp"
 
 using namespace kitewake;
 using V = Vec3<double>;
 constexpr double pi = std::numbers::pi;
 
 namespace {
-// A directory of this test's own: ctest runs the tests in parallel.
-std::string dir() {
-  const std::string d = ::testing::TempDir() + "kitewake_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "/";
-  std::filesystem::create_directories(d);
-  return d;
-}
-std::string write(const std::string& name, const std::string& text) {
-  std::ofstream(dir() + name) << text;
-  return dir() + name;
-}
+using test_files::dir;
+using test_files::write;
 }  // namespace
 
 TEST(Simulate, StillWingInducedVelocityAndLoadsMatchTheClosedForms) {

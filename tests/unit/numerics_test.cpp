@@ -10,6 +10,7 @@
 #include "kitewake/io/csv.hpp"
 #include "kitewake/numerics/adaptive_quadrature.hpp"
 #include "kitewake/numerics/periodic_spline.hpp"
+#include "test_files.hpp"
 
 using namespace kitewake;
 using ::testing::HasSubstr;
@@ -79,12 +80,7 @@ TEST(AdaptiveQuadrature, ClosedFormIntegrals) {
 }
 
 namespace {
-std::string write_temp(const std::string& name, const std::string& text) {
-  // Per test: ctest runs the tests in parallel.
-  const std::string path = ::testing::TempDir() + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+std::string write_temp(const std::string& name, const std::string& text) { return test_files::write(name, text); }
 std::string csv_error(const std::string& path, const std::vector<std::string>& cols) {
   try {
     CsvTable::read(path, cols);
