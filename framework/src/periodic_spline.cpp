@@ -69,22 +69,24 @@ std::size_t PeriodicSpline::locate(double t, double& local) const {
   return i;
 }
 
+PeriodicSpline::Segment PeriodicSpline::segment(double t) const {
+  Segment g;
+  const std::size_t n = t_.size();
+  g.i = locate(t, g.s);
+  g.j = (g.i + 1) % n;
+  g.h = g.i + 1 < n ? t_[g.i + 1] - t_[g.i] : t_[0] + period_ - t_[g.i];
+  g.a = g.h - g.s;
+  return g;
+}
+
 double PeriodicSpline::value(double t) const {
-  double s;
-  const std::size_t n = t_.size(), i = locate(t, s);
-  const std::size_t j = (i + 1) % n;
-  const double h = i + 1 < n ? t_[i + 1] - t_[i] : t_[0] + period_ - t_[i];
-  const double a = h - s;
+  const auto [i, j, s, h, a] = segment(t);
   return m_[i] * a * a * a / (6 * h) + m_[j] * s * s * s / (6 * h) + (y_[i] / h - m_[i] * h / 6) * a +
          (y_[j] / h - m_[j] * h / 6) * s;
 }
 
 double PeriodicSpline::derivative(double t) const {
-  double s;
-  const std::size_t n = t_.size(), i = locate(t, s);
-  const std::size_t j = (i + 1) % n;
-  const double h = i + 1 < n ? t_[i + 1] - t_[i] : t_[0] + period_ - t_[i];
-  const double a = h - s;
+  const auto [i, j, s, h, a] = segment(t);
   return -m_[i] * a * a / (2 * h) + m_[j] * s * s / (2 * h) - (y_[i] / h - m_[i] * h / 6) +
          (y_[j] / h - m_[j] * h / 6);
 }

@@ -22,19 +22,30 @@ namespace kitewake::kernels {
 // Relative distance to the line below which a point counts as on it.
 inline constexpr double kOnLineTolerance = 1e-12;
 
+// The geometry of a field point q against the filament a -> b, shared by the
+// velocity and its directional derivative.
+template <class S>
+struct FilamentGeometry {
+  Vec3<S> r1, r2, r0, c;  // q - a, q - b, b - a, r1 x r2
+  S c2, r02;              // |c|^2, |r0|^2
+  bool on_line;           // within kOnLineTolerance of the line (and no core)
+
+  FilamentGeometry(const Vec3<S>& q, const Vec3<S>& a, const Vec3<S>& b, double core_radius)
+      : r1(q - a), r2(q - b), r0(b - a), c(cross(r1, r2)), c2(dot(c, c)), r02(dot(r0, r0)) {
+    const double scale = value_of(r02) * (value_of(dot(r1, r1)) + value_of(dot(r2, r2)));
+    on_line = core_radius == 0.0 && !(value_of(c2) > kOnLineTolerance * kOnLineTolerance * scale);
+  }
+};
+
 template <class S>
 Vec3<S> filament_velocity(const Vec3<S>& q, const Vec3<S>& a, const Vec3<S>& b, const S& gamma,
                           double core_radius = 0.0) {
   using std::sqrt;
-  const Vec3<S> r1 = q - a, r2 = q - b, r0 = b - a;
-  const Vec3<S> c = cross(r1, r2);
-  const S c2 = dot(c, c), r02 = dot(r0, r0);
-  const double scale = value_of(r02) * (value_of(dot(r1, r1)) + value_of(dot(r2, r2)));
-  if (core_radius == 0.0 && !(value_of(c2) > kOnLineTolerance * kOnLineTolerance * scale)) return {};
-  const S n1 = sqrt(dot(r1, r1)), n2 = sqrt(dot(r2, r2));
-  const S g = dot(r0, r1) / n1 - dot(r0, r2) / n2;
-  const S denom = c2 + (core_radius * core_radius) * r02;
-  return c * (gamma * g / (4.0 * std::numbers::pi * denom));
+  const FilamentGeometry<S> f(q, a, b, core_radius);
+  if (f.on_line) return {};
+  const S g = dot(f.r0, f.r1) / sqrt(dot(f.r1, f.r1)) - dot(f.r0, f.r2) / sqrt(dot(f.r2, f.r2));
+  const S denom = f.c2 + (core_radius * core_radius) * f.r02;
+  return f.c * (gamma * g / (4.0 * std::numbers::pi * denom));
 }
 
 // Semi-infinite filament from a along the unit vector e (to infinity):
@@ -65,15 +76,13 @@ template <class S>
 Vec3<S> filament_velocity_derivative(const Vec3<S>& q, const Vec3<S>& a, const Vec3<S>& b,
                                      const S& gamma, const Vec3<S>& t, double core_radius = 0.0) {
   using std::sqrt;
-  const Vec3<S> r1 = q - a, r2 = q - b, r0 = b - a;
-  const Vec3<S> c = cross(r1, r2);
-  const S c2 = dot(c, c), r02 = dot(r0, r0);
-  const double scale = value_of(r02) * (value_of(dot(r1, r1)) + value_of(dot(r2, r2)));
-  if (core_radius == 0.0 && !(value_of(c2) > kOnLineTolerance * kOnLineTolerance * scale)) return {};
-  const S n1 = sqrt(dot(r1, r1)), n2 = sqrt(dot(r2, r2));
-  const Vec3<S> u1 = r1 / n1, u2 = r2 / n2;
+  const FilamentGeometry<S> f(q, a, b, core_radius);
+  if (f.on_line) return {};
+  const Vec3<S>&r0 = f.r0, &c = f.c;
+  const S n1 = sqrt(dot(f.r1, f.r1)), n2 = sqrt(dot(f.r2, f.r2));
+  const Vec3<S> u1 = f.r1 / n1, u2 = f.r2 / n2;
   const S g = dot(r0, u1) - dot(r0, u2);
-  const S D = c2 + (core_radius * core_radius) * r02;
+  const S D = f.c2 + (core_radius * core_radius) * f.r02;
   const Vec3<S> dc = cross(r0, t);
   const S dD = 2.0 * dot(c, dc);
   const S dg = (dot(r0, t) - dot(r0, u1) * dot(u1, t)) / n1 - (dot(r0, t) - dot(r0, u2) * dot(u2, t)) / n2;

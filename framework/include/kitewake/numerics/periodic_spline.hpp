@@ -24,6 +24,12 @@ class KITEWAKE_API PeriodicSpline {
  private:
   // Interval index i and local coordinate for time t wrapped into the period.
   std::size_t locate(double t, double& local) const;
+  // The interval [t_i, t_j] holding t: s = t - t_i, h its length, a = h - s.
+  struct Segment {
+    std::size_t i, j;
+    double s, h, a;
+  };
+  Segment segment(double t) const;
   std::vector<double> t_, y_, m_;  // m_: second derivatives at the knots
   double period_ = 0;
 };
