@@ -93,6 +93,18 @@ struct Components {
     conv = registry.create_as<ConvectionLaw>(p.get_component("convection"), ComponentKind::convection, "conv");
   }
 };
+
+// Periodic-wake settings for the circle: wind 12 m/s along x, N periods of
+// history, the near-wake cutoff 8 steps of a 96-step period.
+PeriodicWakeSettings circle_settings(double periods, double period, double abs_tol) {
+  PeriodicWakeSettings s;
+  s.wind = {12, 0, 0};
+  s.near_wake_cutoff = 8 * period / 96;
+  s.history = periods * period;
+  s.quadrature.abs_tol = abs_tol;
+  s.quadrature.rel_tol = 1e-12;
+  return s;
+}
 }  // namespace
 
 TEST(WakeBuildup, MarchedWakeConvergesToThePeriodicWakeWithSecondOrder) {
@@ -103,13 +115,9 @@ TEST(WakeBuildup, MarchedWakeConvergesToThePeriodicWakeWithSecondOrder) {
   // steps at both resolutions).
   Components c("wake: vortex_loop\nconvection: free\n");
   const PeriodicWing wing = circle_wing();
-  const double P = wing.trajectory.period(), N = 3, cutoff = 8 * P / 96;
-  PeriodicWakeSettings s;
-  s.wind = {12, 0, 0};
-  s.near_wake_cutoff = cutoff;
-  s.history = N * P;
-  s.quadrature.abs_tol = 1e-10;
-  s.quadrature.rel_tol = 1e-12;
+  const double P = wing.trajectory.period(), N = 3;
+  const PeriodicWakeSettings s = circle_settings(N, P, 1e-10);
+  const double cutoff = s.near_wake_cutoff;
   const PeriodicWake periodic({wing}, c.wake, c.conv, s);
   auto difference = [&](int steps) {
     WakeMarcher m({wing}, c.wake, c.conv, s.wind, cutoff, P / steps);
@@ -129,12 +137,9 @@ TEST(WakeBuildup, FarConvectionSettlesNearThePeriodicFixedPoint) {
   // wing is within the tolerance we measured of the periodic fixed point.
   Components c("wake: vortex_loop\nconvection: far\n");
   const PeriodicWing wing = circle_wing();
-  const double P = wing.trajectory.period(), N = 6, cutoff = 8 * P / 96;
-  PeriodicWakeSettings s;
-  s.wind = {12, 0, 0};
-  s.near_wake_cutoff = cutoff;
-  s.history = N * P;
-  s.quadrature.abs_tol = 1e-8;
+  const double P = wing.trajectory.period(), N = 6;
+  const PeriodicWakeSettings s = circle_settings(N, P, 1e-8);
+  const double cutoff = s.near_wake_cutoff;
   const PeriodicWake periodic({wing}, c.wake, c.conv, s);
   WakeMarcher m({wing}, c.wake, c.conv, s.wind, cutoff, P / 96);
   for (int k = 0; k < N * 96; ++k) m.step();
