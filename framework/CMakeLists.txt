@@ -9,7 +9,11 @@ add_library(kitewake_framework SHARED
   src/adaptive_quadrature.cpp
   src/atomic_file.cpp
   src/csv.cpp
+  src/block_nlp.cpp
   src/dae_integrator.cpp
+  src/optimize.cpp
+  src/periodic_ocp.cpp
+  src/radau.cpp
   src/periodic_spline.cpp
   src/plot.cpp
   src/describe.cpp
@@ -48,6 +52,7 @@ target_link_libraries(kitewake_framework
 add_executable(kitewake
   cli/main.cpp
   cli/plugin_commands.cpp
+  cli/optimize_command.cpp
   cli/probe_command.cpp
   cli/simulate_command.cpp
   cli/steady_command.cpp)

@@ -20,5 +20,7 @@ void add_probe_command(CLI::App& app, const GlobalOptions& global);
 void add_steady_command(CLI::App& app, const GlobalOptions& global);
 // simulate
 void add_simulate_command(CLI::App& app, const GlobalOptions& global);
+// kitewake optimize FILE.yaml --out DIR
+void add_optimize_command(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace kitewake::cli

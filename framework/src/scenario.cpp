@@ -1,5 +1,6 @@
 #include "kitewake/config/scenario.hpp"
 
+#include "kitewake/commands/optimize.hpp"
 #include "kitewake/commands/probe.hpp"
 #include "kitewake/commands/simulate.hpp"
 #include "kitewake/commands/steady.hpp"
@@ -29,6 +30,7 @@ const ParameterSpec& scenario_spec() {
     s.section("probe", probe_spec(), "Settings of `kitewake probe`.");
     s.section("steady", steady_spec(), "Settings of `kitewake steady`.");
     s.section("simulate", simulate_spec(), "Settings of `kitewake simulate`.");
+    s.section("optimize", optimize_spec(), "Settings of `kitewake optimize`.");
     return s;
   }();
   return spec;

@@ -47,17 +47,35 @@ ParameterSpec DualKite::parameters() {
   return s;
 }
 
+// Paper B's (AWEbox's) circular initial guess: node 0 at l_t = 600 m along
+// 30 deg elevation, the wings on a 25 deg cone of l_s = 120 m above it, at
+// 30 m/s groundspeed, in opposition, clockwise about x.
+namespace {
+struct CircleGuess {
+  double lt = 600, ls = 120, cone = 25 * kPi / 180, el = 30 * kPi / 180, vg = 30;
+  Vec3<double> axis() const { return {std::cos(el), 0, std::sin(el)}; }
+  double radius() const { return ls * std::sin(cone); }
+  double period() const { return 2 * kPi * radius() / vg; }
+  // Wing i (0, 1) at loop phase in [0, 1): position and velocity.
+  void wing(int i, double phase, Vec3<double>& q, Vec3<double>& v) const {
+    const Vec3<double> zr{0, -1, 0}, yr{-std::sin(el), 0, std::cos(el)};
+    const double phi = 2 * kPi * phase + i * kPi;
+    const Vec3<double> er = zr * std::cos(phi) - yr * std::sin(phi);
+    const Vec3<double> et = zr * -std::sin(phi) - yr * std::cos(phi);
+    q = axis() * (lt + ls * std::cos(cone)) + er * radius();
+    v = et * vg;
+  }
+};
+}  // namespace
+
 DualKite::DualKite(const Parameters& p)
     : k_(p),
       wind_(p),
       anticollision_(p.get_real("anticollision_factor")),
       fictitious_(k_.fictitious_forces) {
-  // Nominal point: paper B's (AWEbox's) circular initial guess: node 0 at
-  // 600 m along 30 deg elevation, wings on a 25 deg cone of l_s = 120 m at 30 m/s.
-  const double lt = 600, ls = 120, cone = 25 * kPi / 180, el = 30 * kPi / 180, vg = 30;
-  const Vec3<double> axis{std::cos(el), 0, std::sin(el)}, q0 = axis * lt;
-  const double R = ls * std::sin(cone), h = ls * std::cos(cone);
-  const Vec3<double> zr{0, -1, 0}, yr{-std::sin(el), 0, std::cos(el)};
+  const CircleGuess g;
+  const double lt = g.lt, ls = g.ls;
+  const Vec3<double> q0 = g.axis() * lt;
   auto& L = layout_;
   const char* xyz[3] = {"x", "y", "z"};
   auto push3 = [&](std::vector<VariableInfo>& v, const std::string& n, const std::string& unit, const Vec3<double>& nom,
@@ -68,11 +86,10 @@ DualKite::DualKite(const Parameters& p)
   push3(L.states, "q0", "m", q0, 100, 200);
   push3(L.states, "dq0", "m/s", {0, 0, 0}, 30);
   for (int i = 0; i < 2; ++i) {
-    const double phi = i * kPi;
-    const Vec3<double> er = zr * std::cos(phi) - yr * std::sin(phi);
-    const Vec3<double> et = zr * -std::sin(phi) - yr * std::cos(phi);
-    push3(L.states, numbered("q", i + 1), "m", q0 + axis * h + er * R, 100, 200);
-    push3(L.states, numbered("dq", i + 1), "m/s", et * vg, 30);
+    Vec3<double> qi, vi;
+    g.wing(i, 0.0, qi, vi);
+    push3(L.states, numbered("q", i + 1), "m", qi, 100, 200);
+    push3(L.states, numbered("dq", i + 1), "m/s", vi, 30);
     L.states.push_back(var(numbered("CL", i + 1), "1", 1.0, 1.0, 0.0, 1.0));
     L.states.push_back(var(numbered("psi", i + 1), "rad", 0.0, 0.5236, -kPi / 6, kPi / 6));
   }
@@ -80,8 +97,10 @@ DualKite::DualKite(const Parameters& p)
     L.controls.push_back(var(numbered("dCL", i + 1), "1/s", 0, 5, -5, 5));
     L.controls.push_back(var(numbered("dpsi", i + 1), "rad/s", 0, 0.1, -0.1, 0.1));
   }
-  if (fictitious_)
+  if (fictitious_) {
     for (int i = 0; i < 2; ++i) push3(L.controls, numbered("f", i + 1), "N", {0, 0, 0}, 4.7885e5);
+    for (std::size_t k = 4; k < L.controls.size(); ++k) L.controls[k].homotopy = true;
+  }
   L.algebraics = {var("lambda0", "N/m", 2.6432e5, 2.6432e5, 0), var("lambda1", "N/m", 6.6081e5, 6.6081e5, 0),
                   var("lambda2", "N/m", 6.6081e5, 6.6081e5, 0)};
   L.parameters = {var("l_t", "m", lt, lt, 10, 700), var("l_s", "m", ls, ls, 0.01, 1000),
@@ -95,8 +114,8 @@ DualKite::DualKite(const Parameters& p)
   L.outputs = {"tether_force", "tension_secondary1", "tension_secondary2", "airspeed1", "airspeed2"};
   L.invariants = {"length_error.main", "length_error.secondary1", "length_error.secondary2"};
   const double b = k_.wing.span();
-  L.wings = {WingInfo{"wing1", b, k_.wing.aspect_ratio, k_.wing.span_efficiency},
-             WingInfo{"wing2", b, k_.wing.aspect_ratio, k_.wing.span_efficiency}};
+  L.wings = {WingInfo{"wing1", b, k_.wing.aspect_ratio, k_.wing.span_efficiency, wing_offset(0)},
+             WingInfo{"wing2", b, k_.wing.aspect_ratio, k_.wing.span_efficiency, wing_offset(1)}};
   // Role reversal (paper B Eq. 60): wing 1's states with wing 2's.
   L.symmetry.resize(L.states.size());
   for (int k = 0; k < 6; ++k) L.symmetry[k] = k;
@@ -104,6 +123,25 @@ DualKite::DualKite(const Parameters& p)
     L.symmetry[wing_offset(0) + k] = wing_offset(1) + k;
     L.symmetry[wing_offset(1) + k] = wing_offset(0) + k;
   }
+}
+
+double DualKite::guess_loop_period() const { return CircleGuess{}.period(); }
+
+bool DualKite::periodic_guess(double phase, std::span<double> x, std::span<double> u, std::span<double> z,
+                              std::span<double> theta) const {
+  const CircleGuess g;
+  const auto& L = layout_;
+  for (std::size_t k = 0; k < L.states.size(); ++k) x[k] = L.states[k].nominal;
+  for (std::size_t k = 0; k < L.controls.size(); ++k) u[k] = 0;
+  for (std::size_t k = 0; k < L.algebraics.size(); ++k) z[k] = L.algebraics[k].nominal;
+  for (std::size_t k = 0; k < L.parameters.size(); ++k) theta[k] = L.parameters[k].nominal;
+  for (int i = 0; i < 2; ++i) {
+    Vec3<double> q, v;
+    g.wing(i, phase, q, v);
+    const int o = wing_offset(i);
+    for (int c = 0; c < 3; ++c) x[o + c] = q[c], x[o + 3 + c] = v[c];
+  }
+  return true;
 }
 
 void DualKite::invariants(std::span<const double> x, std::span<const double> theta, std::span<double> out) const {

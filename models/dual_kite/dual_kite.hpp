@@ -29,6 +29,9 @@ class DualKite final : public KiteDynamicsT<DualKite> {
   static ParameterSpec parameters();
   const DaeLayout& layout() const override { return layout_; }
   void invariants(std::span<const double> x, std::span<const double> theta, std::span<double> out) const override;
+  bool periodic_guess(double phase, std::span<double> x, std::span<double> u, std::span<double> z,
+                      std::span<double> theta) const override;
+  double guess_loop_period() const override;
 
   template <class S>
   void dae_residual(const DaeArguments<S>& a, std::span<S> r) const;

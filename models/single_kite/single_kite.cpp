@@ -59,11 +59,14 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
     }
     L.parameters.push_back(var("d", "m", 0.01, 0.01, 1e-4, 0.1));
     if (fictitious_)
-      for (const char* n : {"f.x", "f.y", "f.z"}) L.controls.push_back(var(n, "N", 0, 1e4));
+      for (const char* n : {"f.x", "f.y", "f.z"}) {
+        L.controls.push_back(var(n, "N", 0, 1e4));
+        L.controls.back().homotopy = true;
+      }
     L.path_constraints = {"stress"};
     L.outputs = {"tether_force", "airspeed", "reel_out_power"};
     L.invariants = {"length_error"};
-    L.wings = {WingInfo{"wing", k_.wing.span(), k_.wing.aspect_ratio, k_.wing.span_efficiency}};
+    L.wings = {WingInfo{"wing", k_.wing.span(), k_.wing.aspect_ratio, k_.wing.span_efficiency, 0}};
   }
 
   static ParameterSpec parameters() {

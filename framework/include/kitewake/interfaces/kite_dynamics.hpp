@@ -27,6 +27,9 @@ struct VariableInfo {
   double upper = std::numeric_limits<double>::infinity();
   double scale = 1.0;    // typical magnitude, for NLP scaling
   double nominal = 0.0;  // a typical value (initial guesses, conformance tests)
+  // A homotopy-only variable (e.g. a fictitious force): the optimizer uses it
+  // to reach a first feasible point and then fixes it at zero.
+  bool homotopy = false;
 };
 
 // Geometry and aerodynamics of one wing, as the wake needs them.
@@ -35,6 +38,7 @@ struct WingInfo {
   double span = 0;             // b
   double aspect_ratio = 0;     // AR
   double span_efficiency = 1;  // e
+  int position_index = -1;     // index of q_i.x in the state vector (q_i.y, q_i.z follow)
 };
 
 struct DaeLayout {
@@ -91,6 +95,16 @@ class KITEWAKE_API KiteDynamics : public Component {
   virtual void invariants(std::span<const double> x, std::span<const double> theta, std::span<double> out) const {
     (void)x, (void)theta, (void)out;
   }
+  // An initial guess for periodic optimal control: x, u, z and theta at
+  // `phase` in [0, 1) of one loop of guess_loop_period() seconds. The model
+  // knows what a sensible orbit is (paper B's circular guess for dual_kite).
+  // Returns false if the model offers none.
+  virtual bool periodic_guess(double phase, std::span<double> x, std::span<double> u, std::span<double> z,
+                              std::span<double> theta) const {
+    (void)phase, (void)x, (void)u, (void)z, (void)theta;
+    return false;
+  }
+  virtual double guess_loop_period() const { return 0; }
 };
 
 // What a plugin author derives from: four templates in the derived class,

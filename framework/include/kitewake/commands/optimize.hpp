@@ -1,0 +1,27 @@
+#pragma once
+// `kitewake optimize FILE.yaml --out DIR`: the wake-aware periodic optimal
+// control problem of paper B Sect. 5-6 (ocp/periodic_ocp.hpp), solved by the
+// scenario's NLP backend through a homotopy (tracking the model's guess orbit
+// with fictitious forces, then the objective, then the wake), each step warm
+// started from the last.
+//
+// DIR/summary.json   status, iterations, cpu_s, cpu_per_iter_s, avg_tether_force_N,
+//                    avg_airspeed_mps, half_period_s, l_t_m, l_s_m, d_t_m, d_s_m, ...
+// DIR/trajectory.csv every collocation node: t, states, controls, algebraics,
+//                    induced velocities, outputs
+// DIR/solution.json  every NLP variable by name (a warm start: `warm_start: DIR/solution.json`)
+// DIR/orbit.csv      the full loop in `kitewake simulate`'s trajectory format
+// DIR/orbit.png, DIR/induced_velocity.png  (paper B Fig. 10 and 12)
+// A failed step keeps its last iterate in these files and exits with code 1.
+
+#include <filesystem>
+
+#include "kitewake/config/scenario.hpp"
+
+namespace kitewake {
+
+KITEWAKE_API ParameterSpec optimize_spec();
+
+KITEWAKE_API void run_optimize(const Scenario& scenario, const std::filesystem::path& out_dir);
+
+}  // namespace kitewake

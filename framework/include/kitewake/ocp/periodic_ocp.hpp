@@ -1,0 +1,133 @@
+#pragma once
+// The periodic optimal control problem of paper B Sect. 5-6, transcribed for
+// any dynamics plugin: Radau IIA collocation (degree d) on N intervals of a
+// variable period T (time transformation), periodicity or the half-period
+// role reversal of Eq. 60 (from the model's symmetry map), a phase fix, the
+// average of a model output as objective (Eq. 35), the model's path
+// constraints (Eq. 36) and variable bounds (Table 2).
+//
+// With induction, the wake of Sect. 5.2-5.3: M elements per wing per period
+// shed at uniformly spaced times, each lifted as 13 NLP variables fixed by
+// the shedding law at its interpolated state; the induced velocity at every
+// wing and collocation node lifted as algebraic variables, equal to the sum
+// over the elements in the window of influence (2 N_f + 1 of the loop's
+// intervals) and their N_d copies convected further by whole periods
+// (Eq. 48, 51, 58). The wake model decides each copy's form from its age in
+// units of T and its origin, so `hybrid` with near_wake_time 1,
+// own_loop_time 1, other_loop_time 2 is the paper's hybrid (T_A = T, T_B = 2T).
+//
+// Where this differs from paper B / AWEbox (documented in docs/validation.md):
+// elements are lifted at shedding rather than carried as ring states with
+// jumps (identical for rigid convection, Eq. 44: y(t) = y_shed + age u_conv,
+// with far fewer variables); with role reversal each tracked element stands
+// for both wings' elements (copy m of wing i's element was shed by wing
+// (i + m) mod 2), so the window and the own/other rules follow the physical
+// shedding wing; variable bounds hold at every collocation node.
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "kitewake/interfaces/convection_law.hpp"
+#include "kitewake/interfaces/kite_dynamics.hpp"
+#include "kitewake/interfaces/wake_model.hpp"
+#include "kitewake/ocp/block_nlp.hpp"
+#include "kitewake/ocp/radau.hpp"
+
+namespace kitewake {
+
+struct OcpSettings {
+  int intervals = 8;  // N
+  int degree = 4;     // d
+  bool role_reversal = true;  // if the model has a symmetry map
+  std::string objective_output = "tether_force";  // maximize its average
+  double period_min = 1, period_max = 10;  // bounds on T (the half period with role reversal), s
+  double period_initial = 0;               // s; 0: from the model's guess loop period
+  std::string phase_fix;                   // state fixed at 0 at t = 0 ("" none)
+  bool induction = false;
+  int wake_elements = 24;     // M per wing per period T
+  int duplicates = 3;         // N_d
+  int window_intervals = 8;   // N_w
+  int window_neighbours = 4;  // N_f
+  bool induction_in_shedding = false;  // apparent wind for shedding with or without induction
+};
+
+// Homotopy weights, shared by the blocks (one NLP structure for every step).
+struct OcpWeights {
+  double power = 1;           // on the objective of Eq. 35
+  double tracking = 0;        // on tracking the initial guess
+  double fictitious = 0;      // on the squared (scaled) homotopy controls
+  double regularization = 1e-6;  // on the squared (scaled) other controls
+  double induction = 1;       // factor on the wake's induced velocity
+};
+
+struct OcpTrajectory {
+  double period = 0;
+  std::vector<double> theta;
+  std::vector<double> time;  // t = 0, then every collocation node
+  std::vector<std::vector<double>> x, u, z, w, outputs;
+};
+
+class KITEWAKE_API PeriodicOcp {
+ public:
+  PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_ptr<const ElementWakeModel> wake,
+              std::shared_ptr<const ConvectionLaw> convection, OcpSettings settings);
+
+  BlockNlp& nlp() { return nlp_; }
+  const BlockNlp& nlp() const { return nlp_; }
+  OcpWeights& weights() { return *weights_; }
+  const OcpSettings& settings() const { return s_; }
+  const KiteDynamics& model() const { return *model_; }
+
+  // Homotopy controls free (the first steps) or fixed at zero.
+  void set_homotopy_controls_free(bool free);
+  // T fixed at `value` or free within its bounds.
+  void fix_period(bool fixed, double value);
+  // Element and induced-velocity variables made consistent with the rest of x (SI).
+  void lift_wake(std::vector<double>& x) const;
+  // Objective reference: |average output| at x, so the scaled objective is O(1).
+  void set_objective_reference(std::span<const double> x);
+
+  OcpTrajectory trajectory(std::span<const double> x) const;
+  double average_output(std::span<const double> x, int output) const;
+  int output_index(const std::string& name) const;
+  int period_index() const { return T_; }
+  const std::vector<int>& theta_indices() const { return TH_; }
+  std::vector<double> initial() const;
+  void set_initial(std::span<const double> x);
+  // Number of element-velocity blocks (for reports).
+  std::size_t wake_blocks() const { return wake_blocks_; }
+
+ private:
+  std::vector<int> node_inputs(int k, int j) const;  // xdot, x, u, z, theta, w at (k, j >= 1)
+  void add_variables(std::vector<int>& idx, const std::vector<VariableInfo>& info, const std::string& prefix,
+                     double scale_factor = 1.0);
+  void build_wake();
+
+  std::shared_ptr<const KiteDynamics> model_;
+  std::shared_ptr<const ElementWakeModel> wake_;
+  std::shared_ptr<const ConvectionLaw> conv_;
+  OcpSettings s_;
+  RadauCollocation rc_;
+  BlockNlp nlp_;
+  std::shared_ptr<OcpWeights> weights_;
+  std::shared_ptr<double> objective_ref_;
+  int nx_ = 0, nu_ = 0, nz_ = 0, nth_ = 0, nw_ = 0, nwings_ = 0, objective_output_ = 0;
+  double loop_period_guess_ = 0;
+  // variable indices
+  std::vector<std::vector<std::vector<int>>> X_;   // [k][j = 0..d][c]; X_[k][0] == X_[k-1][d]
+  std::vector<std::vector<std::vector<int>>> XD_, Z_, W_;  // [k][j-1][c]
+  std::vector<std::vector<int>> U_;
+  std::vector<int> TH_;
+  int T_ = -1;
+  // wake: per shedding point s (N * M/N of them)
+  std::vector<std::vector<int>> XS_, ZS_, WS_;
+  std::vector<std::vector<std::vector<int>>> EL_;  // [wing][s][13]
+  std::vector<double> shed_time_;                  // sigma_s in units of T
+  std::vector<std::pair<int, int>> lift_interp_;   // (variable, row): row = var - f(others)
+  std::vector<std::pair<int, int>> lift_element_, lift_w_;
+  std::size_t wake_blocks_ = 0;
+};
+
+}  // namespace kitewake

@@ -1,0 +1,410 @@
+#include "kitewake/ocp/block_nlp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "kitewake/core/error.hpp"
+
+namespace kitewake {
+
+NlpBlock::~NlpBlock() = default;
+
+namespace {
+constexpr int K = kDualDirections;
+
+std::uint64_t key(int r, int c) { return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(r)) << 32) | static_cast<std::uint32_t>(c); }
+}  // namespace
+
+// The sparsity of one block object, in its local input numbering.
+struct BlockNlp::BlockShape {
+  struct JacEntry {
+    int out, in, slot;  // slot: the input's place in its chunk
+  };
+  struct HesEntry {
+    int i, j;    // local inputs, i in the inner chunk, j in the outer chunk
+    int sa, sb;  // their slots
+  };
+  std::vector<std::vector<int>> jac_chunks;       // active inputs, 16 per chunk
+  std::vector<std::vector<JacEntry>> jac_entries;  // per chunk, in chunk order
+  std::vector<std::vector<int>> hes_chunks;       // nonlinear inputs, 16 per chunk
+  struct Pair {
+    int a, b;
+    std::vector<HesEntry> entries;
+  };
+  std::vector<Pair> hes_pairs;
+  int n_in = 0, n_out = 0;
+};
+
+BlockNlp::BlockNlp() = default;
+BlockNlp::~BlockNlp() = default;
+
+int BlockNlp::add_variable(NlpVariable v) {
+  if (finalized_) throw RunError("BlockNlp: add_variable after finalize");
+  if (!(v.scale > 0)) throw RunError("BlockNlp: variable " + v.name + " needs a positive scale");
+  vars_.push_back(std::move(v));
+  return static_cast<int>(vars_.size()) - 1;
+}
+
+int BlockNlp::add_constraint(NlpConstraint c) {
+  if (finalized_) throw RunError("BlockNlp: add_constraint after finalize");
+  cons_.push_back(std::move(c));
+  return static_cast<int>(cons_.size()) - 1;
+}
+
+void BlockNlp::add_block(std::shared_ptr<const NlpBlock> block, std::vector<int> inputs, std::vector<int> rows) {
+  if (finalized_) throw RunError("BlockNlp: add_block after finalize");
+  if (static_cast<int>(inputs.size()) != block->num_inputs() || static_cast<int>(rows.size()) != block->num_outputs())
+    throw RunError("BlockNlp: block arity does not match its inputs or rows");
+  std::vector<int> sorted = inputs;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    throw RunError("BlockNlp: a block's inputs must be distinct variables");
+  for (int v : inputs)
+    if (v < 0 || v >= num_variables()) throw RunError("BlockNlp: block input out of range");
+  for (int r : rows)
+    if (r != kObjective && (r < 0 || r >= num_constraints())) throw RunError("BlockNlp: block row out of range");
+  Instance in;
+  in.block = std::move(block);
+  in.inputs = std::move(inputs);
+  in.rows = std::move(rows);
+  instances_.push_back(std::move(in));
+}
+
+void BlockNlp::gather(const Instance& in, std::span<const double> x, std::vector<double>& local) const {
+  local.resize(in.inputs.size());
+  for (std::size_t i = 0; i < in.inputs.size(); ++i) local[i] = x[in.inputs[i]];
+}
+
+namespace {
+template <class T>
+std::vector<std::vector<T>> chunks_of(const std::vector<T>& v) {
+  std::vector<std::vector<T>> c;
+  for (std::size_t i = 0; i < v.size(); i += K)
+    c.emplace_back(v.begin() + i, v.begin() + std::min(v.size(), i + K));
+  return c;
+}
+}  // namespace
+
+void BlockNlp::finalize(unsigned seed) {
+  if (finalized_) return;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::unordered_map<const NlpBlock*, BlockShape*> by_block;
+  for (auto& inst : instances_) {
+    auto it = by_block.find(inst.block.get());
+    if (it != by_block.end()) {
+      inst.shape = it->second;
+      continue;
+    }
+    const NlpBlock& b = *inst.block;
+    const int n = b.num_inputs(), m = b.num_outputs();
+    std::vector<double> x0(n), scale(n);
+    for (int i = 0; i < n; ++i) x0[i] = vars_[inst.inputs[i]].initial, scale[i] = vars_[inst.inputs[i]].scale;
+    // Exact derivatives at three random points near the guess; an entry is
+    // structurally nonzero if it is nonzero at any of them.
+    std::vector<char> jac_nz(static_cast<std::size_t>(n) * m, 0), hes_nz(static_cast<std::size_t>(n) * n, 0);
+    std::vector<Dual1> in1(n), out1(m);
+    std::vector<Dual2> in2(n), out2(m);
+    for (int trial = 0; trial < 3; ++trial) {
+      std::vector<double> x(n);
+      for (int i = 0; i < n; ++i) x[i] = x0[i] + (0.2 * std::abs(x0[i]) + 0.2 * scale[i]) * u(rng);
+      for (int c0 = 0; c0 < n; c0 += K) {
+        for (int i = 0; i < n; ++i) {
+          in1[i] = Dual1(x[i]);
+          if (i >= c0 && i < c0 + K) in1[i].d[i - c0] = 1.0;
+        }
+        b.evaluate(std::span<const Dual1>(in1), std::span<Dual1>(out1));
+        for (int o = 0; o < m; ++o)
+          for (int i = c0; i < std::min(n, c0 + K); ++i)
+            if (out1[o].d[i - c0] != 0.0 || !std::isfinite(out1[o].d[i - c0])) jac_nz[o * n + i] = 1;
+      }
+      std::vector<double> w(m);
+      for (auto& wi : w) wi = 1.0 + 0.5 * u(rng);
+      for (int ca = 0; ca < n; ca += K)
+        for (int cb = ca; cb < n; cb += K) {
+          for (int i = 0; i < n; ++i) {
+            in2[i] = Dual2(Dual1(x[i]));
+            if (i >= ca && i < ca + K) in2[i].v.d[i - ca] = 1.0;
+            if (i >= cb && i < cb + K) in2[i].d[i - cb] = Dual1(1.0);
+          }
+          b.evaluate(std::span<const Dual2>(in2), std::span<Dual2>(out2));
+          for (int i = ca; i < std::min(n, ca + K); ++i)
+            for (int j = cb; j < std::min(n, cb + K); ++j) {
+              double h = 0;
+              for (int o = 0; o < m; ++o) h += w[o] * out2[o].d[j - cb].d[i - ca];
+              if (h != 0.0 || !std::isfinite(h)) hes_nz[std::max(i, j) * n + std::min(i, j)] = 1;
+            }
+        }
+    }
+    auto shape = std::make_unique<BlockShape>();
+    shape->n_in = n, shape->n_out = m;
+    std::vector<int> active, nonlinear;
+    for (int i = 0; i < n; ++i) {
+      bool a = false, nl = false;
+      for (int o = 0; o < m; ++o) a = a || jac_nz[o * n + i];
+      for (int j = 0; j < n; ++j) nl = nl || hes_nz[std::max(i, j) * n + std::min(i, j)];
+      if (a) active.push_back(i);
+      if (nl) nonlinear.push_back(i);
+    }
+    shape->jac_chunks = chunks_of(active);
+    for (const auto& ch : shape->jac_chunks) {
+      std::vector<BlockShape::JacEntry> e;
+      for (std::size_t k = 0; k < ch.size(); ++k)
+        for (int o = 0; o < m; ++o)
+          if (jac_nz[o * n + ch[k]]) e.push_back({o, ch[k], static_cast<int>(k)});
+      shape->jac_entries.push_back(std::move(e));
+    }
+    shape->hes_chunks = chunks_of(nonlinear);
+    const int nc = static_cast<int>(shape->hes_chunks.size());
+    for (int a = 0; a < nc; ++a)
+      for (int bb = a; bb < nc; ++bb) {
+        BlockShape::Pair p{a, bb, {}};
+        const auto& A = shape->hes_chunks[a];
+        const auto& B = shape->hes_chunks[bb];
+        for (std::size_t ka = 0; ka < A.size(); ++ka)
+          for (std::size_t kb = 0; kb < B.size(); ++kb) {
+            const int i = A[ka], j = B[kb];
+            if (a == bb && j > i) continue;  // one entry per unordered pair
+            if (hes_nz[std::max(i, j) * n + std::min(i, j)])
+              p.entries.push_back({i, j, static_cast<int>(ka), static_cast<int>(kb)});
+          }
+        if (!p.entries.empty()) shape->hes_pairs.push_back(std::move(p));
+      }
+    inst.shape = shape.get();
+    by_block.emplace(inst.block.get(), shape.get());
+    shapes_.push_back(std::move(shape));
+  }
+  // Global patterns, merging entries that several blocks share.
+  std::unordered_map<std::uint64_t, int> jmap, hmap;
+  for (auto& inst : instances_) {
+    const BlockShape& s = *inst.shape;
+    inst.jac_index.clear(), inst.grad_index.clear(), inst.hes_index.clear();
+    for (const auto& ch : s.jac_entries)
+      for (const auto& e : ch) {
+        const int row = inst.rows[e.out], col = inst.inputs[e.in];
+        if (row == kObjective) {
+          inst.jac_index.push_back(-1);
+          inst.grad_index.push_back(col);
+          continue;
+        }
+        auto [it, fresh] = jmap.emplace(key(row, col), static_cast<int>(jac_.rows.size()));
+        if (fresh) jac_.rows.push_back(row), jac_.cols.push_back(col);
+        inst.jac_index.push_back(it->second);
+        inst.grad_index.push_back(-1);
+      }
+    for (const auto& p : s.hes_pairs)
+      for (const auto& e : p.entries) {
+        const int vi = inst.inputs[e.i], vj = inst.inputs[e.j];
+        const int r = std::max(vi, vj), c = std::min(vi, vj);
+        auto [it, fresh] = hmap.emplace(key(r, c), static_cast<int>(hes_.rows.size()));
+        if (fresh) hes_.rows.push_back(r), hes_.cols.push_back(c);
+        inst.hes_index.push_back(it->second);
+      }
+  }
+  finalized_ = true;
+}
+
+std::vector<double> BlockNlp::to_si(std::span<const double> y) const {
+  std::vector<double> x(y.size());
+  for (std::size_t i = 0; i < y.size(); ++i) x[i] = y[i] * vars_[i].scale;
+  return x;
+}
+
+std::vector<double> BlockNlp::to_scaled(std::span<const double> x) const {
+  std::vector<double> y(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) y[i] = x[i] / vars_[i].scale;
+  return y;
+}
+
+bool BlockNlp::guarded(const char* what, const std::function<void()>& f) {
+  try {
+    f();
+    return true;
+  } catch (const std::exception& e) {
+    last_error = std::string(what) + ": " + e.what();
+    return false;
+  }
+}
+
+void BlockNlp::bounds(std::span<double> xl, std::span<double> xu, std::span<double> gl, std::span<double> gu) const {
+  auto sc = [](double v, double s) { return std::abs(v) >= 1e20 ? v : v / s; };
+  for (std::size_t i = 0; i < vars_.size(); ++i)
+    xl[i] = sc(vars_[i].lower, vars_[i].scale), xu[i] = sc(vars_[i].upper, vars_[i].scale);
+  for (std::size_t r = 0; r < cons_.size(); ++r)
+    gl[r] = sc(cons_[r].lower, cons_[r].scale), gu[r] = sc(cons_[r].upper, cons_[r].scale);
+}
+
+void BlockNlp::initial_point(std::span<double> y) const {
+  for (std::size_t i = 0; i < vars_.size(); ++i) y[i] = vars_[i].initial / vars_[i].scale;
+}
+
+double BlockNlp::evaluate_si(std::span<const double> x, std::vector<double>& g) const {
+  g.assign(cons_.size(), 0.0);
+  double f = 0;
+  std::vector<double> local, out;
+  for (const auto& inst : instances_) {
+    gather(inst, x, local);
+    out.resize(inst.rows.size());
+    inst.block->evaluate(std::span<const double>(local), std::span<double>(out));
+    for (std::size_t o = 0; o < out.size(); ++o) {
+      if (inst.rows[o] == kObjective) f += out[o];
+      else g[inst.rows[o]] += out[o];
+    }
+  }
+  return f;
+}
+
+double BlockNlp::max_violation(std::span<const double> x) const {
+  std::vector<double> g;
+  evaluate_si(x, g);
+  double v = 0;
+  for (std::size_t r = 0; r < g.size(); ++r)
+    v = std::max({v, (cons_[r].lower - g[r]) / cons_[r].scale, (g[r] - cons_[r].upper) / cons_[r].scale});
+  for (std::size_t i = 0; i < vars_.size(); ++i)
+    v = std::max({v, (vars_[i].lower - x[i]) / vars_[i].scale, (x[i] - vars_[i].upper) / vars_[i].scale});
+  return v;
+}
+
+bool BlockNlp::objective(std::span<const double> y, double& f) {
+  return guarded("objective", [&] {
+    const auto x = to_si(y);
+    f = 0;
+    std::vector<double> local, out;
+    for (const auto& inst : instances_) {
+      if (std::find(inst.rows.begin(), inst.rows.end(), kObjective) == inst.rows.end()) continue;
+      gather(inst, x, local);
+      out.resize(inst.rows.size());
+      inst.block->evaluate(std::span<const double>(local), std::span<double>(out));
+      for (std::size_t o = 0; o < out.size(); ++o)
+        if (inst.rows[o] == kObjective) f += out[o];
+    }
+    if (!std::isfinite(f)) throw RunError("the objective is not finite");
+  });
+}
+
+bool BlockNlp::constraints(std::span<const double> y, std::span<double> g) {
+  return guarded("constraints", [&] {
+    const auto x = to_si(y);
+    std::vector<double> gs;
+    evaluate_si(x, gs);
+    for (std::size_t r = 0; r < gs.size(); ++r) {
+      if (!std::isfinite(gs[r])) throw RunError("constraint " + cons_[r].name + " is not finite");
+      g[r] = gs[r] / cons_[r].scale;
+    }
+  });
+}
+
+
+bool BlockNlp::jacobian(std::span<const double> y, std::span<double> values) {
+  return guarded("jacobian", [&] {
+    const auto x = to_si(y);
+    std::fill(values.begin(), values.end(), 0.0);
+    std::vector<double> local;
+    std::vector<Dual1> in, out;
+    for (const auto& inst : instances_) {
+      const BlockShape& s = *inst.shape;
+      gather(inst, x, local);
+      in.resize(s.n_in), out.resize(s.n_out);
+      int e = 0;
+      for (std::size_t c = 0; c < s.jac_chunks.size(); ++c) {
+        for (int i = 0; i < s.n_in; ++i) in[i] = Dual1(local[i]);
+        for (std::size_t k = 0; k < s.jac_chunks[c].size(); ++k) in[s.jac_chunks[c][k]].d[k] = 1.0;
+        inst.block->evaluate(std::span<const Dual1>(in), std::span<Dual1>(out));
+        for (const auto& je : s.jac_entries[c]) {
+          const int slot = je.slot;
+          const int idx = inst.jac_index[e++];
+          if (idx < 0) continue;
+          const int row = inst.rows[je.out], col = inst.inputs[je.in];
+          values[idx] += out[je.out].d[slot] * vars_[col].scale / cons_[row].scale;
+        }
+      }
+    }
+    for (std::size_t k = 0; k < values.size(); ++k)
+      if (!std::isfinite(values[k]))
+        throw RunError("Jacobian entry of " + cons_[jac_.rows[k]].name + " by " + vars_[jac_.cols[k]].name + " is not finite");
+  });
+}
+
+bool BlockNlp::gradient(std::span<const double> y, std::span<double> grad) {
+  return guarded("gradient", [&] {
+    const auto x = to_si(y);
+    std::fill(grad.begin(), grad.end(), 0.0);
+    std::vector<double> local;
+    std::vector<Dual1> in, out;
+    for (const auto& inst : instances_) {
+      if (std::find(inst.rows.begin(), inst.rows.end(), kObjective) == inst.rows.end()) continue;
+      const BlockShape& s = *inst.shape;
+      gather(inst, x, local);
+      in.resize(s.n_in), out.resize(s.n_out);
+      int e = 0;
+      for (std::size_t c = 0; c < s.jac_chunks.size(); ++c) {
+        for (int i = 0; i < s.n_in; ++i) in[i] = Dual1(local[i]);
+        for (std::size_t k = 0; k < s.jac_chunks[c].size(); ++k) in[s.jac_chunks[c][k]].d[k] = 1.0;
+        inst.block->evaluate(std::span<const Dual1>(in), std::span<Dual1>(out));
+        for (const auto& je : s.jac_entries[c]) {
+          const int slot = je.slot;
+          const int col = inst.grad_index[e++];
+          if (col < 0) continue;
+          grad[col] += out[je.out].d[slot] * vars_[col].scale;
+        }
+      }
+    }
+    for (std::size_t k = 0; k < grad.size(); ++k)
+      if (!std::isfinite(grad[k])) throw RunError("objective gradient by " + vars_[k].name + " is not finite");
+  });
+}
+
+bool BlockNlp::hessian(std::span<const double> y, double sigma, std::span<const double> lambda,
+                       std::span<double> values) {
+  return guarded("hessian", [&] {
+    const auto x = to_si(y);
+    std::fill(values.begin(), values.end(), 0.0);
+    std::vector<double> local, w;
+    std::vector<Dual2> in, out;
+    for (const auto& inst : instances_) {
+      const BlockShape& s = *inst.shape;
+      if (s.hes_pairs.empty()) continue;
+      w.resize(s.n_out);
+      bool any = false;
+      for (int o = 0; o < s.n_out; ++o) {
+        const int r = inst.rows[o];
+        w[o] = r == kObjective ? sigma : lambda[r] / cons_[r].scale;
+        any = any || w[o] != 0.0;
+      }
+      gather(inst, x, local);
+      in.resize(s.n_in), out.resize(s.n_out);
+      int e = 0;
+      for (const auto& p : s.hes_pairs) {
+        if (!any) {
+          e += static_cast<int>(p.entries.size());
+          continue;
+        }
+        const auto& A = s.hes_chunks[p.a];
+        const auto& B = s.hes_chunks[p.b];
+        for (int i = 0; i < s.n_in; ++i) in[i] = Dual2(Dual1(local[i]));
+        for (std::size_t k = 0; k < A.size(); ++k) in[A[k]].v.d[k] = 1.0;
+        for (std::size_t k = 0; k < B.size(); ++k) in[B[k]].d[k] = Dual1(1.0);
+        inst.block->evaluate(std::span<const Dual2>(in), std::span<Dual2>(out));
+        for (const auto& he : p.entries) {
+          const int sa = he.sa, sb = he.sb;
+          double h = 0;
+          for (int o = 0; o < s.n_out; ++o) h += w[o] * out[o].d[sb].d[sa];
+          const int vi = inst.inputs[he.i], vj = inst.inputs[he.j];
+          values[inst.hes_index[e++]] += h * vars_[vi].scale * vars_[vj].scale;
+        }
+      }
+    }
+    for (std::size_t k = 0; k < values.size(); ++k)
+      if (!std::isfinite(values[k])) throw RunError("Hessian entry is not finite");
+  });
+}
+
+bool BlockNlp::on_iteration(const IterationInfo& info) {
+  return iteration_callback ? iteration_callback(info) : true;
+}
+
+}  // namespace kitewake

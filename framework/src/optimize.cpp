@@ -1,0 +1,358 @@
+#include "kitewake/commands/optimize.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "kitewake/core/atomic_file.hpp"
+#include "kitewake/core/error.hpp"
+#include "kitewake/io/csv.hpp"
+#include "kitewake/io/plot.hpp"
+#include "kitewake/ocp/periodic_ocp.hpp"
+
+namespace fs = std::filesystem;
+
+namespace kitewake {
+
+ParameterSpec optimize_spec() {
+  ParameterSpec s("Periodic optimal control with or without the wake (paper B Sect. 5-6).");
+  s.integer("intervals", 8, "Collocation intervals N.").at_least(1).at_most(200);
+  s.integer("degree", 4, "Radau IIA collocation degree d.").at_least(1).at_most(9);
+  s.enumeration("periodicity", {"role_reversal", "periodic"}, "role_reversal",
+                "role_reversal: optimize half a loop and match each wing's end state to the other's start "
+                "(paper B Eq. 60; needs a model with a symmetry map); periodic: x(T) = x(0).");
+  s.string("objective_output", "tether_force", "The model output whose average is maximized (Eq. 35).");
+  s.real("period_min", 1.0, "s", "Lower bound on T (the half period with role reversal; Table 2).").above(0);
+  s.real("period_max", 10.0, "s", "Upper bound on T.").above(0);
+  s.real("period_initial", 0.0, "s", "Initial T; 0 takes it from the model's guess orbit.").at_least(0);
+  s.string("phase_fix", "", "A state fixed at 0 at t = 0 to remove the time shift (e.g. dq0.y).");
+  s.boolean("induction", false,
+            "Include the wake (the `wake:` and `convection:` components); false is the no-induction (NI) case.");
+  s.integer("wake_elements", 24, "M: wake elements per wing per period T (a multiple of intervals).").at_least(1);
+  s.integer("duplicates", 3, "N_d: copies of each element convected one more period each (Eq. 48).").at_least(0);
+  s.integer("window_intervals", 8, "N_w: intervals of the window grid per period T (divides intervals).").at_least(1);
+  s.integer("window_neighbours", 4, "N_f: neighbouring window intervals on each side in the window (Eq. 54-55).")
+      .at_least(0);
+  s.boolean("induction_in_shedding", false,
+            "Shed elements with the apparent wind including the induced velocity (default: kinematic, as AWEbox).");
+  s.string_vector("homotopy", {"tracking", "power", "induction"},
+                  "Steps, each warm-started from the last: tracking (follow the model's guess orbit, fictitious "
+                  "forces free), power (the objective on, fictitious forces penalized, then removed), induction "
+                  "(the wake factor raised through induction_steps).");
+  s.real_vector("induction_steps", {1.0}, "1", "The wake factors of the induction step, ending at 1.");
+  s.real("regularization", 1e-6, "1", "Weight on the squared scaled controls (smooths the controls).").at_least(0);
+  s.real("fictitious_penalty", 1.0, "1", "Weight on the squared scaled fictitious forces in the power step.")
+      .at_least(0);
+  s.string("warm_start", "", "A solution.json of the same problem to start from (skips the homotopy).");
+  return s;
+}
+
+namespace {
+
+struct StepReport {
+  std::string name;
+  NlpResult result;
+};
+
+void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
+                   const std::vector<StepReport>& steps, double wall_s, const std::string& status) {
+  const DaeLayout& L = ocp.model().layout();
+  const OcpTrajectory t = ocp.trajectory(x);
+  // trajectory.csv
+  std::vector<std::string> cols{"t"};
+  for (const auto& v : L.states) cols.push_back(v.name);
+  for (const auto& v : L.controls) cols.push_back(v.name);
+  for (const auto& v : L.algebraics) cols.push_back(v.name);
+  for (const auto& w : L.wings)
+    for (const char* c : {"x", "y", "z"}) cols.push_back(fmt::format("w_{}.{}", w.name, c));
+  for (const auto& o : L.outputs) cols.push_back(o);
+  std::vector<std::vector<double>> rows;
+  for (std::size_t n = 0; n < t.time.size(); ++n) {
+    std::vector<double> r{t.time[n]};
+    for (const auto* v : {&t.x[n], &t.u[n], &t.z[n], &t.w[n], &t.outputs[n]}) r.insert(r.end(), v->begin(), v->end());
+    rows.push_back(std::move(r));
+  }
+  write_csv(out / "trajectory.csv", cols, rows);
+  // solution.json: every variable by name
+  const auto& V = ocp.nlp().variables();
+  nlohmann::json sol;
+  sol["format"] = "kitewake-ocp-solution-1";
+  sol["names"] = nlohmann::json::array();
+  sol["values"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < V.size(); ++i) sol["names"].push_back(V[i].name), sol["values"].push_back(x[i]);
+  write_file_atomically(out / "solution.json", sol.dump() + "\n");
+  // Averages of every output (Radau quadrature).
+  nlohmann::json summary;
+  summary["status"] = status;
+  int iterations = 0;
+  double cpu = 0;
+  nlohmann::json js = nlohmann::json::array();
+  for (const auto& s : steps) {
+    iterations += s.result.iterations, cpu += s.result.cpu_seconds;
+    js.push_back({{"step", s.name},
+                  {"status", to_string(s.result.status)},
+                  {"solver_status", s.result.solver_status},
+                  {"iterations", s.result.iterations},
+                  {"cpu_s", s.result.cpu_seconds},
+                  {"objective", s.result.objective}});
+  }
+  summary["steps"] = js;
+  summary["iterations"] = iterations;
+  summary["cpu_s"] = cpu;
+  summary["cpu_per_iter_s"] = iterations > 0 ? cpu / iterations : 0.0;
+  summary["wall_s"] = wall_s;
+  summary["variables"] = ocp.nlp().num_variables();
+  summary["constraints"] = ocp.nlp().num_constraints();
+  summary["jacobian_nonzeros"] = ocp.nlp().jacobian_pattern().nnz();
+  summary["hessian_nonzeros"] = ocp.nlp().hessian_pattern().nnz();
+  summary["wake_blocks"] = ocp.wake_blocks();
+  summary["max_violation"] = ocp.nlp().max_violation(x);
+  nlohmann::json avg;
+  double airspeed = 0;
+  int nair = 0;
+  for (std::size_t o = 0; o < L.outputs.size(); ++o) {
+    const double a = ocp.average_output(x, static_cast<int>(o));
+    avg[L.outputs[o]] = a;
+    if (L.outputs[o].rfind("airspeed", 0) == 0) airspeed += a, ++nair;
+  }
+  summary["averages"] = avg;
+  if (avg.contains("tether_force")) summary["avg_tether_force_N"] = avg["tether_force"];
+  if (nair > 0) summary["avg_airspeed_mps"] = airspeed / nair;
+  summary[ocp.settings().role_reversal ? "half_period_s" : "period_s"] = t.period;
+  for (std::size_t k = 0; k < L.parameters.size(); ++k) {
+    summary["parameters"][L.parameters[k].name] = t.theta[k];
+    summary[L.parameters[k].name + "_" + L.parameters[k].unit] = t.theta[k];
+  }
+  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+
+  // orbit.csv in simulate's format over the full loop (role reversal: the
+  // second half is the first with the wings swapped).
+  std::vector<int> pos, cl, psi;
+  for (const auto& w : L.wings) pos.push_back(w.position_index);
+  auto find = [&](const std::string& n) {
+    for (std::size_t k = 0; k < L.states.size(); ++k)
+      if (L.states[k].name == n) return static_cast<int>(k);
+    return -1;
+  };
+  const int nw = static_cast<int>(L.wings.size());
+  for (int i = 0; i < nw; ++i) {
+    const std::string sfx = nw == 1 ? "" : std::to_string(i + 1);
+    cl.push_back(find("CL" + sfx)), psi.push_back(find("psi" + sfx));
+  }
+  const int anchor = find("q0.x");
+  const bool simulate_format = std::all_of(pos.begin(), pos.end(), [](int p) { return p >= 0; }) &&
+                               std::all_of(cl.begin(), cl.end(), [](int p) { return p >= 0; }) &&
+                               std::all_of(psi.begin(), psi.end(), [](int p) { return p >= 0; }) && nw <= 2;
+  std::vector<double> loop_t, w1x;
+  if (simulate_format) {
+    std::vector<std::string> oc{"t"};
+    for (int i = 0; i < nw; ++i)
+      for (const char* c : {"x", "y", "z", "CL", "psi"}) oc.push_back(fmt::format("{}{}", c, i + 1));
+    if (anchor >= 0) oc.insert(oc.end(), {"xa", "ya", "za"});
+    std::vector<std::vector<double>> orows;
+    const int halves = ocp.settings().role_reversal ? 2 : 1;
+    for (int h = 0; h < halves; ++h)
+      for (std::size_t n = 0; n < t.time.size(); ++n) {
+        if (h == 1 && n + 1 == t.time.size()) continue;  // the loop's end is its start
+        std::vector<double> r{t.time[n] + h * t.period};
+        for (int i = 0; i < nw; ++i) {
+          const int src = halves == 2 ? (i + h) % 2 : i;
+          for (int c = 0; c < 3; ++c) r.push_back(t.x[n][pos[src] + c]);
+          r.push_back(t.x[n][cl[src]]), r.push_back(t.x[n][psi[src]]);
+        }
+        if (anchor >= 0)
+          for (int c = 0; c < 3; ++c) r.push_back(t.x[n][anchor + c]);
+        orows.push_back(std::move(r));
+        loop_t.push_back(t.time[n] + h * t.period);
+        w1x.push_back(t.w[n][3 * (halves == 2 ? h % 2 : 0)]);
+      }
+    write_csv(out / "orbit.csv", oc, orows);
+  }
+  // Plots: the orbit seen from downwind (y, z) and from the side (x, z) (Fig. 10),
+  // and the induced velocity at wing 1 over the loop (Fig. 12).
+  try {
+    PlotFigure f;
+    f.title = fmt::format("Optimal orbit, T = {:.3f} s, average {} = {:.4g}", t.period,
+                          ocp.settings().objective_output, ocp.average_output(x, ocp.output_index(ocp.settings().objective_output)));
+    f.xlabel = "y [m]", f.ylabel = "z [m]";
+    for (int i = 0; i < nw; ++i) {
+      PlotSeries s;
+      s.label = L.wings[i].name;
+      s.style = "markers";
+      for (std::size_t n = 0; n < t.time.size(); ++n) s.x.push_back(t.x[n][pos[i] + 1]), s.y.push_back(t.x[n][pos[i] + 2]);
+      f.series.push_back(s);
+    }
+    write_plot_png(out / "orbit.png", f);
+    if (!w1x.empty()) {
+      PlotFigure g;
+      g.title = "Induced velocity at wing 1 (x), over one loop";
+      g.xlabel = "t [s]", g.ylabel = "w_x [m/s]";
+      g.series.push_back(PlotSeries{"wing 1", loop_t, w1x, "line"});
+      write_plot_png(out / "induced_velocity.png", g);
+    }
+  } catch (const RunError& e) {
+    fmt::print(stderr, "warning: {}\n", e.what());
+  }
+}
+
+std::vector<double> read_warm_start(const fs::path& file, const BlockNlp& nlp) {
+  std::ifstream in(file);
+  if (!in) throw InputError("optimize.warm_start: cannot open " + file.string());
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const std::exception& e) {
+    throw InputError("optimize.warm_start: " + file.string() + " is not JSON: " + e.what());
+  }
+  if (!j.contains("names") || !j.contains("values") || j["names"].size() != j["values"].size())
+    throw InputError("optimize.warm_start: " + file.string() + " is not a kitewake solution file");
+  std::unordered_map<std::string, double> byname;
+  for (std::size_t i = 0; i < j["names"].size(); ++i) byname[j["names"][i].get<std::string>()] = j["values"][i].get<double>();
+  std::vector<double> x;
+  int missing = 0;
+  std::string first_missing;
+  for (const auto& v : nlp.variables()) {
+    const auto it = byname.find(v.name);
+    if (it == byname.end()) {
+      if (missing++ == 0) first_missing = v.name;
+      x.push_back(v.initial);
+    } else {
+      x.push_back(it->second);
+    }
+  }
+  if (missing == static_cast<int>(nlp.variables().size()))
+    throw InputError("optimize.warm_start: " + file.string() + " shares no variable with this problem");
+  if (missing > 0)
+    fmt::print("warm start: {} variables not in {} (first: {}); those keep the guess\n", missing, file.string(),
+               first_missing);
+  return x;
+}
+
+}  // namespace
+
+void run_optimize(const Scenario& sc, const fs::path& out) {
+  const auto& section = sc.root.get_component("optimize");
+  if (!section.parameters) throw InputError(sc.file.string() + ": no 'optimize:' section");
+  const Parameters& p = *section.parameters;
+  if (!sc.has("dynamics")) throw InputError(sc.file.string() + ": optimize needs a `dynamics:` component");
+  if (!sc.has("solver")) throw InputError(sc.file.string() + ": optimize needs a `solver:` component (ipopt or nlopt)");
+  auto model = sc.registry->create_as<KiteDynamics>(sc.root.get_component("dynamics"), ComponentKind::dynamics,
+                                                    "kite dynamics");
+  auto solver = sc.registry->create_as<NlpBackend>(sc.root.get_component("solver"), ComponentKind::solver, "NLP backend");
+  OcpSettings s;
+  s.intervals = static_cast<int>(p.get_int("intervals"));
+  s.degree = static_cast<int>(p.get_int("degree"));
+  s.role_reversal = p.get_string("periodicity") == "role_reversal";
+  s.objective_output = p.get_string("objective_output");
+  s.period_min = p.get_real("period_min"), s.period_max = p.get_real("period_max");
+  s.period_initial = p.get_real("period_initial");
+  s.phase_fix = p.get_string("phase_fix");
+  s.induction = p.get_bool("induction");
+  s.wake_elements = static_cast<int>(p.get_int("wake_elements"));
+  s.duplicates = static_cast<int>(p.get_int("duplicates"));
+  s.window_intervals = static_cast<int>(p.get_int("window_intervals"));
+  s.window_neighbours = static_cast<int>(p.get_int("window_neighbours"));
+  s.induction_in_shedding = p.get_bool("induction_in_shedding");
+  std::shared_ptr<const ElementWakeModel> wake;
+  std::shared_ptr<const ConvectionLaw> conv;
+  if (s.induction) {
+    if (!sc.has("wake")) throw InputError(sc.file.string() + ": optimize.induction: true needs a `wake:` component");
+    if (!sc.has("convection"))
+      throw InputError(sc.file.string() + ": optimize.induction: true needs a `convection:` component");
+    wake = sc.registry->create_as<ElementWakeModel>(sc.root.get_component("wake"), ComponentKind::wake,
+                                                     "element wake (vortex loops or dipoles)");
+    conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
+                                                 "convection law");
+  }
+  for (const auto& h : p.get_string_vector("homotopy"))
+    if (h != "tracking" && h != "power" && h != "induction")
+      throw InputError(fmt::format("{}: optimize.homotopy: unknown step '{}' (steps: tracking, power, induction)",
+                                   sc.file.string(), h));
+  const auto& ind_steps = p.get_real_vector("induction_steps");
+  if (ind_steps.empty() || ind_steps.back() != 1.0)
+    throw InputError(sc.file.string() + ": optimize.induction_steps must end at 1");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  fmt::print("building the NLP ...\n");
+  PeriodicOcp ocp(model, wake, conv, s);
+  const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  fmt::print("NLP: {} variables, {} constraints, {} Jacobian and {} Hessian nonzeros, {} wake blocks ({:.2f} s)\n",
+             ocp.nlp().num_variables(), ocp.nlp().num_constraints(), ocp.nlp().jacobian_pattern().nnz(),
+             ocp.nlp().hessian_pattern().nnz(), ocp.wake_blocks(), build_s);
+  fs::create_directories(out);
+
+  const bool has_fictitious = [&] {
+    for (const auto& u : model->layout().controls)
+      if (u.homotopy) return true;
+    return false;
+  }();
+  OcpWeights& w = ocp.weights();
+  const double reg = p.get_real("regularization");
+  std::vector<double> x = ocp.initial();
+  std::vector<StepReport> steps;
+  NlpWarmStart warm;
+  bool have_warm = false;
+  auto solve = [&](const std::string& name) {
+    ocp.set_initial(x);
+    fmt::print("---- homotopy step: {} ----\n", name);
+    NlpResult r = solver->solve(ocp.nlp(), have_warm ? &warm : nullptr);
+    if (!r.x.empty()) x = ocp.nlp().to_si(r.x);
+    warm.lambda = r.lambda, warm.z_lower = r.z_lower, warm.z_upper = r.z_upper;
+    have_warm = !r.lambda.empty();
+    fmt::print("step {}: {} ({}), {} iterations, {:.2f} s\n", name, to_string(r.status), r.solver_status, r.iterations,
+               r.cpu_seconds);
+    steps.push_back({name, r});
+    if (!converged(r.status)) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      write_outputs(out, ocp, x, steps, wall, to_string(r.status));
+      throw RunError(fmt::format("optimize: homotopy step '{}' did not converge ({}: {}){}; the last iterate is in {}",
+                                 name, to_string(r.status), r.solver_status,
+                                 ocp.nlp().last_error.empty() ? "" : " - " + ocp.nlp().last_error, out.string()));
+    }
+  };
+
+  const std::string warm_file = p.get_string("warm_start");
+  if (!warm_file.empty()) {
+    const fs::path wf = fs::path(warm_file).is_absolute() ? fs::path(warm_file) : sc.file.parent_path() / warm_file;
+    x = read_warm_start(wf, ocp.nlp());
+    ocp.set_homotopy_controls_free(false);
+    ocp.lift_wake(x);
+    ocp.set_objective_reference(x);
+    w = OcpWeights{1, 0, 0, reg, 1};
+    solve("warm_start");
+  } else {
+    ocp.set_objective_reference(x);
+    for (const auto& h : p.get_string_vector("homotopy")) {
+      if (h == "tracking") {
+        // Follow the guess orbit at its period; fictitious forces make it feasible.
+        ocp.set_homotopy_controls_free(has_fictitious);
+        ocp.fix_period(true, ocp.nlp().variables()[ocp.period_index()].initial);
+        w = OcpWeights{0, 1, has_fictitious ? 1e-3 : 0.0, reg, 0};
+        solve("tracking");
+      } else if (h == "power") {
+        ocp.fix_period(false, 0);
+        ocp.set_objective_reference(x);
+        if (has_fictitious) {
+          w = OcpWeights{1, 0, p.get_real("fictitious_penalty"), reg, 0};
+          solve("power (fictitious forces penalized)");
+          ocp.set_homotopy_controls_free(false);
+        }
+        w = OcpWeights{1, 0, 0, reg, 0};
+        solve("power");
+      } else if (h == "induction" && s.induction) {
+        for (double f : ind_steps) {
+          w = OcpWeights{1, 0, 0, reg, f};
+          ocp.lift_wake(x);
+          solve(fmt::format("induction {:g}", f));
+        }
+      }
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_outputs(out, ocp, x, steps, wall, "solved");
+}
+
+}  // namespace kitewake
