@@ -9,6 +9,10 @@ packages=(
   g++ make cmake pkg-config git ca-certificates
   # numerics and solvers
   libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev libsuitesparse-dev
+  # an optimized BLAS for MUMPS (Ipopt's linear solver): it takes over
+  # libblas.so.3 through Debian's alternatives; the wake-aware OCP's KKT
+  # systems are nearly dense and factorize several times faster with it
+  libopenblas0-pthread
   # Boost headers: Boost.DLL (plugins) and Boost.Math (elliptic integrals)
   libboost-dev
   # config, CLI, formatting, JSON

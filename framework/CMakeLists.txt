@@ -43,11 +43,13 @@ target_include_directories(kitewake_framework PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(kitewake_framework PUBLIC cxx_std_20)
+# OpenMP: the NLP assembler evaluates its blocks' derivatives in parallel.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 # Boost 1.74's Boost.DLL otherwise needs boost_filesystem (DESIGN: toolchain facts).
 target_compile_definitions(kitewake_framework PUBLIC BOOST_DLL_USE_STD_FS)
 target_link_libraries(kitewake_framework
   PUBLIC Eigen3::Eigen Boost::headers
-  PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} kitewake_warnings)
+  PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS} kitewake_warnings)
 
 add_executable(kitewake
   cli/main.cpp

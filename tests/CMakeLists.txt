@@ -21,7 +21,8 @@ endfunction()
 kitewake_test(unit_tests unit/dual_test.cpp unit/parameter_spec_test.cpp unit/yaml_config_test.cpp
   unit/vortex_kernels_test.cpp unit/numerics_test.cpp unit/trevisi_test.cpp)
 kitewake_test(plugin_loader_tests integration/plugin_loader_test.cpp integration/wake_plugins_test.cpp
-  integration/probe_test.cpp integration/dynamics_test.cpp integration/simulate_test.cpp)
+  integration/probe_test.cpp integration/dynamics_test.cpp integration/simulate_test.cpp
+  integration/ocp_test.cpp)
 
 add_executable(conformance_tests conformance/conformance_tests.cpp)
 target_link_libraries(conformance_tests PRIVATE kitewake::conformance kitewake_warnings)
@@ -117,3 +118,16 @@ cli_test(simulate_unknown_initial_state_name 2 "simulate.initial_state: 'qx' is 
   ${_kw} simulate ${_cfg}/simulate_unknown_state.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 cli_test(simulate_zero_airspeed 2 "simulate.initial_state: no consistent start: t = 0 s: the model's residual is not finite at this state \\(e.g. zero airspeed"
   ${_kw} simulate ${_cfg}/simulate_zero_airspeed.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+
+# ---- kitewake optimize end to end ----
+# Paper B Table 4, no-induction column: E (Eq. 61) within 10 % (we get 0.1 %).
+add_test(NAME cli.optimize_ni_reproduces_table4
+  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" && for f in summary.json trajectory.csv solution.json orbit.csv orbit.png; do test -s \"$3/$f\" || exit 1; done && ! grep -qi nan \"$3/trajectory.csv\" && python3 \"$4\" \"$3/summary.json\" ni 0.10" _
+    ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_ni.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_ni
+    ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_summary.py)
+set_tests_properties(cli.optimize_ni_reproduces_table4 PROPERTIES TIMEOUT 600)
+cli_test(optimize_window_too_wide 2 "optimize.window_neighbours .N_f = 8.: the window 2 N_f . 1 = 17 is wider than the 16"
+  ${_kw} optimize ${_cfg}/optimize_bad_window.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/optimize_bad)
+add_test(NAME cli.optimize_failed_solve_keeps_last_iterate
+  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\"; rc=$?; test $rc -eq 1 && grep -q '\"status\": \"iteration_limit\"' \"$3/summary.json\" && test -s \"$3/solution.json\"" _
+    ${_kw} ${_cfg}/optimize_iteration_limit.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_limit)

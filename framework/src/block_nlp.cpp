@@ -1,6 +1,7 @@
 #include "kitewake/ocp/block_nlp.hpp"
 
 #include <algorithm>
+#include <exception>
 #include <cmath>
 #include <map>
 #include <random>
@@ -8,6 +9,10 @@
 #include <unordered_set>
 
 #include "kitewake/core/error.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace kitewake {
 
@@ -269,6 +274,16 @@ double BlockNlp::max_violation(std::span<const double> x) const {
   return v;
 }
 
+void BlockNlp::autoscale_rows(std::span<const double> x) {
+  for (auto& c : cons_) c.scale = 1.0;
+  std::vector<double> v(jac_.nnz());
+  if (!jacobian(to_scaled(x), v)) throw RunError("row scaling: " + last_error);
+  std::vector<double> big(cons_.size(), 0.0);
+  for (std::size_t k = 0; k < v.size(); ++k) big[jac_.rows[k]] = std::max(big[jac_.rows[k]], std::abs(v[k]));
+  for (std::size_t r = 0; r < cons_.size(); ++r)
+    if (big[r] > 0) cons_[r].scale = std::max(big[r], 1e-8);
+}
+
 bool BlockNlp::objective(std::span<const double> y, double& f) {
   return guarded("objective", [&] {
     const auto x = to_si(y);
@@ -299,13 +314,50 @@ bool BlockNlp::constraints(std::span<const double> y, std::span<double> g) {
 }
 
 
+namespace {
+// Runs body(instance, thread_values) over all instances on the OpenMP threads,
+// each thread summing into its own copy of the values; then adds them up.
+// An exception in any body is rethrown after the parallel region.
+template <class Body>
+void parallel_sum(std::size_t count, std::span<double> values, Body&& body) {
+  std::fill(values.begin(), values.end(), 0.0);
+#ifdef _OPENMP
+  const int threads = count > 64 ? omp_get_max_threads() : 1;
+#else
+  const int threads = 1;
+#endif
+  std::vector<std::vector<double>> buf(static_cast<std::size_t>(threads), std::vector<double>(values.size(), 0.0));
+  std::exception_ptr error;
+#pragma omp parallel num_threads(threads)
+  {
+#ifdef _OPENMP
+    auto& v = buf[static_cast<std::size_t>(omp_get_thread_num())];
+#else
+    auto& v = buf[0];
+#endif
+#pragma omp for schedule(dynamic, 16)
+    for (std::size_t n = 0; n < count; ++n) {
+      try {
+        body(n, v);
+      } catch (...) {
+#pragma omp critical
+        if (!error) error = std::current_exception();
+      }
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  for (const auto& b : buf)
+    for (std::size_t k = 0; k < values.size(); ++k) values[k] += b[k];
+}
+}  // namespace
+
 bool BlockNlp::jacobian(std::span<const double> y, std::span<double> values) {
   return guarded("jacobian", [&] {
     const auto x = to_si(y);
-    std::fill(values.begin(), values.end(), 0.0);
-    std::vector<double> local;
-    std::vector<Dual1> in, out;
-    for (const auto& inst : instances_) {
+    parallel_sum(instances_.size(), values, [&](std::size_t n, std::vector<double>& vals) {
+      thread_local std::vector<double> local;
+      thread_local std::vector<Dual1> in, out;
+      const Instance& inst = instances_[n];
       const BlockShape& s = *inst.shape;
       gather(inst, x, local);
       in.resize(s.n_in), out.resize(s.n_out);
@@ -315,14 +367,13 @@ bool BlockNlp::jacobian(std::span<const double> y, std::span<double> values) {
         for (std::size_t k = 0; k < s.jac_chunks[c].size(); ++k) in[s.jac_chunks[c][k]].d[k] = 1.0;
         inst.block->evaluate(std::span<const Dual1>(in), std::span<Dual1>(out));
         for (const auto& je : s.jac_entries[c]) {
-          const int slot = je.slot;
           const int idx = inst.jac_index[e++];
           if (idx < 0) continue;
           const int row = inst.rows[je.out], col = inst.inputs[je.in];
-          values[idx] += out[je.out].d[slot] * vars_[col].scale / cons_[row].scale;
+          vals[idx] += out[je.out].d[je.slot] * vars_[col].scale / cons_[row].scale;
         }
       }
-    }
+    });
     for (std::size_t k = 0; k < values.size(); ++k)
       if (!std::isfinite(values[k]))
         throw RunError("Jacobian entry of " + cons_[jac_.rows[k]].name + " by " + vars_[jac_.cols[k]].name + " is not finite");
@@ -362,12 +413,12 @@ bool BlockNlp::hessian(std::span<const double> y, double sigma, std::span<const 
                        std::span<double> values) {
   return guarded("hessian", [&] {
     const auto x = to_si(y);
-    std::fill(values.begin(), values.end(), 0.0);
-    std::vector<double> local, w;
-    std::vector<Dual2> in, out;
-    for (const auto& inst : instances_) {
+    parallel_sum(instances_.size(), values, [&](std::size_t n, std::vector<double>& vals) {
+      thread_local std::vector<double> local, w;
+      thread_local std::vector<Dual2> in, out;
+      const Instance& inst = instances_[n];
       const BlockShape& s = *inst.shape;
-      if (s.hes_pairs.empty()) continue;
+      if (s.hes_pairs.empty()) return;
       w.resize(s.n_out);
       bool any = false;
       for (int o = 0; o < s.n_out; ++o) {
@@ -375,14 +426,11 @@ bool BlockNlp::hessian(std::span<const double> y, double sigma, std::span<const 
         w[o] = r == kObjective ? sigma : lambda[r] / cons_[r].scale;
         any = any || w[o] != 0.0;
       }
+      if (!any) return;
       gather(inst, x, local);
       in.resize(s.n_in), out.resize(s.n_out);
       int e = 0;
       for (const auto& p : s.hes_pairs) {
-        if (!any) {
-          e += static_cast<int>(p.entries.size());
-          continue;
-        }
         const auto& A = s.hes_chunks[p.a];
         const auto& B = s.hes_chunks[p.b];
         for (int i = 0; i < s.n_in; ++i) in[i] = Dual2(Dual1(local[i]));
@@ -390,14 +438,13 @@ bool BlockNlp::hessian(std::span<const double> y, double sigma, std::span<const 
         for (std::size_t k = 0; k < B.size(); ++k) in[B[k]].d[k] = Dual1(1.0);
         inst.block->evaluate(std::span<const Dual2>(in), std::span<Dual2>(out));
         for (const auto& he : p.entries) {
-          const int sa = he.sa, sb = he.sb;
           double h = 0;
-          for (int o = 0; o < s.n_out; ++o) h += w[o] * out[o].d[sb].d[sa];
+          for (int o = 0; o < s.n_out; ++o) h += w[o] * out[o].d[he.sb].d[he.sa];
           const int vi = inst.inputs[he.i], vj = inst.inputs[he.j];
-          values[inst.hes_index[e++]] += h * vars_[vi].scale * vars_[vj].scale;
+          vals[inst.hes_index[e++]] += h * vars_[vi].scale * vars_[vj].scale;
         }
       }
-    }
+    });
     for (std::size_t k = 0; k < values.size(); ++k)
       if (!std::isfinite(values[k])) throw RunError("Hessian entry is not finite");
   });

@@ -79,35 +79,20 @@ class PathBlock final : public NlpBlockT<PathBlock> {
 };
 
 // One node's share of the objective: - b_j / N * output / reference (paper B
-// Eq. 35 by Radau quadrature, the period cancels) times the power weight,
-// plus tracking of the initial guess (homotopy).
-class ObjectiveBlock final : public NlpBlockT<ObjectiveBlock> {
+// Eq. 35 by Radau quadrature; the period cancels), times the power weight.
+class PowerBlock final : public NlpBlockT<PowerBlock> {
  public:
-  ObjectiveBlock(std::shared_ptr<const KiteDynamics> m, NodeSizes n, int output, double weight,
-                 std::shared_ptr<const OcpWeights> w, std::shared_ptr<const double> reference,
-                 std::vector<double> track, std::vector<double> track_scale)
-      : m_(std::move(m)), n_(n), output_(output), weight_(weight), w_(std::move(w)), ref_(std::move(reference)),
-        track_(std::move(track)), track_scale_(std::move(track_scale)) {}
+  PowerBlock(std::shared_ptr<const KiteDynamics> m, NodeSizes n, int output, double weight,
+             std::shared_ptr<const OcpWeights> w, std::shared_ptr<const double> reference)
+      : m_(std::move(m)), n_(n), output_(output), weight_(weight), w_(std::move(w)), ref_(std::move(reference)) {}
   int num_inputs() const override { return n_.inputs(); }
   int num_outputs() const override { return 1; }
   template <class S>
   void eval(std::span<const S> in, std::span<S> out) const {
     NodeArguments<S> na(n_, in);
-    S f = S(0.0);
-    if (w_->power != 0) {
-      std::vector<S> o(m_->layout().outputs.size());
-      m_->outputs(na.a, o);
-      f = o[output_] * (-w_->power * weight_ / *ref_);
-    }
-    if (w_->tracking != 0) {
-      S t = S(0.0);
-      for (int k = 0; k < n_.nx; ++k) {
-        const S e = (na.a.x[k] - track_[k]) / track_scale_[k];
-        t += e * e;
-      }
-      f += t * (w_->tracking * weight_ / n_.nx);
-    }
-    out[0] = f;
+    std::vector<S> o(m_->layout().outputs.size());
+    m_->outputs(na.a, o);
+    out[0] = o[output_] * (-w_->power * weight_ / *ref_);
   }
 
  private:
@@ -117,7 +102,29 @@ class ObjectiveBlock final : public NlpBlockT<ObjectiveBlock> {
   double weight_;
   std::shared_ptr<const OcpWeights> w_;
   std::shared_ptr<const double> ref_;
-  std::vector<double> track_, track_scale_;
+};
+
+// Tracking of the initial guess at one node (the first homotopy step).
+class TrackingBlock final : public NlpBlockT<TrackingBlock> {
+ public:
+  TrackingBlock(std::vector<double> track, std::vector<double> scale, double weight, std::shared_ptr<const OcpWeights> w)
+      : track_(std::move(track)), scale_(std::move(scale)), weight_(weight), w_(std::move(w)) {}
+  int num_inputs() const override { return static_cast<int>(track_.size()); }
+  int num_outputs() const override { return 1; }
+  template <class S>
+  void eval(std::span<const S> in, std::span<S> out) const {
+    S t = S(0.0);
+    for (std::size_t k = 0; k < track_.size(); ++k) {
+      const S e = (in[k] - track_[k]) / scale_[k];
+      t += e * e;
+    }
+    out[0] = t * (w_->tracking * weight_ / static_cast<double>(track_.size()));
+  }
+
+ private:
+  std::vector<double> track_, scale_;
+  double weight_;
+  std::shared_ptr<const OcpWeights> w_;
 };
 
 // Control regularization and the fictitious-force penalty of one interval.

@@ -55,6 +55,7 @@ namespace {
 struct StepReport {
   std::string name;
   NlpResult result;
+  double wall_s = 0;
 };
 
 void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
@@ -97,6 +98,8 @@ void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vecto
                   {"solver_status", s.result.solver_status},
                   {"iterations", s.result.iterations},
                   {"cpu_s", s.result.cpu_seconds},
+                  {"wall_s", s.wall_s},
+                  {"cpu_per_iter_s", s.result.iterations > 0 ? s.result.cpu_seconds / s.result.iterations : 0.0},
                   {"objective", s.result.objective}});
   }
   summary["steps"] = js;
@@ -198,6 +201,32 @@ void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vecto
   }
 }
 
+// Values for `nlp`'s variables from (names, values); missing ones keep their
+// initial value. Returns the count of missing ones.
+int by_name(const std::vector<std::string>& names, const std::vector<double>& values, const BlockNlp& nlp,
+            std::vector<double>& x, std::string* first_missing = nullptr) {
+  std::unordered_map<std::string, double> map;
+  for (std::size_t i = 0; i < names.size(); ++i) map[names[i]] = values[i];
+  x.clear();
+  int missing = 0;
+  for (const auto& v : nlp.variables()) {
+    const auto it = map.find(v.name);
+    if (it == map.end()) {
+      if (missing++ == 0 && first_missing) *first_missing = v.name;
+      x.push_back(v.initial);
+    } else {
+      x.push_back(it->second);
+    }
+  }
+  return missing;
+}
+
+std::vector<std::string> names_of(const BlockNlp& nlp) {
+  std::vector<std::string> n;
+  for (const auto& v : nlp.variables()) n.push_back(v.name);
+  return n;
+}
+
 std::vector<double> read_warm_start(const fs::path& file, const BlockNlp& nlp) {
   std::ifstream in(file);
   if (!in) throw InputError("optimize.warm_start: cannot open " + file.string());
@@ -209,20 +238,13 @@ std::vector<double> read_warm_start(const fs::path& file, const BlockNlp& nlp) {
   }
   if (!j.contains("names") || !j.contains("values") || j["names"].size() != j["values"].size())
     throw InputError("optimize.warm_start: " + file.string() + " is not a kitewake solution file");
-  std::unordered_map<std::string, double> byname;
-  for (std::size_t i = 0; i < j["names"].size(); ++i) byname[j["names"][i].get<std::string>()] = j["values"][i].get<double>();
+  std::vector<std::string> names;
+  std::vector<double> values;
+  for (std::size_t i = 0; i < j["names"].size(); ++i)
+    names.push_back(j["names"][i].get<std::string>()), values.push_back(j["values"][i].get<double>());
   std::vector<double> x;
-  int missing = 0;
   std::string first_missing;
-  for (const auto& v : nlp.variables()) {
-    const auto it = byname.find(v.name);
-    if (it == byname.end()) {
-      if (missing++ == 0) first_missing = v.name;
-      x.push_back(v.initial);
-    } else {
-      x.push_back(it->second);
-    }
-  }
+  const int missing = by_name(names, values, nlp, x, &first_missing);
   if (missing == static_cast<int>(nlp.variables().size()))
     throw InputError("optimize.warm_start: " + file.string() + " shares no variable with this problem");
   if (missing > 0)
@@ -276,12 +298,21 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
     throw InputError(sc.file.string() + ": optimize.induction_steps must end at 1");
 
   const auto t0 = std::chrono::steady_clock::now();
-  fmt::print("building the NLP ...\n");
-  PeriodicOcp ocp(model, wake, conv, s);
-  const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  fmt::print("NLP: {} variables, {} constraints, {} Jacobian and {} Hessian nonzeros, {} wake blocks ({:.2f} s)\n",
-             ocp.nlp().num_variables(), ocp.nlp().num_constraints(), ocp.nlp().jacobian_pattern().nnz(),
-             ocp.nlp().hessian_pattern().nnz(), ocp.wake_blocks(), build_s);
+  auto build = [&](bool induction) {
+    OcpSettings si = s;
+    si.induction = induction;
+    const auto b0 = std::chrono::steady_clock::now();
+    auto o = std::make_unique<PeriodicOcp>(model, induction ? wake : nullptr, induction ? conv : nullptr, si);
+    const double bs = std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();
+    fmt::print("NLP ({}): {} variables, {} constraints, {} Jacobian and {} Hessian nonzeros, {} wake blocks ({:.2f} s)\n",
+               induction ? "with wake" : "no induction", o->nlp().num_variables(), o->nlp().num_constraints(),
+               o->nlp().jacobian_pattern().nnz(), o->nlp().hessian_pattern().nnz(), o->wake_blocks(), bs);
+    return o;
+  };
+  // The steps without wake run on the (much smaller) no-induction NLP; its
+  // solution carries over to the wake NLP by variable name.
+  std::unique_ptr<PeriodicOcp> ni = build(false);
+  std::unique_ptr<PeriodicOcp> full = s.induction ? build(true) : nullptr;
   fs::create_directories(out);
 
   const bool has_fictitious = [&] {
@@ -289,70 +320,119 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
       if (u.homotopy) return true;
     return false;
   }();
-  OcpWeights& w = ocp.weights();
   const double reg = p.get_real("regularization");
-  std::vector<double> x = ocp.initial();
+  std::vector<double> x = ni->initial();
   std::vector<StepReport> steps;
   NlpWarmStart warm;
   bool have_warm = false;
-  auto solve = [&](const std::string& name) {
+  const double wake_barrier = std::getenv("KITEWAKE_WAKE_BARRIER") ? std::atof(std::getenv("KITEWAKE_WAKE_BARRIER")) : 1e-4;
+  auto solve = [&](PeriodicOcp& ocp, const std::string& name) {
     ocp.set_initial(x);
     fmt::print("---- homotopy step: {} ----\n", name);
+    const auto w0 = std::chrono::steady_clock::now();
     NlpResult r = solver->solve(ocp.nlp(), have_warm ? &warm : nullptr);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     if (!r.x.empty()) x = ocp.nlp().to_si(r.x);
     warm.lambda = r.lambda, warm.z_lower = r.z_lower, warm.z_upper = r.z_upper;
+    warm.barrier = &ocp == full.get() ? wake_barrier : 0.0;
     have_warm = !r.lambda.empty();
-    fmt::print("step {}: {} ({}), {} iterations, {:.2f} s\n", name, to_string(r.status), r.solver_status, r.iterations,
-               r.cpu_seconds);
-    steps.push_back({name, r});
+    fmt::print("step {}: {} ({}), {} iterations, {:.2f} s CPU, {:.2f} s wall\n", name, to_string(r.status),
+               r.solver_status, r.iterations, r.cpu_seconds, wall);
+    steps.push_back({name, r, wall});
     if (!converged(r.status)) {
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      write_outputs(out, ocp, x, steps, wall, to_string(r.status));
+      const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      write_outputs(out, ocp, x, steps, total, to_string(r.status));
       throw RunError(fmt::format("optimize: homotopy step '{}' did not converge ({}: {}){}; the last iterate is in {}",
                                  name, to_string(r.status), r.solver_status,
                                  ocp.nlp().last_error.empty() ? "" : " - " + ocp.nlp().last_error, out.string()));
     }
   };
+  // Onto the wake NLP by name: variables, bound multipliers, row scales and
+  // constraint multipliers of the rows both have; the wake's own rows are
+  // scaled at the carried-over point and start with zero multipliers.
+  auto to_full = [&] {
+    std::vector<double> xf, zl, zu;
+    const auto vn = names_of(ni->nlp());
+    by_name(vn, x, full->nlp(), xf);
+    x = std::move(xf);
+    full->set_initial(x);
+    std::unordered_map<std::string, int> row;
+    const auto& nc = ni->nlp().constraints_info();
+    for (std::size_t r = 0; r < nc.size(); ++r) row[nc[r].name] = static_cast<int>(r);
+    auto& fc = full->nlp().constraints_info();
+    std::vector<double> lam(fc.size(), 0.0);
+    for (std::size_t r = 0; r < fc.size(); ++r)
+      if (auto it = row.find(fc[r].name); it != row.end()) {
+        fc[r].scale = nc[it->second].scale;
+        if (have_warm) lam[r] = warm.lambda[it->second];
+      }
+    if (have_warm) {
+      std::vector<double> zl0 = warm.z_lower, zu0 = warm.z_upper;
+      by_name(vn, zl0, full->nlp(), zl);
+      by_name(vn, zu0, full->nlp(), zu);
+      const auto& fv = full->nlp().variables();
+      for (std::size_t i = 0; i < fv.size(); ++i)
+        if (std::find(vn.begin(), vn.end(), fv[i].name) == vn.end()) zl[i] = zu[i] = 0.0;
+      warm.lambda = lam, warm.z_lower = zl, warm.z_upper = zu;
+      warm.barrier = wake_barrier;
+    }
+  };
 
+  PeriodicOcp* final_ocp = full ? full.get() : ni.get();
   const std::string warm_file = p.get_string("warm_start");
   if (!warm_file.empty()) {
     const fs::path wf = fs::path(warm_file).is_absolute() ? fs::path(warm_file) : sc.file.parent_path() / warm_file;
-    x = read_warm_start(wf, ocp.nlp());
-    ocp.set_homotopy_controls_free(false);
-    ocp.lift_wake(x);
-    ocp.set_objective_reference(x);
-    w = OcpWeights{1, 0, 0, reg, 1};
-    solve("warm_start");
+    PeriodicOcp& o = *final_ocp;
+    x = read_warm_start(wf, o.nlp());
+    o.set_homotopy_controls_free(false);
+    o.weights() = OcpWeights{1, 0, 0, reg, 1};
+    o.lift_wake(x);
+    o.set_objective_reference(x);
+    solve(o, "warm_start");
   } else {
-    ocp.set_objective_reference(x);
+    ni->set_objective_reference(x);
+    bool on_full = false;
     for (const auto& h : p.get_string_vector("homotopy")) {
       if (h == "tracking") {
         // Follow the guess orbit at its period; fictitious forces make it feasible.
-        ocp.set_homotopy_controls_free(has_fictitious);
-        ocp.fix_period(true, ocp.nlp().variables()[ocp.period_index()].initial);
-        w = OcpWeights{0, 1, has_fictitious ? 1e-3 : 0.0, reg, 0};
-        solve("tracking");
+        ni->set_homotopy_controls_free(has_fictitious);
+        ni->fix_period(true, ni->nlp().variables()[ni->period_index()].initial);
+        ni->weights() = OcpWeights{0, 1, has_fictitious ? 1e-3 : 0.0, reg, 0};
+        solve(*ni, "tracking");
       } else if (h == "power") {
-        ocp.fix_period(false, 0);
-        ocp.set_objective_reference(x);
+        ni->fix_period(false, 0);
+        ni->set_objective_reference(x);
         if (has_fictitious) {
-          w = OcpWeights{1, 0, p.get_real("fictitious_penalty"), reg, 0};
-          solve("power (fictitious forces penalized)");
-          ocp.set_homotopy_controls_free(false);
+          ni->weights() = OcpWeights{1, 0, p.get_real("fictitious_penalty"), reg, 0};
+          solve(*ni, "power (fictitious forces penalized)");
+          ni->set_homotopy_controls_free(false);
         }
-        w = OcpWeights{1, 0, 0, reg, 0};
-        solve("power");
-      } else if (h == "induction" && s.induction) {
+        ni->weights() = OcpWeights{1, 0, 0, reg, 0};
+        solve(*ni, "power");
+      } else if (h == "induction" && full) {
+        if (!on_full) {
+          to_full();
+          full->set_homotopy_controls_free(false);
+          full->set_objective_reference(x);
+          on_full = true;
+        }
         for (double f : ind_steps) {
-          w = OcpWeights{1, 0, 0, reg, f};
-          ocp.lift_wake(x);
-          solve(fmt::format("induction {:g}", f));
+          full->weights() = OcpWeights{1, 0, 0, reg, f};
+          full->lift_wake(x);
+          fmt::print("induction factor {:g}: largest induced velocity at a wing {:.3g} m/s\n", f,
+                     full->max_induced_velocity(x));
+          solve(*full, fmt::format("induction {:g}", f));
         }
       }
     }
+    if (full && !on_full) {
+      to_full();
+      full->weights() = OcpWeights{1, 0, 0, reg, 1};
+      full->lift_wake(x);
+    }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_outputs(out, ocp, x, steps, wall, "solved");
+  write_outputs(out, *final_ocp, x, steps, wall, "solved");
 }
 
 }  // namespace kitewake

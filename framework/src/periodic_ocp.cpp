@@ -158,8 +158,11 @@ PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_
   auto path = std::make_shared<PathBlock>(model_, ns);
   std::vector<double> xscale(nx_);
   for (int c = 0; c < nx_; ++c) xscale[c] = L.states[c].scale;
+ std::vector<std::shared_ptr<const NlpBlock>> powers(d);
   for (int k = 0; k < N; ++k)
     for (int j = 1; j <= d; ++j) {
+      auto& power = powers[j - 1];
+      if (!power) power = std::make_shared<PowerBlock>(model_, ns, objective_output_, rc_.weights[j - 1] / N, weights_, objective_ref_);
       for (int c = 0; c < nx_; ++c) {
         const int row = nlp_.add_constraint({node_name("collocation " + L.states[c].name, k, j), 0, 0, 1});
         std::vector<int> in{XD_[k][j - 1][c], T_};
@@ -174,9 +177,9 @@ PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_
         for (const auto& h : L.path_constraints) prow.push_back(nlp_.add_constraint({node_name(h, k, j), 0, 1e20, 1}));
         nlp_.add_block(path, node_inputs(k, j), prow);
       }
-      auto obj = std::make_shared<ObjectiveBlock>(model_, ns, objective_output_, rc_.weights[j - 1] / N, weights_,
-                                                  objective_ref_, track[k][j - 1], xscale);
-      nlp_.add_block(obj, node_inputs(k, j), {BlockNlp::kObjective});
+      nlp_.add_block(power, node_inputs(k, j), {BlockNlp::kObjective});
+      nlp_.add_block(std::make_shared<TrackingBlock>(track[k][j - 1], xscale, rc_.weights[j - 1] / N, weights_),
+                     X_[k][j], {BlockNlp::kObjective});
     }
   {
     std::vector<double> us(nu_);
@@ -432,6 +435,15 @@ OcpTrajectory PeriodicOcp::trajectory(std::span<const double> x) const {
       t.outputs.push_back(o);
     }
   return t;
+}
+
+double PeriodicOcp::max_induced_velocity(std::span<const double> x) const {
+  double m = 0;
+  for (const auto& k : W_)
+    for (const auto& j : k)
+      for (std::size_t c = 0; c + 2 < j.size(); c += 3)
+        m = std::max(m, std::sqrt(x[j[c]] * x[j[c]] + x[j[c + 1]] * x[j[c + 1]] + x[j[c + 2]] * x[j[c + 2]]));
+  return m;
 }
 
 double PeriodicOcp::average_output(std::span<const double> x, int output) const {

@@ -116,6 +116,13 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> IpoptBackend::application(bool exact_he
 NlpResult IpoptBackend::solve(NlpProblem& problem, const NlpWarmStart* warm) const {
   const bool exact = exact_hessian_ && problem.has_hessian();
   auto app = application(exact, warm != nullptr);
+  if (warm && warm->barrier > 0) {
+    auto& o = *app->Options();
+    o.SetNumericValue("mu_init", warm->barrier);
+    o.SetNumericValue("warm_start_bound_push", 1e-9);
+    o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
+    o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+  }
   const std::clock_t c0 = std::clock();
   Ipopt::ApplicationReturnStatus init = app->Initialize();
   if (init != Ipopt::Solve_Succeeded)

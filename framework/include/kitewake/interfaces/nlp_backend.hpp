@@ -81,6 +81,10 @@ struct NlpResult {
 // Optional warm start: multipliers from a previous solve of the same shape.
 struct NlpWarmStart {
   std::vector<double> lambda, z_lower, z_upper;
+  // Interior-point methods: the barrier parameter to restart from (0: the
+  // backend's own initial value). A homotopy step near the last solution
+  // restarts with a small barrier so it is not pushed away from it.
+  double barrier = 0;
 };
 
 class KITEWAKE_API NlpBackend : public Component {

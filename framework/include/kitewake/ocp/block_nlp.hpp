@@ -86,6 +86,11 @@ class KITEWAKE_API BlockNlp final : public NlpProblem {
   std::vector<double> to_scaled(std::span<const double> x) const;
   // Unscaled constraint values at SI point x (objective returned separately).
   double evaluate_si(std::span<const double> x, std::vector<double>& g) const;
+  // Row scaling: each constraint's scale becomes the largest magnitude of its
+  // row of the Jacobian (in scaled variables) at SI point x, so every row's
+  // largest entry is 1 there (Ipopt's gradient-based scaling, done once, also
+  // for rows it would leave alone). Rows without entries keep their scale.
+  void autoscale_rows(std::span<const double> x);
   // Largest violation of the constraint and variable bounds at SI point x.
   double max_violation(std::span<const double> x) const;
 

@@ -96,6 +96,8 @@ class KITEWAKE_API PeriodicOcp {
   const std::vector<int>& theta_indices() const { return TH_; }
   std::vector<double> initial() const;
   void set_initial(std::span<const double> x);
+  // Largest |w| over the wings and nodes (0 without induction).
+  double max_induced_velocity(std::span<const double> x) const;
   // Number of element-velocity blocks (for reports).
   std::size_t wake_blocks() const { return wake_blocks_; }
 

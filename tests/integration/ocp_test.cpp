@@ -1,0 +1,171 @@
+// The periodic OCP transcription: Radau IIA tables against their published
+// values, and the NLP's exact sparse Jacobian and Lagrangian Hessian against
+// central finite differences at random points, with and without the wake.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+#include "kitewake/config/yaml_config.hpp"
+#include "kitewake/ocp/periodic_ocp.hpp"
+#include "kitewake/ocp/radau.hpp"
+#include "kitewake/plugin/registry.hpp"
+
+using namespace kitewake;
+
+// Published: the degree-4 Radau IIA points and weights AWEbox uses
+// (awebox_mawero_facts.md Sect. 0) and the order-5 Butcher tableau (Hairer & Wanner).
+TEST(Radau, Degree4PointsAndWeightsMatchPublishedValues) {
+  const auto c = radau_collocation(4);
+  const double tau[4] = {0.088588, 0.409467, 0.787659, 1.0};
+  const double b[4] = {0.220462, 0.388193, 0.328844, 0.0625};
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_NEAR(c.points[j], tau[j], 1e-6);
+    EXPECT_NEAR(c.weights[j], b[j], 1e-6);
+  }
+  // Degree 3 closed form: (4 - sqrt 6)/10, (4 + sqrt 6)/10, 1.
+  const auto c3 = radau_collocation(3);
+  EXPECT_NEAR(c3.points[0], (4 - std::sqrt(6.0)) / 10, 1e-14);
+  EXPECT_NEAR(c3.points[1], (4 + std::sqrt(6.0)) / 10, 1e-14);
+  EXPECT_NEAR(c3.weights[0], (16 - std::sqrt(6.0)) / 36, 1e-14);
+}
+
+// Identity: the collocation derivative is exact for polynomials of degree d.
+TEST(Radau, DerivativeMatrixIsExactForDegreeDPolynomials) {
+  for (int d = 1; d <= 6; ++d) {
+    const auto c = radau_collocation(d);
+    std::vector<double> nodes{0.0};
+    nodes.insert(nodes.end(), c.points.begin(), c.points.end());
+    for (int j = 0; j < d; ++j) {
+      double s = 0;
+      for (int r = 0; r <= d; ++r) s += c.derivative[j][r] * std::pow(nodes[r], d);
+      EXPECT_NEAR(s, d * std::pow(c.points[j], d - 1), 1e-10) << "d = " << d;
+    }
+  }
+  EXPECT_THROW(radau_collocation(0), InputError);
+}
+
+namespace {
+struct Components {
+  PluginRegistry registry;
+  Parameters p;
+  Components() {
+    registry.discover(plugin_search_path());
+    ParameterSpec s("test");
+    s.component("wake", ComponentKind::wake, "", "w");
+    s.component("convection", ComponentKind::convection, "", "c");
+    s.component("dynamics", ComponentKind::dynamics, "", "d");
+    p = load_yaml_text(
+        "wake: {type: hybrid, near_wake_time: 1, own_loop_time: 1, other_loop_time: 2}\n"
+        "convection: far\ndynamics: {type: dual_kite, fictitious_forces: true}\n",
+        "test.yaml", s, registry);
+  }
+  template <class I>
+  std::shared_ptr<I> make(const char* slot, ComponentKind k) {
+    return registry.create_as<I>(p.get_component(slot), k, slot);
+  }
+};
+
+// Max relative error of the exact Jacobian and Hessian against central
+// differences of the constraints and of the Lagrangian gradient (in the
+// solver's scaled variables) at a random point near the guess.
+void check_derivatives(PeriodicOcp& ocp, double& jac_err, double& hes_err) {
+  BlockNlp& nlp = ocp.nlp();
+  ocp.weights() = OcpWeights{1, 0.5, 0.5, 1e-3, 1};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto x = ocp.initial();
+  ocp.lift_wake(x);
+  nlp.autoscale_rows(x);  // rows O(1), so differences are not lost to cancellation
+  std::vector<double> y = nlp.to_scaled(x);
+  for (auto& v : y) v *= 1 + 0.01 * u(rng);
+  const int n = nlp.num_variables(), m = nlp.num_constraints();
+  std::vector<double> lambda(m);
+  for (auto& l : lambda) l = u(rng);
+  const double sigma = 0.7;
+  std::vector<double> jv(nlp.jacobian_pattern().nnz()), hv(nlp.hessian_pattern().nnz());
+  ASSERT_TRUE(nlp.jacobian(y, jv));
+  ASSERT_TRUE(nlp.hessian(y, sigma, lambda, hv));
+  // Dense copies, columns sampled (every variable for small problems).
+  const auto& J = nlp.jacobian_pattern();
+  const auto& H = nlp.hessian_pattern();
+  auto lagrangian_gradient = [&](const std::vector<double>& yy) {
+    std::vector<double> g(n), vals(J.nnz());
+    EXPECT_TRUE(nlp.gradient(yy, g));
+    EXPECT_TRUE(nlp.jacobian(yy, vals));
+    for (auto& v : g) v *= sigma;
+    for (std::size_t k = 0; k < J.nnz(); ++k) g[J.cols[k]] += lambda[J.rows[k]] * vals[k];
+    return g;
+  };
+  jac_err = hes_err = 0;
+  const double h = std::getenv("KITEWAKE_FD_STEP") ? std::atof(std::getenv("KITEWAKE_FD_STEP")) : 1e-4;
+  for (int col = 0; col < n; col += std::max(1, n / 150)) {
+    std::vector<double> yp = y, ym = y, gp(m), gm(m);
+    yp[col] += h, ym[col] -= h;
+    ASSERT_TRUE(nlp.constraints(yp, gp));
+    ASSERT_TRUE(nlp.constraints(ym, gm));
+    std::vector<double> exact(m, 0.0);
+    for (std::size_t k = 0; k < J.nnz(); ++k)
+      if (J.cols[k] == col) exact[J.rows[k]] += jv[k];
+    for (int r = 0; r < m; ++r) {
+      const double fd = (gp[r] - gm[r]) / (2 * h);
+      jac_err = std::max(jac_err, std::abs(fd - exact[r]) / std::max(1.0, std::abs(exact[r])));
+    }
+    const auto lp = lagrangian_gradient(yp), lm = lagrangian_gradient(ym);
+    std::vector<double> hcol(n, 0.0);
+    for (std::size_t k = 0; k < H.nnz(); ++k) {
+      if (H.cols[k] == col) hcol[H.rows[k]] += hv[k];
+      else if (H.rows[k] == col) hcol[H.cols[k]] += hv[k];
+    }
+    for (int r = 0; r < n; ++r) {
+      const double fd = (lp[r] - lm[r]) / (2 * h);
+      const double err = std::abs(fd - hcol[r]) / std::max(1.0, std::abs(hcol[r]));
+      if (err > 1e-4 && std::getenv("KITEWAKE_DEBUG_HESSIAN"))
+        std::printf("H[%s, %s]: exact %g fd %g\n", nlp.variables()[r].name.c_str(), nlp.variables()[col].name.c_str(), hcol[r], fd);
+      hes_err = std::max(hes_err, err);
+    }
+  }
+}
+}  // namespace
+
+TEST(PeriodicOcp, NoInductionJacobianAndHessianMatchFiniteDifferences) {
+  Components c;
+  OcpSettings s;
+  s.intervals = 3, s.degree = 3, s.phase_fix = "dq0.y";
+  PeriodicOcp ocp(c.make<KiteDynamics>("dynamics", ComponentKind::dynamics), nullptr, nullptr, s);
+  double je = 0, he = 0;
+  check_derivatives(ocp, je, he);
+  EXPECT_LT(je, 1e-5);
+  EXPECT_LT(he, 1e-3);  // the finite differences of the Lagrangian gradient are good to ~2e-4 here
+}
+
+TEST(PeriodicOcp, HybridWakeJacobianAndHessianMatchFiniteDifferences) {
+  Components c;
+  OcpSettings s;
+  s.intervals = 2, s.degree = 2, s.phase_fix = "dq0.y", s.induction = true;
+  s.wake_elements = 4, s.duplicates = 2, s.window_intervals = 2, s.window_neighbours = 1;
+  PeriodicOcp ocp(c.make<KiteDynamics>("dynamics", ComponentKind::dynamics),
+                  c.make<ElementWakeModel>("wake", ComponentKind::wake),
+                  c.make<ConvectionLaw>("convection", ComponentKind::convection), s);
+  EXPECT_GT(ocp.wake_blocks(), 0u);
+  double je = 0, he = 0;
+  check_derivatives(ocp, je, he);
+  EXPECT_LT(je, 1e-5);
+  EXPECT_LT(he, 1e-3);  // the finite differences of the Lagrangian gradient are good to ~2e-4 here
+}
+
+TEST(PeriodicOcp, InvalidWakeDiscretizationIsAnInputError) {
+  Components c;
+  auto model = c.make<KiteDynamics>("dynamics", ComponentKind::dynamics);
+  auto wake = c.make<ElementWakeModel>("wake", ComponentKind::wake);
+  auto conv = c.make<ConvectionLaw>("convection", ComponentKind::convection);
+  OcpSettings s;
+  s.induction = true, s.wake_elements = 20;  // not a multiple of N = 8
+  EXPECT_THROW(PeriodicOcp(model, wake, conv, s), InputError);
+  s.wake_elements = 24, s.window_neighbours = 8;  // 17 > 16 loop intervals
+  EXPECT_THROW(PeriodicOcp(model, wake, conv, s), InputError);
+  s.window_neighbours = 4, s.window_intervals = 3;  // does not divide N
+  EXPECT_THROW(PeriodicOcp(model, wake, conv, s), InputError);
+}
