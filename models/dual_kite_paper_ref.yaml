@@ -14,6 +14,10 @@ wake:
   near_wake_time: 1
   own_loop_time: 1
   other_loop_time: 2
+  # The paper's kernels are singular; in the optimizer a wing can then be led
+  # onto a filament of the other wing's wake, where the induced velocity is
+  # unbounded (we saw 527 m/s). A core of about a tenth of the span removes that.
+  core_radius: 4.5
 
 convection:
   type: far   # paper B Eq. 32: u_inf + the far-wake induced velocity at the wing

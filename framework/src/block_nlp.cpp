@@ -335,7 +335,7 @@ void parallel_sum(std::size_t count, std::span<double> values, Body&& body) {
 #else
     auto& v = buf[0];
 #endif
-#pragma omp for schedule(dynamic, 16)
+#pragma omp for schedule(static)  // static: the same split every call, so results are reproducible
     for (std::size_t n = 0; n < count; ++n) {
       try {
         body(n, v);
