@@ -131,3 +131,9 @@ cli_test(optimize_window_too_wide 2 "optimize.window_neighbours .N_f = 8.: the w
 add_test(NAME cli.optimize_failed_solve_keeps_last_iterate
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\"; rc=$?; test $rc -eq 1 && grep -q '\"status\": \"iteration_limit\"' \"$3/summary.json\" && test -s \"$3/solution.json\"" _
     ${_kw} ${_cfg}/optimize_iteration_limit.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_limit)
+set_tests_properties(cli.optimize_ni_reproduces_table4 PROPERTIES FIXTURES_SETUP optimized_ni)
+# The optimizer's orbit.csv is `kitewake simulate` input (issue 5).
+add_test(NAME cli.simulate_optimized_orbit
+  COMMAND sh -c "mkdir -p \"$3/a/b\" && cp \"$2\" \"$3/a/b/\" && \"$1\" simulate \"$3/a/b/simulate_optimized_orbit.yaml\" --out \"$3/out\" && ! grep -qi nan \"$3/out/timeseries.csv\"" _
+    ${_kw} ${_cfg}/simulate_optimized_orbit.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_optimized)
+set_tests_properties(cli.simulate_optimized_orbit PROPERTIES FIXTURES_REQUIRED optimized_ni)

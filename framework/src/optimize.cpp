@@ -43,6 +43,10 @@ ParameterSpec optimize_spec() {
                   "forces free), power (the objective on, fictitious forces penalized, then removed), induction "
                   "(the wake factor raised through induction_steps).");
   s.real_vector("induction_steps", {1.0}, "1", "The wake factors of the induction step, ending at 1.");
+  s.boolean("hold_period_for_wake", false,
+            "With induction: keep T at its initial value through the power and induction steps and free it "
+            "in a last step. At the no-induction optimum T sits at its lower bound, where the wake is "
+            "strongest; adding the wake there is a large jump, at the guess's long period a small one.");
   s.real("regularization", 1e-6, "1", "Weight on the squared scaled controls (smooths the controls).").at_least(0);
   s.real("fictitious_penalty", 1.0, "1", "Weight on the squared scaled fictitious forces in the power step.")
       .at_least(0);
@@ -379,6 +383,8 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
   };
 
   PeriodicOcp* final_ocp = full ? full.get() : ni.get();
+  const bool hold_period = s.induction && p.get_bool("hold_period_for_wake");
+  if (hold_period && full) full->fix_period(true, full->nlp().variables()[full->period_index()].initial);
   const std::string warm_file = p.get_string("warm_start");
   if (!warm_file.empty()) {
     const fs::path wf = fs::path(warm_file).is_absolute() ? fs::path(warm_file) : sc.file.parent_path() / warm_file;
@@ -400,7 +406,8 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
         ni->weights() = OcpWeights{0, 1, has_fictitious ? 1e-3 : 0.0, reg, 0};
         solve(*ni, "tracking");
       } else if (h == "power") {
-        ni->fix_period(false, 0);
+        if (hold_period) ni->fix_period(true, ni->nlp().variables()[ni->period_index()].initial);
+        else ni->fix_period(false, 0);
         ni->set_objective_reference(x);
         if (has_fictitious) {
           ni->weights() = OcpWeights{1, 0, p.get_real("fictitious_penalty"), reg, 0};
@@ -429,6 +436,10 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
       to_full();
       full->weights() = OcpWeights{1, 0, 0, reg, 1};
       full->lift_wake(x);
+    }
+    if (full && hold_period && on_full) {
+      full->fix_period(false, 0);
+      solve(*full, "period released");
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
