@@ -41,4 +41,4 @@ optimize:
   duplicates: 2
   window_intervals: 8
   window_neighbours: 1
-  induction_steps: [0.1, 0.3, 0.6, 1.0]
+  induction_steps: [0.1, 0.3, 0.6, 1.0]   # the wake factor, raised at the guess period, which is then freed

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -43,12 +44,12 @@ ParameterSpec optimize_spec() {
                   "forces free), power (the objective on, fictitious forces penalized, then removed), induction "
                   "(the wake factor raised through induction_steps).");
   s.real_vector("induction_steps", {1.0}, "1", "The wake factors of the induction step, ending at 1.");
-  s.boolean("hold_period_for_wake", false,
+  s.boolean("hold_period_for_wake", true,
             "With induction: keep T at its initial value through the power and induction steps and free it "
             "in a last step. At the no-induction optimum T sits at its lower bound, where the wake is "
             "strongest; adding the wake there is a large jump, at the guess's long period a small one.");
   s.real("regularization", 1e-6, "1", "Weight on the squared scaled controls (smooths the controls).").at_least(0);
-  s.real("fictitious_penalty", 1.0, "1", "Weight on the squared scaled fictitious forces in the power step.")
+  s.real("fictitious_penalty", 1000.0, "1", "Weight on the squared scaled fictitious forces in the power step.")
       .at_least(0);
   s.string("warm_start", "", "A solution.json of the same problem to start from (skips the homotopy).");
   return s;
@@ -342,6 +343,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
     have_warm = !r.lambda.empty();
     fmt::print("step {}: {} ({}), {} iterations, {:.2f} s CPU, {:.2f} s wall\n", name, to_string(r.status),
                r.solver_status, r.iterations, r.cpu_seconds, wall);
+    std::fflush(stdout);
     steps.push_back({name, r, wall});
     if (!converged(r.status)) {
       const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -360,16 +362,19 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
     by_name(vn, x, full->nlp(), xf);
     x = std::move(xf);
     full->set_initial(x);
+    // The wake rows are velocities (m/s), the dynamics rows forces (up to
+    // 1e7 N): every row is scaled to a largest Jacobian entry of 1 here, or
+    // the solver chases force residuals at round-off. Multipliers follow:
+    // lambda_scaled = lambda_SI * scale.
+    full->nlp().autoscale_rows(x);
     std::unordered_map<std::string, int> row;
     const auto& nc = ni->nlp().constraints_info();
     for (std::size_t r = 0; r < nc.size(); ++r) row[nc[r].name] = static_cast<int>(r);
     auto& fc = full->nlp().constraints_info();
     std::vector<double> lam(fc.size(), 0.0);
     for (std::size_t r = 0; r < fc.size(); ++r)
-      if (auto it = row.find(fc[r].name); it != row.end()) {
-        fc[r].scale = nc[it->second].scale;
-        if (have_warm) lam[r] = warm.lambda[it->second];
-      }
+      if (auto it = row.find(fc[r].name); it != row.end() && have_warm)
+        lam[r] = warm.lambda[it->second] * fc[r].scale / nc[it->second].scale;
     if (have_warm) {
       std::vector<double> zl0 = warm.z_lower, zu0 = warm.z_upper;
       by_name(vn, zl0, full->nlp(), zl);
