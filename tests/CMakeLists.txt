@@ -137,3 +137,17 @@ add_test(NAME cli.simulate_optimized_orbit
   COMMAND sh -c "mkdir -p \"$3/a/b\" && cp \"$2\" \"$3/a/b/\" && \"$1\" simulate \"$3/a/b/simulate_optimized_orbit.yaml\" --out \"$3/out\" && ! grep -qi nan \"$3/out/timeseries.csv\"" _
     ${_kw} ${_cfg}/simulate_optimized_orbit.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_optimized)
 set_tests_properties(cli.simulate_optimized_orbit PROPERTIES FIXTURES_REQUIRED optimized_ni)
+
+# Paper B Table 4, hybrid column, reference discretization (Table 3): E of
+# Eq. 61 within 10 % (we get 5.5 %); about 2 minutes on 2 cores.
+add_test(NAME cli.optimize_hybrid_reference_reproduces_table4
+  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" && for f in summary.json trajectory.csv solution.json orbit.csv orbit.png induced_velocity.png; do test -s \"$3/$f\" || exit 1; done && ! grep -qi nan \"$3/trajectory.csv\" && python3 \"$4\" \"$3/summary.json\" hybrid 0.10" _
+    ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_ref.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_ref
+    ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_summary.py)
+set_tests_properties(cli.optimize_hybrid_reference_reproduces_table4 PROPERTIES TIMEOUT 1200 FIXTURES_SETUP optimized_ref)
+# Case A (Table 3) against our reference: E < 5 % (paper B Sect. 6.2).
+add_test(NAME cli.optimize_case_a_within_5_percent_of_reference
+  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" && python3 \"$4\" \"$3/summary.json\" \"$5/summary.json\" 0.05" _
+    ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_a.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_a
+    ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_summary.py ${CMAKE_CURRENT_BINARY_DIR}/optimize_ref)
+set_tests_properties(cli.optimize_case_a_within_5_percent_of_reference PROPERTIES TIMEOUT 1200 FIXTURES_REQUIRED optimized_ref)

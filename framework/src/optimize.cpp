@@ -186,13 +186,21 @@ void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vecto
     f.title = fmt::format("Optimal orbit, T = {:.3f} s, average {} = {:.4g}", t.period,
                           ocp.settings().objective_output, ocp.average_output(x, ocp.output_index(ocp.settings().objective_output)));
     f.xlabel = "y [m]", f.ylabel = "z [m]";
+    // The whole loop: with role reversal the second half of wing i is the
+    // first half of the other wing.
+    const int halves = ocp.settings().role_reversal && nw == 2 ? 2 : 1;
     for (int i = 0; i < nw; ++i) {
       PlotSeries s;
       s.label = L.wings[i].name;
-      s.style = "markers";
-      for (std::size_t n = 0; n < t.time.size(); ++n) s.x.push_back(t.x[n][pos[i] + 1]), s.y.push_back(t.x[n][pos[i] + 2]);
+      for (int h = 0; h < halves; ++h) {
+        const int src = halves == 2 ? (i + h) % 2 : i;
+        for (std::size_t n = 0; n < t.time.size(); ++n)
+          s.x.push_back(t.x[n][pos[src] + 1]), s.y.push_back(t.x[n][pos[src] + 2]);
+      }
+      s.x.push_back(s.x.front()), s.y.push_back(s.y.front());
       f.series.push_back(s);
     }
+    f.title += " (seen from downwind)";
     write_plot_png(out / "orbit.png", f);
     if (!w1x.empty()) {
       PlotFigure g;

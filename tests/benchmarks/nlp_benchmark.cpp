@@ -1,13 +1,16 @@
 // The NLP of paper B's periodic OCP: one evaluation of the constraints, the
 // constraint Jacobian and the Lagrangian Hessian, for the no-induction (NI)
 // case, the reference hybrid wake (Table 3: M 24, N_d 3, 2 N_f + 1 = 9) and
-// case A (M 8, N_d 2, 2 N_f + 1 = 3). Figures in docs/performance.md.
+// case A (M 8, N_d 2, 2 N_f + 1 = 3); and whole Ipopt iterations (10 from the
+// circular guess; linear solves included), the paper's t_CPU per iteration.
+// Figures in docs/performance.md.
 
 #include <benchmark/benchmark.h>
 
 #include <random>
 
 #include "kitewake/config/yaml_config.hpp"
+#include "kitewake/interfaces/nlp_backend.hpp"
 #include "kitewake/ocp/periodic_ocp.hpp"
 #include "kitewake/plugin/registry.hpp"
 
@@ -79,9 +82,29 @@ void BM_Hessian(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(c.ocp->nlp().hessian(c.y, 1.0, c.lambda, v));
   st.SetLabel(kNames[st.range(0)]);
 }
+void BM_IpoptIteration(benchmark::State& st) {
+  Case& c = get(static_cast<int>(st.range(0)));
+  static PluginRegistry registry;
+  static std::shared_ptr<NlpBackend> ipopt = [] {
+    registry.discover(plugin_search_path());
+    ParameterSpec s("bench");
+    s.component("solver", ComponentKind::solver, "", "s");
+    const Parameters p = load_yaml_text("solver: {type: ipopt, max_iter: 10, print_level: 0}\n", "bench", s, registry);
+    return registry.create_as<NlpBackend>(p.get_component("solver"), ComponentKind::solver, "s");
+  }();
+  int iterations = 0;
+  for (auto _ : st) {
+    const NlpResult r = ipopt->solve(c.ocp->nlp());
+    iterations += r.iterations;
+  }
+  st.SetLabel(kNames[st.range(0)]);
+  st.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+}
+
 BENCHMARK(BM_Constraints)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Jacobian)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Hessian)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IpoptIteration)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace
 

@@ -1,5 +1,8 @@
 #!/usr/bin/env python3
-"""check_summary.py SUMMARY.json CASE: the optimum against paper B's Table 4.
+"""check_summary.py SUMMARY.json CASE [BOUND]: the optimum against paper B's Table 4.
+
+CASE is `ni` or `hybrid` (a column of Table 4) or the path of another
+summary.json (our own reference, as for case A against the reference).
 
 E is paper B Eq. 61: the 2-norm of the relative errors of the average tether
 force and of the design parameters theta = (l_t, l_s, d_t, d_s). Exits 1 if E
@@ -18,12 +21,13 @@ TABLE4 = {  # paper B Table 4 (published values)
 
 def main():
     summary = json.load(open(sys.argv[1]))
-    ref = TABLE4[sys.argv[2]]
+    ref = TABLE4[sys.argv[2]] if sys.argv[2] in TABLE4 else json.load(open(sys.argv[2]))
     bound = float(sys.argv[3]) if len(sys.argv) > 3 else 0.10
     if summary.get("status") != "solved":
         print(f"status {summary.get('status')}")
         return 1
-    for k, v in ref.items():
+    for k in TABLE4["ni"]:
+        v = ref[k]
         print(f"{k:20s} ours {summary[k]:12.6g}  paper {v:12.6g}  ({100 * (summary[k] - v) / v:+.2f} %)")
     keys = ["avg_tether_force_N", "l_t_m", "l_s_m", "d_t_m", "d_s_m"]
     e = math.sqrt(sum(((summary[k] - ref[k]) / ref[k]) ** 2 for k in keys))
