@@ -151,3 +151,8 @@ add_test(NAME cli.optimize_case_a_within_5_percent_of_reference
     ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_a.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_a
     ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_summary.py ${CMAKE_CURRENT_BINARY_DIR}/optimize_ref)
 set_tests_properties(cli.optimize_case_a_within_5_percent_of_reference PROPERTIES TIMEOUT 1200 FIXTURES_REQUIRED optimized_ref)
+# The solution file is a warm start: from the NI optimum, at most 30 iterations.
+add_test(NAME cli.optimize_warm_start_from_solution
+  COMMAND sh -c "mkdir -p \"$3/a/b\" && cp \"$2\" \"$3/a/b/\" && \"$1\" optimize \"$3/a/b/optimize_warm_start.yaml\" --out \"$3/out\" && python3 -c \"import json,sys; s=json.load(open(sys.argv[1])); print(s['iterations']); sys.exit(0 if s['iterations'] <= 30 else 1)\" \"$3/out/summary.json\" && python3 \"$4\" \"$3/out/summary.json\" ni 0.10" _
+    ${_kw} ${_cfg}/optimize_warm_start.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_warm ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_summary.py)
+set_tests_properties(cli.optimize_warm_start_from_solution PROPERTIES FIXTURES_REQUIRED optimized_ni)

@@ -89,6 +89,18 @@ void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vecto
   sol["names"] = nlohmann::json::array();
   sol["values"] = nlohmann::json::array();
   for (std::size_t i = 0; i < V.size(); ++i) sol["names"].push_back(V[i].name), sol["values"].push_back(x[i]);
+  // Multipliers in SI (independent of the scales of the next run), with the
+  // objective reference they belong to, so a warm start restarts near the end.
+  sol["objective_reference"] = ocp.objective_reference();
+  if (!steps.empty() && steps.back().result.lambda.size() == ocp.nlp().constraints_info().size() &&
+      steps.back().result.z_lower.size() == V.size()) {
+    const auto& r = steps.back().result;
+    const auto& C = ocp.nlp().constraints_info();
+    for (std::size_t k = 0; k < C.size(); ++k)
+      sol["constraint_names"].push_back(C[k].name), sol["lambda"].push_back(r.lambda[k] / C[k].scale);
+    for (std::size_t i = 0; i < V.size(); ++i)
+      sol["z_lower"].push_back(r.z_lower[i] / V[i].scale), sol["z_upper"].push_back(r.z_upper[i] / V[i].scale);
+  }
   write_file_atomically(out / "solution.json", sol.dump() + "\n");
   // Averages of every output (Radau quadrature).
   nlohmann::json summary;
@@ -240,7 +252,14 @@ std::vector<std::string> names_of(const BlockNlp& nlp) {
   return n;
 }
 
-std::vector<double> read_warm_start(const fs::path& file, const BlockNlp& nlp) {
+struct WarmStartFile {
+  std::vector<double> x;
+  double objective_reference = 0;
+  bool has_multipliers = false;
+  NlpWarmStart warm;  // scaled for `nlp`
+};
+
+WarmStartFile read_warm_start(const fs::path& file, const BlockNlp& nlp) {
   std::ifstream in(file);
   if (!in) throw InputError("optimize.warm_start: cannot open " + file.string());
   nlohmann::json j;
@@ -263,7 +282,29 @@ std::vector<double> read_warm_start(const fs::path& file, const BlockNlp& nlp) {
   if (missing > 0)
     fmt::print("warm start: {} variables not in {} (first: {}); those keep the guess\n", missing, file.string(),
                first_missing);
-  return x;
+  WarmStartFile w;
+  w.x = std::move(x);
+  w.objective_reference = j.value("objective_reference", 0.0);
+  if (missing == 0 && j.contains("lambda") && j.contains("constraint_names")) {
+    std::unordered_map<std::string, double> lam;
+    for (std::size_t k = 0; k < j["lambda"].size(); ++k) lam[j["constraint_names"][k].get<std::string>()] = j["lambda"][k].get<double>();
+    const auto& C = nlp.constraints_info();
+    const auto& V = nlp.variables();
+    bool all = C.size() == lam.size();
+    for (std::size_t k = 0; k < C.size() && all; ++k) {
+      const auto it = lam.find(C[k].name);
+      if (it == lam.end()) all = false;
+      else w.warm.lambda.push_back(it->second * C[k].scale);
+    }
+    if (all && j["z_lower"].size() == V.size()) {
+      for (std::size_t i = 0; i < V.size(); ++i)
+        w.warm.z_lower.push_back(j["z_lower"][i].get<double>() * V[i].scale),
+            w.warm.z_upper.push_back(j["z_upper"][i].get<double>() * V[i].scale);
+      w.has_multipliers = true;
+      w.warm.barrier = 1e-6;
+    }
+  }
+  return w;
 }
 
 }  // namespace
@@ -402,11 +443,19 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
   if (!warm_file.empty()) {
     const fs::path wf = fs::path(warm_file).is_absolute() ? fs::path(warm_file) : sc.file.parent_path() / warm_file;
     PeriodicOcp& o = *final_ocp;
-    x = read_warm_start(wf, o.nlp());
+    if (full) o.nlp().autoscale_rows(read_warm_start(wf, o.nlp()).x);  // the wake rows, as in the homotopy
+    auto w = read_warm_start(wf, o.nlp());
+    x = std::move(w.x);
     o.set_homotopy_controls_free(false);
+    o.fix_period(false, 0);
     o.weights() = OcpWeights{1, 0, 0, reg, 1};
-    o.lift_wake(x);
-    o.set_objective_reference(x);
+    if (!w.has_multipliers) o.lift_wake(x);
+    if (w.objective_reference > 0) o.set_objective_reference_value(w.objective_reference);
+    else o.set_objective_reference(x);
+    if (w.has_multipliers) {
+      warm = std::move(w.warm);
+      have_warm = true;
+    }
     solve(o, "warm_start");
   } else {
     ni->set_objective_reference(x);

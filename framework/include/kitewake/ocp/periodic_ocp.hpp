@@ -88,6 +88,8 @@ class KITEWAKE_API PeriodicOcp {
   void lift_wake(std::vector<double>& x) const;
   // Objective reference: |average output| at x, so the scaled objective is O(1).
   void set_objective_reference(std::span<const double> x);
+  double objective_reference() const { return *objective_ref_; }
+  void set_objective_reference_value(double v) { *objective_ref_ = v; }
 
   OcpTrajectory trajectory(std::span<const double> x) const;
   double average_output(std::span<const double> x, int output) const;
