@@ -156,3 +156,9 @@ add_test(NAME cli.optimize_warm_start_from_solution
   COMMAND sh -c "mkdir -p \"$3/a/b\" && cp \"$2\" \"$3/a/b/\" && \"$1\" optimize \"$3/a/b/optimize_warm_start.yaml\" --out \"$3/out\" && python3 -c \"import json,sys; s=json.load(open(sys.argv[1])); print(s['iterations']); sys.exit(0 if s['iterations'] <= 30 else 1)\" \"$3/out/summary.json\" && python3 \"$4\" \"$3/out/summary.json\" ni 0.10" _
     ${_kw} ${_cfg}/optimize_warm_start.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_warm ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_summary.py)
 set_tests_properties(cli.optimize_warm_start_from_solution PROPERTIES FIXTURES_REQUIRED optimized_ni)
+# The nlopt backend (SLSQP) on a small NI problem finds Ipopt's optimum
+# (same problem, two solvers: the average tether force agrees to 1e-4).
+add_test(NAME cli.optimize_small_nlopt_agrees_with_ipopt
+  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$4/nlopt\" && \"$1\" optimize \"$3\" --out \"$4/ipopt\" && python3 -c \"import json,sys; a=json.load(open(sys.argv[1]))['avg_tether_force_N']; b=json.load(open(sys.argv[2]))['avg_tether_force_N']; print(a, b); sys.exit(0 if abs(a-b) <= 1e-4*abs(b) else 1)\" \"$4/nlopt/summary.json\" \"$4/ipopt/summary.json\"" _
+    ${_kw} ${_cfg}/optimize_small_nlopt.yaml ${_cfg}/optimize_small_ipopt.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_small)
+set_tests_properties(cli.optimize_small_nlopt_agrees_with_ipopt PROPERTIES TIMEOUT 900)
