@@ -19,6 +19,8 @@ packages=(
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # mpirun for sweeps across ranks (`mpirun -np N kitewake sweep ...`)
+  openmpi-bin
   # plots (PNG figures)
   python3 python3-matplotlib python3-numpy
 )

@@ -26,6 +26,7 @@ add_library(kitewake_framework SHARED
   src/simulate.cpp
   src/simulate_marching.cpp
   src/steady.cpp
+  src/sweep.cpp
   src/text.cpp
   src/trevisi_lifting_line.cpp
   src/value.cpp
@@ -57,7 +58,8 @@ add_executable(kitewake
   cli/optimize_command.cpp
   cli/probe_command.cpp
   cli/simulate_command.cpp
-  cli/steady_command.cpp)
+  cli/steady_command.cpp
+  cli/sweep_command.cpp)
 target_link_libraries(kitewake PRIVATE kitewake::framework CLI11::CLI11 fmt::fmt kitewake_warnings)
 
 add_subdirectory(testing)

@@ -162,3 +162,13 @@ add_test(NAME cli.optimize_small_nlopt_agrees_with_ipopt
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$4/nlopt\" && \"$1\" optimize \"$3\" --out \"$4/ipopt\" && python3 -c \"import json,sys; a=json.load(open(sys.argv[1]))['avg_tether_force_N']; b=json.load(open(sys.argv[2]))['avg_tether_force_N']; print(a, b); sys.exit(0 if abs(a-b) <= 1e-4*abs(b) else 1)\" \"$4/nlopt/summary.json\" \"$4/ipopt/summary.json\"" _
     ${_kw} ${_cfg}/optimize_small_nlopt.yaml ${_cfg}/optimize_small_ipopt.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_small)
 set_tests_properties(cli.optimize_small_nlopt_agrees_with_ipopt PROPERTIES TIMEOUT 900)
+
+# ---- kitewake sweep ----
+# The same table from one worker, from two workers and from two MPI ranks;
+# a second run resumes and computes nothing.
+add_test(NAME cli.sweep_serial_parallel_mpi_and_resume_agree
+  COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3/serial\" --workers 1 && \"$1\" sweep \"$2\" --out \"$3/serial\" | grep -q '4 cases, 4 finished before' && \"$1\" sweep \"$2\" --out \"$3/workers\" --workers 2 && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 \"$1\" sweep \"$2\" --out \"$3/mpi\" && python3 \"$4\" \"$3/serial/results.csv\" \"$3/workers/results.csv\" \"$3/mpi/results.csv\"" _
+    ${_kw} ${_cfg}/sweep_small.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_small ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_sweeps.py)
+set_tests_properties(cli.sweep_serial_parallel_mpi_and_resume_agree PROPERTIES TIMEOUT 600)
+cli_test(sweep_unknown_key 2 "2 case.s. are not valid scenarios.*case 1 .dynamics.wind_sped=10.: .*unknown key 'wind_sped'. did you mean 'wind_speed'"
+  ${_kw} sweep ${_cfg}/sweep_bad_key.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)

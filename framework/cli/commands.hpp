@@ -22,5 +22,7 @@ void add_steady_command(CLI::App& app, const GlobalOptions& global);
 void add_simulate_command(CLI::App& app, const GlobalOptions& global);
 // kitewake optimize FILE.yaml --out DIR
 void add_optimize_command(CLI::App& app, const GlobalOptions& global);
+// kitewake sweep FILE.yaml --out DIR
+void add_sweep_command(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace kitewake::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   kitewake::cli::add_steady_command(app, global);
   kitewake::cli::add_simulate_command(app, global);
   kitewake::cli::add_optimize_command(app, global);
+  kitewake::cli::add_sweep_command(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -1,0 +1,461 @@
+#include "kitewake/commands/sweep.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "kitewake/config/scenario.hpp"
+#include "kitewake/core/atomic_file.hpp"
+#include "kitewake/core/error.hpp"
+#include "kitewake/io/plot.hpp"
+
+namespace fs = std::filesystem;
+
+namespace kitewake {
+
+namespace {
+
+struct Change {
+  std::string key, value;  // dotted key, YAML scalar text
+};
+
+struct Case {
+  int index = 0;
+  std::vector<Change> changes;  // empty: the base case
+  std::string label;
+};
+
+struct SweepFile {
+  fs::path base;
+  std::string mode = "one_at_a_time";
+  bool include_base = true;
+  int workers = 0;
+  std::vector<std::pair<std::string, std::vector<std::string>>> vary;
+};
+
+std::string where(const fs::path& f, const YAML::Node& n) {
+  return fmt::format("{}:{}:{}", f.string(), n.Mark().line + 1, n.Mark().column + 1);
+}
+
+std::string scalar_text(double v) {
+  std::string s = fmt::format("{:.10g}", v);
+  return s;
+}
+
+// A list of scalars, or {from, to, count} (evenly spaced), or {from, to, step}.
+std::vector<std::string> values_of(const fs::path& f, const std::string& key, const YAML::Node& n) {
+  std::vector<std::string> v;
+  if (n.IsSequence()) {
+    for (const auto& e : n) {
+      if (!e.IsScalar()) throw InputError(where(f, e) + ": vary." + key + ": values must be scalars");
+      v.push_back(e.Scalar());
+    }
+  } else if (n.IsMap()) {
+    for (const auto& kv : n) {
+      const std::string k = kv.first.Scalar();
+      if (k != "from" && k != "to" && k != "count" && k != "step")
+        throw InputError(where(f, kv.first) + ": vary." + key + ": unknown key '" + k + "' (from, to, count or step)");
+    }
+    if (!n["from"] || !n["to"] || (!n["count"] == !n["step"]))
+      throw InputError(where(f, n) + ": vary." + key + ": a range needs from, to and one of count or step");
+    const double a = n["from"].as<double>(), b = n["to"].as<double>();
+    if (n["count"]) {
+      const int c = n["count"].as<int>();
+      if (c < 1) throw InputError(where(f, n["count"]) + ": vary." + key + ".count must be at least 1");
+      for (int i = 0; i < c; ++i) v.push_back(scalar_text(c == 1 ? a : a + (b - a) * i / (c - 1)));
+    } else {
+      const double s = n["step"].as<double>();
+      if (!(s > 0) || b < a) throw InputError(where(f, n["step"]) + ": vary." + key + ": step must be > 0 and to >= from");
+      for (int i = 0; a + i * s <= b + 1e-9 * std::abs(s); ++i) v.push_back(scalar_text(a + i * s));
+    }
+  } else {
+    throw InputError(where(f, n) + ": vary." + key + ": give a list of values or a range {from, to, count}");
+  }
+  if (v.empty()) throw InputError(where(f, n) + ": vary." + key + ": no values");
+  return v;
+}
+
+SweepFile read_sweep(const fs::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw InputError(file.string() + ": cannot open file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", file.string(), e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+  if (!root.IsMap()) throw InputError(file.string() + ": a sweep file is a map (base, mode, vary, ...)");
+  SweepFile s;
+  for (const auto& kv : root) {
+    const std::string k = kv.first.Scalar();
+    if (k == "base") s.base = kv.second.Scalar();
+    else if (k == "mode") {
+      s.mode = kv.second.Scalar();
+      if (s.mode != "one_at_a_time" && s.mode != "cartesian")
+        throw InputError(where(file, kv.second) + ": mode: '" + s.mode + "' is not one_at_a_time or cartesian");
+    } else if (k == "include_base") s.include_base = kv.second.as<bool>();
+    else if (k == "workers") s.workers = kv.second.as<int>();
+    else if (k == "vary") {
+      if (!kv.second.IsMap()) throw InputError(where(file, kv.second) + ": vary: a map of dotted keys to values");
+      for (const auto& e : kv.second) s.vary.emplace_back(e.first.Scalar(), values_of(file, e.first.Scalar(), e.second));
+    } else {
+      throw InputError(where(file, kv.first) + ": unknown key '" + k + "' (base, mode, include_base, workers, vary)");
+    }
+  }
+  if (s.base.empty()) throw InputError(file.string() + ": base: required (the scenario file to vary)");
+  if (s.vary.empty()) throw InputError(file.string() + ": vary: required (the keys to vary)");
+  if (s.base.is_relative()) s.base = fs::absolute(file).parent_path() / s.base;
+  return s;
+}
+
+std::vector<Case> make_cases(const SweepFile& s) {
+  std::vector<Case> cases;
+  auto label = [](const std::vector<Change>& c) {
+    std::string l;
+    for (const auto& x : c) l += (l.empty() ? "" : ", ") + x.key + "=" + x.value;
+    return l.empty() ? std::string("base") : l;
+  };
+  if (s.mode == "one_at_a_time") {
+    if (s.include_base) cases.push_back({0, {}, "base"});
+    for (const auto& [k, vals] : s.vary)
+      for (const auto& v : vals) cases.push_back({0, {{k, v}}, ""});
+  } else {
+    std::vector<std::vector<Change>> acc{{}};
+    for (const auto& [k, vals] : s.vary) {
+      std::vector<std::vector<Change>> next;
+      for (const auto& a : acc)
+        for (const auto& v : vals) {
+          auto b = a;
+          b.push_back({k, v});
+          next.push_back(std::move(b));
+        }
+      acc = std::move(next);
+    }
+    for (auto& a : acc) cases.push_back({0, std::move(a), ""});
+  }
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    cases[i].index = static_cast<int>(i);
+    if (cases[i].label.empty()) cases[i].label = label(cases[i].changes);
+  }
+  return cases;
+}
+
+// The base scenario with the case's changes, relative paths made absolute.
+std::string case_yaml(const fs::path& base, const Case& c) {
+  YAML::Node root = YAML::LoadFile(base.string());
+  const fs::path dir = fs::absolute(base).parent_path();
+  auto absolute = [&](YAML::Node n) {
+    if (n && n.IsScalar() && !n.Scalar().empty() && fs::path(n.Scalar()).is_relative())
+      n = (dir / n.Scalar()).lexically_normal().string();
+  };
+  if (root["plugin_path"] && root["plugin_path"].IsSequence())
+    for (std::size_t i = 0; i < root["plugin_path"].size(); ++i) absolute(root["plugin_path"][i]);
+  if (root["optimize"] && root["optimize"].IsMap()) absolute(root["optimize"]["warm_start"]);
+  for (const auto& ch : c.changes) {
+    std::vector<std::string> parts;
+    std::stringstream ss(ch.key);
+    for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+    std::vector<YAML::Node> chain{root};
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      YAML::Node next = chain.back()[parts[i]];
+      if (next.IsScalar()) {  // `convection: far` -> `convection: {type: far}`
+        const std::string t = next.Scalar();
+        next = YAML::Node(YAML::NodeType::Map);
+        next["type"] = t;
+        chain.back()[parts[i]] = next;
+      }
+      chain.push_back(chain.back()[parts[i]]);
+    }
+    chain.back()[parts.back()] = YAML::Load(ch.value);
+  }
+  YAML::Emitter e;
+  e << root;
+  return std::string("# generated by kitewake sweep: ") + c.label + "\n" + e.c_str() + "\n";
+}
+
+fs::path case_dir(const fs::path& out, const Case& c) { return out / "cases" / fmt::format("{:03d}", c.index); }
+
+bool finished(const fs::path& out, const Case& c) { return fs::exists(case_dir(out, c) / "result.json"); }
+
+std::string host_name() {
+  char h[256] = {};
+  gethostname(h, sizeof h - 1);
+  return h;
+}
+
+// Claims a case with an exclusively created file; a claim of a dead process
+// on this host is taken over.
+bool claim(const fs::path& out, const Case& c) {
+  const fs::path f = case_dir(out, c) / "claim";
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const int fd = ::open(f.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0644);
+    if (fd >= 0) {
+      const std::string s = fmt::format("{} {}\n", host_name(), ::getpid());
+      const auto w = ::write(fd, s.data(), s.size());
+      (void)w;
+      ::close(fd);
+      return true;
+    }
+    std::ifstream in(f);
+    std::string host;
+    long pid = 0;
+    in >> host >> pid;
+    if (host == host_name() && pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0) fs::remove(f);
+    else return false;
+  }
+  return false;
+}
+
+int env_int(const char* a, const char* b) {
+  for (const char* n : {a, b})
+    if (const char* v = std::getenv(n)) return std::atoi(v);
+  return -1;
+}
+
+nlohmann::json read_json(const fs::path& f) {
+  std::ifstream in(f);
+  if (!in) return nullptr;
+  try {
+    nlohmann::json j;
+    in >> j;
+    return j;
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+// result.json of a finished case: the exit code and the summary's figures.
+void record(const fs::path& out, const Case& c, int code, double wall) {
+  const fs::path d = case_dir(out, c);
+  nlohmann::json r;
+  r["case"] = c.index;
+  r["label"] = c.label;
+  r["exit_code"] = code;
+  r["sweep_wall_s"] = wall;
+  const nlohmann::json s = read_json(d / "out" / "summary.json");
+  r["status"] = code == 2 ? "bad_input" : (s.is_object() ? s.value("status", "failed") : "failed");
+  if (s.is_object()) {
+    for (const char* k : {"iterations", "cpu_s", "wall_s", "avg_tether_force_N", "avg_airspeed_mps", "half_period_s",
+                          "period_s", "variables", "constraints"})
+      if (s.contains(k)) r[k] = s[k];
+    if (s.contains("parameters")) r["parameters"] = s["parameters"];
+    if (s.contains("steps") && !s["steps"].empty()) {
+      const auto& last = s["steps"].back();
+      r["final_step_iterations"] = last.value("iterations", 0);
+      r["cpu_per_iter_s"] = last.value("cpu_per_iter_s", 0.0);
+      r["wall_per_iter_s"] = last.value("iterations", 0) > 0 ? last.value("wall_s", 0.0) / last.value("iterations", 1) : 0.0;
+    }
+  }
+  write_file_atomically(d / "result.json", r.dump(2) + "\n");
+  fs::remove(d / "claim");
+}
+
+std::string csv_field(const nlohmann::json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) {
+    std::string s = v.get<std::string>();
+    if (s.find_first_of(",\"") != std::string::npos) {
+      std::string q = "\"";
+      for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+      return q + "\"";
+    }
+    return s;
+  }
+  if (v.is_number_float()) return fmt::format("{:.10g}", v.get<double>());
+  return v.dump();
+}
+
+// E of paper B Eq. 61 against `ref`: the force and every design parameter.
+double error_e(const nlohmann::json& r, const nlohmann::json& ref) {
+  if (!r.contains("avg_tether_force_N") || !ref.contains("avg_tether_force_N")) return NAN;
+  const double f = r["avg_tether_force_N"], f0 = ref["avg_tether_force_N"];
+  double e2 = std::pow((f - f0) / f0, 2);
+  if (r.contains("parameters") && ref.contains("parameters"))
+    for (const auto& [k, v0] : ref["parameters"].items())
+      if (r["parameters"].contains(k) && v0.get<double>() != 0)
+        e2 += std::pow((r["parameters"][k].get<double>() - v0.get<double>()) / v0.get<double>(), 2);
+  return std::sqrt(e2);
+}
+
+void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Case>& cases) {
+  std::vector<nlohmann::json> res;
+  for (const auto& c : cases) res.push_back(read_json(case_dir(out, c) / "result.json"));
+  const bool has_base = s.mode == "one_at_a_time" && s.include_base && res[0].value("status", "") == "solved";
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : s.vary) keys.push_back(k);
+  const std::vector<std::string> metrics{"status", "exit_code", "iterations", "final_step_iterations", "cpu_s",
+                                         "cpu_per_iter_s", "wall_per_iter_s", "avg_tether_force_N", "avg_airspeed_mps",
+                                         "half_period_s", "period_s"};
+  std::set<std::string> params;
+  for (const auto& r : res)
+    if (r.contains("parameters"))
+      for (const auto& [k, v] : r["parameters"].items()) params.insert(k);
+  std::string csv = "case,label";
+  for (const auto& k : keys) csv += "," + k;
+  for (const auto& m : metrics) csv += "," + m;
+  for (const auto& p : params) csv += "," + p;
+  if (has_base) csv += ",E";
+  csv += "\n";
+  nlohmann::json table = nlohmann::json::array();
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    nlohmann::json row = res[i];
+    for (const auto& k : keys) row[k] = nullptr;
+    for (const auto& ch : cases[i].changes) row[ch.key] = ch.value;
+    if (has_base) {
+      const double e = error_e(res[i], res[0]);
+      row["E"] = std::isfinite(e) ? nlohmann::json(e) : nlohmann::json(nullptr);
+    }
+    csv += fmt::format("{},{}", i, csv_field(cases[i].label));
+    for (const auto& k : keys) csv += "," + csv_field(row[k]);
+    for (const auto& m : metrics) csv += "," + csv_field(row.contains(m) ? row[m] : nlohmann::json(nullptr));
+    for (const auto& p : params)
+      csv += "," + csv_field(row.contains("parameters") && row["parameters"].contains(p) ? row["parameters"][p]
+                                                                                       : nlohmann::json(nullptr));
+    if (has_base) csv += "," + csv_field(row["E"]);
+    csv += "\n";
+    table.push_back(row);
+  }
+  write_file_atomically(out / "results.csv", csv);
+  write_file_atomically(out / "results.json", table.dump(2) + "\n");
+  if (!has_base) return;
+  // Paper B Fig. 11: E against the CPU time per iteration, one series per varied key.
+  PlotFigure f;
+  f.title = "Accuracy against cost (paper B Fig. 11): E relative to the base case";
+  f.xlabel = "CPU time per iteration of the final step [s]";
+  f.ylabel = "E (Eq. 61) [%]";
+  PlotSeries b{"base", {res[0].value("cpu_per_iter_s", 0.0)}, {0.0}, "markers"};
+  f.series.push_back(b);
+  for (const auto& k : keys) {
+    PlotSeries p;
+    p.label = k;
+    p.style = "markers";
+    for (std::size_t i = 1; i < cases.size(); ++i)
+      if (cases[i].changes.size() == 1 && cases[i].changes[0].key == k && table[i]["E"].is_number())
+        p.x.push_back(table[i].value("cpu_per_iter_s", 0.0)), p.y.push_back(100 * table[i]["E"].get<double>());
+    if (!p.x.empty()) f.series.push_back(p);
+  }
+  try {
+    write_plot_png(out / "tradeoff.png", f);
+  } catch (const RunError& e) {
+    fmt::print(stderr, "warning: {}\n", e.what());
+  }
+}
+
+}  // namespace
+
+void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& opt) {
+  const SweepFile s = read_sweep(file);
+  const std::vector<Case> cases = make_cases(s);
+  fs::create_directories(out / "cases");
+  // Validate every case's scenario before running any (bad keys: exit 2 now).
+  std::vector<std::string> errors;
+  for (const auto& c : cases) {
+    const fs::path d = case_dir(out, c);
+    fs::create_directories(d);
+    if (!fs::exists(d / "scenario.yaml")) write_file_atomically(d / "scenario.yaml", case_yaml(s.base, c));
+    try {
+      load_scenario(d / "scenario.yaml");
+    } catch (const InputError& e) {
+      errors.push_back(fmt::format("case {} ({}): {}", c.index, c.label, e.what()));
+    }
+  }
+  if (!errors.empty()) {
+    std::string m = file.string() + ": " + std::to_string(errors.size()) + " case(s) are not valid scenarios";
+    for (const auto& e : errors) m += "\n" + e;
+    throw InputError(m);
+  }
+  const int rank = std::max(0, env_int("OMPI_COMM_WORLD_RANK", "PMI_RANK"));
+  const int size = std::max(1, env_int("OMPI_COMM_WORLD_SIZE", "PMI_SIZE"));
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int workers = opt.workers > 0 ? opt.workers : s.workers > 0 ? s.workers : std::max(1, cores / size);
+  const int threads = std::max(1, cores / (workers * size));
+  std::size_t done = 0;
+  for (const auto& c : cases) done += finished(out, c);
+  fmt::print("sweep {}: {} cases, {} finished before; rank {} of {}, {} worker(s), {} thread(s) each\n", file.string(),
+             cases.size(), done, rank, size, workers, threads);
+  std::fflush(stdout);
+
+  struct Running {
+    const Case* c;
+    std::chrono::steady_clock::time_point t0;
+  };
+  std::map<pid_t, Running> running;
+  auto start = [&](const Case& c) {
+    const fs::path d = case_dir(out, c);
+    const pid_t pid = ::fork();
+    if (pid < 0) throw RunError("sweep: fork failed");
+    if (pid == 0) {
+      const std::string log = (d / "log.txt").string();
+      const int fd = ::open(log.c_str(), O_CREAT | O_TRUNC | O_WRONLY, 0644);
+      if (fd >= 0) ::dup2(fd, 1), ::dup2(fd, 2), ::close(fd);
+      const std::string t = std::to_string(threads);
+      ::setenv("OMP_NUM_THREADS", t.c_str(), 1);
+      ::setenv("OPENBLAS_NUM_THREADS", t.c_str(), 1);
+      // The child is not an MPI rank of its own.
+      for (const char* v : {"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE", "PMI_RANK", "PMI_SIZE"}) ::unsetenv(v);
+      const std::string exe = opt.executable.string(), scen = (d / "scenario.yaml").string(), o = (d / "out").string();
+      const char* argv[] = {exe.c_str(), "optimize", scen.c_str(), "--out", o.c_str(), nullptr};
+      ::execv(exe.c_str(), const_cast<char* const*>(argv));
+      ::_exit(127);
+    }
+    running[pid] = {&c, std::chrono::steady_clock::now()};
+  };
+  auto wait_one = [&] {
+    int st = 0;
+    const pid_t pid = ::waitpid(-1, &st, 0);
+    if (pid <= 0) return;
+    const auto it = running.find(pid);
+    if (it == running.end()) return;
+    const int code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.t0).count();
+    record(out, *it->second.c, code, wall);
+    ++done;
+    const auto r = read_json(case_dir(out, *it->second.c) / "result.json");
+    fmt::print("[{}/{}] case {} ({}): {} in {:.1f} s\n", done, cases.size(), it->second.c->index, it->second.c->label,
+               r.value("status", "?"), wall);
+    std::fflush(stdout);
+    running.erase(it);
+  };
+  // This rank's share first (every size-th case), then whatever is left unclaimed.
+  for (int pass = 0; pass < 2; ++pass)
+    for (const auto& c : cases) {
+      if (pass == 0 && c.index % size != rank) continue;
+      if (finished(out, c) || !claim(out, c)) continue;
+      if (finished(out, c)) {  // finished between the check and the claim
+        fs::remove(case_dir(out, c) / "claim");
+        continue;
+      }
+      while (static_cast<int>(running.size()) >= workers) wait_one();
+      start(c);
+    }
+  while (!running.empty()) wait_one();
+  bool all = true;
+  for (const auto& c : cases) all = all && finished(out, c);
+  if (all) {
+    write_tables(out, s, cases);
+    fmt::print("sweep {}: all {} cases finished; wrote {}\n", file.string(), cases.size(), (out / "results.csv").string());
+  } else {
+    fmt::print("sweep {}: this process is done; other processes still hold cases (the last one writes the table)\n",
+               file.string());
+  }
+  std::size_t failed = 0;
+  for (const auto& c : cases)
+    if (finished(out, c) && read_json(case_dir(out, c) / "result.json").value("status", "") != "solved") ++failed;
+  if (failed > 0) throw RunError(fmt::format("sweep: {} of {} cases did not solve (see results.csv)", failed, cases.size()));
+}
+
+}  // namespace kitewake
