@@ -61,6 +61,7 @@ struct StepReport {
   std::string name;
   NlpResult result;
   double wall_s = 0;
+  bool final_nlp = false;  // solved on the NLP of the result (the wake NLP with induction)
 };
 
 void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
@@ -116,6 +117,7 @@ void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vecto
                   {"iterations", s.result.iterations},
                   {"cpu_s", s.result.cpu_seconds},
                   {"wall_s", s.wall_s},
+                  {"final_nlp", s.final_nlp},
                   {"cpu_per_iter_s", s.result.iterations > 0 ? s.result.cpu_seconds / s.result.iterations : 0.0},
                   {"objective", s.result.objective}});
   }
@@ -380,6 +382,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
   NlpWarmStart warm;
   bool have_warm = false;
   const double wake_barrier = std::getenv("KITEWAKE_WAKE_BARRIER") ? std::atof(std::getenv("KITEWAKE_WAKE_BARRIER")) : 1e-4;
+  PeriodicOcp* final_ocp = full ? full.get() : ni.get();
   auto solve = [&](PeriodicOcp& ocp, const std::string& name) {
     ocp.set_initial(x);
     fmt::print("---- homotopy step: {} ----\n", name);
@@ -393,7 +396,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
     fmt::print("step {}: {} ({}), {} iterations, {:.2f} s CPU, {:.2f} s wall\n", name, to_string(r.status),
                r.solver_status, r.iterations, r.cpu_seconds, wall);
     std::fflush(stdout);
-    steps.push_back({name, r, wall});
+    steps.push_back({name, r, wall, &ocp == final_ocp});
     if (!converged(r.status)) {
       const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       write_outputs(out, ocp, x, steps, total, to_string(r.status));
@@ -436,7 +439,6 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
     }
   };
 
-  PeriodicOcp* final_ocp = full ? full.get() : ni.get();
   const bool hold_period = s.induction && p.get_bool("hold_period_for_wake");
   if (hold_period && full) full->fix_period(true, full->nlp().variables()[full->period_index()].initial);
   const std::string warm_file = p.get_string("warm_start");

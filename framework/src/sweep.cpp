@@ -238,7 +238,34 @@ nlohmann::json read_json(const fs::path& f) {
   }
 }
 
-// result.json of a finished case: the exit code and the summary's figures.
+// The figures of a case from its summary.json. The cost per iteration is the
+// mean over the steps on the final NLP (for a wake case: the wake steps),
+// which is what paper B's t_CPU compares.
+nlohmann::json metrics(const fs::path& d) {
+  nlohmann::json r = nlohmann::json::object();
+  const nlohmann::json s = read_json(d / "out" / "summary.json");
+  if (!s.is_object()) return r;
+  for (const char* k : {"iterations", "cpu_s", "wall_s", "avg_tether_force_N", "avg_airspeed_mps", "half_period_s",
+                        "period_s", "variables", "constraints", "jacobian_nonzeros", "wake_blocks"})
+    if (s.contains(k)) r[k] = s[k];
+  if (s.contains("parameters")) r["parameters"] = s["parameters"];
+  if (s.contains("steps") && !s["steps"].empty()) {
+    int its = 0;
+    double cpu = 0, wall = 0;
+    for (const auto& st : s["steps"])
+      if (st.value("final_nlp", false)) its += st.value("iterations", 0), cpu += st.value("cpu_s", 0.0), wall += st.value("wall_s", 0.0);
+    if (its == 0) {
+      const auto& last = s["steps"].back();
+      its = last.value("iterations", 0), cpu = last.value("cpu_s", 0.0), wall = last.value("wall_s", 0.0);
+    }
+    r["final_nlp_iterations"] = its;
+    r["cpu_per_iter_s"] = its > 0 ? cpu / its : 0.0;
+    r["wall_per_iter_s"] = its > 0 ? wall / its : 0.0;
+  }
+  return r;
+}
+
+// result.json of a finished case: its exit code and status.
 void record(const fs::path& out, const Case& c, int code, double wall) {
   const fs::path d = case_dir(out, c);
   nlohmann::json r;
@@ -248,18 +275,6 @@ void record(const fs::path& out, const Case& c, int code, double wall) {
   r["sweep_wall_s"] = wall;
   const nlohmann::json s = read_json(d / "out" / "summary.json");
   r["status"] = code == 2 ? "bad_input" : (s.is_object() ? s.value("status", "failed") : "failed");
-  if (s.is_object()) {
-    for (const char* k : {"iterations", "cpu_s", "wall_s", "avg_tether_force_N", "avg_airspeed_mps", "half_period_s",
-                          "period_s", "variables", "constraints"})
-      if (s.contains(k)) r[k] = s[k];
-    if (s.contains("parameters")) r["parameters"] = s["parameters"];
-    if (s.contains("steps") && !s["steps"].empty()) {
-      const auto& last = s["steps"].back();
-      r["final_step_iterations"] = last.value("iterations", 0);
-      r["cpu_per_iter_s"] = last.value("cpu_per_iter_s", 0.0);
-      r["wall_per_iter_s"] = last.value("iterations", 0) > 0 ? last.value("wall_s", 0.0) / last.value("iterations", 1) : 0.0;
-    }
-  }
   write_file_atomically(d / "result.json", r.dump(2) + "\n");
   fs::remove(d / "claim");
 }
@@ -293,11 +308,15 @@ double error_e(const nlohmann::json& r, const nlohmann::json& ref) {
 
 void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Case>& cases) {
   std::vector<nlohmann::json> res;
-  for (const auto& c : cases) res.push_back(read_json(case_dir(out, c) / "result.json"));
+  for (const auto& c : cases) {
+    nlohmann::json r = read_json(case_dir(out, c) / "result.json");
+    r.update(metrics(case_dir(out, c)));
+    res.push_back(std::move(r));
+  }
   const bool has_base = s.mode == "one_at_a_time" && s.include_base && res[0].value("status", "") == "solved";
   std::vector<std::string> keys;
   for (const auto& [k, v] : s.vary) keys.push_back(k);
-  const std::vector<std::string> metrics{"status", "exit_code", "iterations", "final_step_iterations", "cpu_s",
+  const std::vector<std::string> metrics{"status", "exit_code", "iterations", "final_nlp_iterations", "cpu_s",
                                          "cpu_per_iter_s", "wall_per_iter_s", "avg_tether_force_N", "avg_airspeed_mps",
                                          "half_period_s", "period_s"};
   std::set<std::string> params;
@@ -305,9 +324,9 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
     if (r.contains("parameters"))
       for (const auto& [k, v] : r["parameters"].items()) params.insert(k);
   std::string csv = "case,label";
-  for (const auto& k : keys) csv += "," + k;
-  for (const auto& m : metrics) csv += "," + m;
-  for (const auto& p : params) csv += "," + p;
+  for (const auto& k : keys) csv.append(",").append(k);
+  for (const auto& m : metrics) csv.append(",").append(m);
+  for (const auto& p : params) csv.append(",").append(p);
   if (has_base) csv += ",E";
   csv += "\n";
   nlohmann::json table = nlohmann::json::array();
@@ -320,12 +339,12 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
       row["E"] = std::isfinite(e) ? nlohmann::json(e) : nlohmann::json(nullptr);
     }
     csv += fmt::format("{},{}", i, csv_field(cases[i].label));
-    for (const auto& k : keys) csv += "," + csv_field(row[k]);
-    for (const auto& m : metrics) csv += "," + csv_field(row.contains(m) ? row[m] : nlohmann::json(nullptr));
+    for (const auto& k : keys) csv.append(",").append(csv_field(row[k]));
+    for (const auto& m : metrics) csv.append(",").append(csv_field(row.contains(m) ? row[m] : nlohmann::json(nullptr)));
     for (const auto& p : params)
-      csv += "," + csv_field(row.contains("parameters") && row["parameters"].contains(p) ? row["parameters"][p]
-                                                                                       : nlohmann::json(nullptr));
-    if (has_base) csv += "," + csv_field(row["E"]);
+      csv.append(",").append(csv_field(row.contains("parameters") && row["parameters"].contains(p) ? row["parameters"][p]
+                                                                                       : nlohmann::json(nullptr)));
+    if (has_base) csv.append(",").append(csv_field(row["E"]));
     csv += "\n";
     table.push_back(row);
   }
@@ -335,7 +354,7 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
   // Paper B Fig. 11: E against the CPU time per iteration, one series per varied key.
   PlotFigure f;
   f.title = "Accuracy against cost (paper B Fig. 11): E relative to the base case";
-  f.xlabel = "CPU time per iteration of the final step [s]";
+  f.xlabel = "CPU time per iteration on the final NLP [s]";
   f.ylabel = "E (Eq. 61) [%]";
   PlotSeries b{"base", {res[0].value("cpu_per_iter_s", 0.0)}, {0.0}, "markers"};
   f.series.push_back(b);

@@ -36,6 +36,8 @@ VariableInfo var(const char* name, const char* unit, double nominal, double scal
 }  // namespace
 
 class SingleKite final : public KiteDynamicsT<SingleKite> {
+  static constexpr double kGuessLength = 400, kGuessCone = 15 * kPi / 180, kGuessSpeed = 40;
+
  public:
   explicit SingleKite(const Parameters& p)
       : k_(p), wind_(p), reeling_(p.get_bool("reeling")), fictitious_(k_.fictitious_forces) {
@@ -78,6 +80,26 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
   }
 
   const DaeLayout& layout() const override { return layout_; }
+
+  // Guess orbit for optimal control: a circle at 40 m/s on a 15 deg cone
+  // about the nominal tether direction (30 deg elevation, 400 m), at C_L 0.8.
+  double guess_loop_period() const override { return 2 * kPi * kGuessLength * std::sin(kGuessCone) / kGuessSpeed; }
+  bool periodic_guess(double phase, std::span<double> x, std::span<double> u, std::span<double> z,
+                      std::span<double> theta) const override {
+    const auto& L = layout_;
+    for (std::size_t k = 0; k < L.states.size(); ++k) x[k] = L.states[k].nominal;
+    for (std::size_t k = 0; k < L.controls.size(); ++k) u[k] = 0;
+    for (std::size_t k = 0; k < L.algebraics.size(); ++k) z[k] = L.algebraics[k].nominal;
+    for (std::size_t k = 0; k < L.parameters.size(); ++k) theta[k] = L.parameters[k].nominal;
+    const double el = kPi / 6, phi = 2 * kPi * phase, l = kGuessLength, b = kGuessCone;
+    const Vec3<double> ec{std::cos(el), 0, std::sin(el)}, e1{-std::sin(el), 0, std::cos(el)}, e2{0, 1, 0};
+    const Vec3<double> q = (ec * std::cos(b) + (e1 * std::cos(phi) + e2 * std::sin(phi)) * std::sin(b)) * l;
+    const Vec3<double> v = (e1 * -std::sin(phi) + e2 * std::cos(phi)) * kGuessSpeed;
+    for (int c = 0; c < 3; ++c) x[c] = q[c], x[3 + c] = v[c];
+    x[6] = 0.8;
+    return true;
+  }
+
   void invariants(std::span<const double> x, std::span<const double> theta, std::span<double> out) const override {
     out[0] = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - (reeling_ ? x[8] : theta[0]);
   }

@@ -7,7 +7,7 @@ depend on the thread count); numbers to a relative 1e-6.
 import csv
 import sys
 
-SKIP = {"cpu_s", "cpu_per_iter_s", "wall_per_iter_s", "iterations", "final_step_iterations"}
+SKIP = {"cpu_s", "cpu_per_iter_s", "wall_per_iter_s", "iterations", "final_nlp_iterations"}
 
 def rows(path):
     with open(path) as f:

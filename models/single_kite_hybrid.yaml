@@ -1,0 +1,32 @@
+# Beyond the paper: a single kite on a fixed tether, periodic loops that
+# maximize the average tether force, with its own hybrid wake (paper B's
+# outlook, Sect. 7). One wing, so plain periodicity; element ages are in
+# units of the loop period T: the kite ignores its own wake for half a loop
+# (the near wake, its induced drag), then sees it as dipoles.
+#   kitewake optimize models/single_kite_hybrid.yaml --out results/single_kite_hybrid
+dynamics:
+  type: single_kite
+  fictitious_forces: true
+wake:
+  type: hybrid
+  near_wake_time: 0.5
+  own_loop_time: 0.5
+  core_radius: 1.4      # 0.1 b
+convection: far
+solver:
+  type: ipopt
+  max_iter: 1000
+  print_level: 5
+optimize:
+  periodicity: periodic
+  intervals: 8
+  degree: 4
+  period_min: 4
+  period_max: 60
+  phase_fix: dq.z
+  induction: true
+  wake_elements: 16
+  duplicates: 2
+  window_intervals: 8
+  window_neighbours: 2
+  induction_steps: [0.1, 0.3, 0.6, 1.0]
