@@ -30,3 +30,7 @@ optimize:
   window_intervals: 8
   window_neighbours: 2
   induction_steps: [0.1, 0.3, 0.6, 1.0]
+  # With one wing the power step converges with T free (it falls to its lower
+  # bound) and the weak own wake is added there; holding T at the guess's
+  # 16 s, as the dual kite needs, did not converge in the power step.
+  hold_period_for_wake: false

@@ -350,6 +350,43 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
   }
   write_file_atomically(out / "results.csv", csv);
   write_file_atomically(out / "results.json", table.dump(2) + "\n");
+  if (s.mode == "cartesian") {
+    // The average tether force against the first varied key, one line per
+    // combination of the others (e.g. a power curve with and without the wake).
+    PlotFigure f;
+    f.title = "Sweep: average tether force";
+    f.xlabel = keys[0];
+    f.ylabel = "average tether force [kN]";
+    std::map<std::string, PlotSeries> lines;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      if (table[i].value("status", "") != "solved" || !table[i].contains("avg_tether_force_N")) continue;
+      std::string rest;
+      double x = NAN;
+      for (const auto& ch : cases[i].changes) {
+        if (ch.key == keys[0]) {
+          try {
+            x = std::stod(ch.value);
+          } catch (...) {
+          }
+        } else {
+          rest += (rest.empty() ? "" : ", ") + ch.key + "=" + ch.value;
+        }
+      }
+      if (!std::isfinite(x)) continue;
+      auto& l = lines[rest];
+      l.label = rest.empty() ? "all" : rest;
+      l.style = "line";
+      l.x.push_back(x), l.y.push_back(table[i]["avg_tether_force_N"].get<double>() / 1e3);
+    }
+    for (auto& [k, l] : lines) f.series.push_back(l);
+    if (!f.series.empty()) {
+      try {
+        write_plot_png(out / "results.png", f);
+      } catch (const RunError& e) {
+        fmt::print(stderr, "warning: {}\n", e.what());
+      }
+    }
+  }
   if (!has_base) return;
   // Paper B Fig. 11: E against the CPU time per iteration, one series per varied key.
   PlotFigure f;
