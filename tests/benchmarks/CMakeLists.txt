@@ -14,3 +14,7 @@ add_dependencies(simulation_benchmark single_kite vortex_wake convection)
 add_executable(nlp_benchmark nlp_benchmark.cpp)
 target_link_libraries(nlp_benchmark PRIVATE kitewake::framework benchmark::benchmark)
 add_dependencies(nlp_benchmark dual_kite vortex_wake convection)
+# `cmake --build build --target benchmarks` builds every suite;
+# tests/benchmarks/run_all.sh build runs them all.
+add_custom_target(benchmarks DEPENDS ad_scalar_benchmark wake_element_benchmark dynamics_benchmark
+  simulation_benchmark nlp_benchmark)
