@@ -16,5 +16,6 @@ target_link_libraries(nlp_benchmark PRIVATE kitewake::framework benchmark::bench
 add_dependencies(nlp_benchmark dual_kite vortex_wake convection)
 # `cmake --build build --target benchmarks` builds every suite;
 # tests/benchmarks/run_all.sh build runs them all.
-add_custom_target(benchmarks DEPENDS ad_scalar_benchmark wake_element_benchmark dynamics_benchmark
+add_custom_target(benchmarks)
+add_dependencies(benchmarks ad_scalar_benchmark wake_element_benchmark dynamics_benchmark
   simulation_benchmark nlp_benchmark)
