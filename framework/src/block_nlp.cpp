@@ -188,6 +188,8 @@ void BlockNlp::finalize(unsigned seed) {
   for (auto& inst : instances_) {
     const BlockShape& s = *inst.shape;
     inst.jac_index.clear(), inst.grad_index.clear(), inst.hes_index.clear();
+    inst.to_objective = std::find(inst.rows.begin(), inst.rows.end(), kObjective) != inst.rows.end();
+    inst.to_constraints = std::any_of(inst.rows.begin(), inst.rows.end(), [](int r) { return r != kObjective; });
     for (const auto& ch : s.jac_entries)
       for (const auto& e : ch) {
         const int row = inst.rows[e.out], col = inst.inputs[e.in];
@@ -290,7 +292,7 @@ bool BlockNlp::objective(std::span<const double> y, double& f) {
     f = 0;
     std::vector<double> local, out;
     for (const auto& inst : instances_) {
-      if (std::find(inst.rows.begin(), inst.rows.end(), kObjective) == inst.rows.end()) continue;
+      if (!inst.to_objective) continue;
       gather(inst, x, local);
       out.resize(inst.rows.size());
       inst.block->evaluate(std::span<const double>(local), std::span<double>(out));
@@ -351,28 +353,32 @@ void parallel_sum(std::size_t count, std::span<double> values, Body&& body) {
 }
 }  // namespace
 
+template <class Sink>
+void BlockNlp::dual1_passes(const Instance& inst, std::span<const double> x, Sink&& sink) const {
+  thread_local std::vector<double> local;
+  thread_local std::vector<Dual1> in, out;
+  const BlockShape& s = *inst.shape;
+  gather(inst, x, local);
+  in.resize(s.n_in), out.resize(s.n_out);
+  int e = 0;
+  for (std::size_t c = 0; c < s.jac_chunks.size(); ++c) {
+    for (int i = 0; i < s.n_in; ++i) in[i] = Dual1(local[i]);
+    for (std::size_t k = 0; k < s.jac_chunks[c].size(); ++k) in[s.jac_chunks[c][k]].d[k] = 1.0;
+    inst.block->evaluate(std::span<const Dual1>(in), std::span<Dual1>(out));
+    for (const auto& je : s.jac_entries[c]) sink(e++, je, out[je.out].d[je.slot]);
+  }
+}
+
 bool BlockNlp::jacobian(std::span<const double> y, std::span<double> values) {
   return guarded("jacobian", [&] {
     const auto x = to_si(y);
     parallel_sum(instances_.size(), values, [&](std::size_t n, std::vector<double>& vals) {
-      thread_local std::vector<double> local;
-      thread_local std::vector<Dual1> in, out;
       const Instance& inst = instances_[n];
-      const BlockShape& s = *inst.shape;
-      gather(inst, x, local);
-      in.resize(s.n_in), out.resize(s.n_out);
-      int e = 0;
-      for (std::size_t c = 0; c < s.jac_chunks.size(); ++c) {
-        for (int i = 0; i < s.n_in; ++i) in[i] = Dual1(local[i]);
-        for (std::size_t k = 0; k < s.jac_chunks[c].size(); ++k) in[s.jac_chunks[c][k]].d[k] = 1.0;
-        inst.block->evaluate(std::span<const Dual1>(in), std::span<Dual1>(out));
-        for (const auto& je : s.jac_entries[c]) {
-          const int idx = inst.jac_index[e++];
-          if (idx < 0) continue;
-          const int row = inst.rows[je.out], col = inst.inputs[je.in];
-          vals[idx] += out[je.out].d[je.slot] * vars_[col].scale / cons_[row].scale;
-        }
-      }
+      if (!inst.to_constraints) return;  // objective-only blocks: gradient() has them
+      dual1_passes(inst, x, [&](int e, const BlockShape::JacEntry& je, double d) {
+        const int idx = inst.jac_index[e];
+        if (idx >= 0) vals[idx] += d * vars_[inst.inputs[je.in]].scale / cons_[inst.rows[je.out]].scale;
+      });
     });
     for (std::size_t k = 0; k < values.size(); ++k)
       if (!std::isfinite(values[k]))
@@ -384,25 +390,12 @@ bool BlockNlp::gradient(std::span<const double> y, std::span<double> grad) {
   return guarded("gradient", [&] {
     const auto x = to_si(y);
     std::fill(grad.begin(), grad.end(), 0.0);
-    std::vector<double> local;
-    std::vector<Dual1> in, out;
     for (const auto& inst : instances_) {
-      if (std::find(inst.rows.begin(), inst.rows.end(), kObjective) == inst.rows.end()) continue;
-      const BlockShape& s = *inst.shape;
-      gather(inst, x, local);
-      in.resize(s.n_in), out.resize(s.n_out);
-      int e = 0;
-      for (std::size_t c = 0; c < s.jac_chunks.size(); ++c) {
-        for (int i = 0; i < s.n_in; ++i) in[i] = Dual1(local[i]);
-        for (std::size_t k = 0; k < s.jac_chunks[c].size(); ++k) in[s.jac_chunks[c][k]].d[k] = 1.0;
-        inst.block->evaluate(std::span<const Dual1>(in), std::span<Dual1>(out));
-        for (const auto& je : s.jac_entries[c]) {
-          const int slot = je.slot;
-          const int col = inst.grad_index[e++];
-          if (col < 0) continue;
-          grad[col] += out[je.out].d[slot] * vars_[col].scale;
-        }
-      }
+      if (!inst.to_objective) continue;
+      dual1_passes(inst, x, [&](int e, const BlockShape::JacEntry&, double d) {
+        const int col = inst.grad_index[e];
+        if (col >= 0) grad[col] += d * vars_[col].scale;
+      });
     }
     for (std::size_t k = 0; k < grad.size(); ++k)
       if (!std::isfinite(grad[k])) throw RunError("objective gradient by " + vars_[k].name + " is not finite");

@@ -123,7 +123,12 @@ class KITEWAKE_API BlockNlp final : public NlpProblem {
     std::vector<int> jac_index;  // per shape->jac entry: index into the global pattern (-1: objective)
     std::vector<int> grad_index; // per shape->jac entry: variable for objective rows, else -1
     std::vector<int> hes_index;  // per shape->hes entry
+    bool to_constraints = false, to_objective = false;  // where its outputs go
   };
+  // The Dual1 passes of one instance at SI point x: sink(entry number,
+  // shape entry, derivative) for every structurally nonzero entry.
+  template <class Sink>
+  void dual1_passes(const Instance& inst, std::span<const double> x, Sink&& sink) const;
   bool guarded(const char* what, const std::function<void()>& f);
   void gather(const Instance& in, std::span<const double> x, std::vector<double>& local) const;
 
