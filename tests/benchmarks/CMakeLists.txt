@@ -19,3 +19,6 @@ add_dependencies(nlp_benchmark dual_kite vortex_wake convection)
 add_custom_target(benchmarks)
 add_dependencies(benchmarks ad_scalar_benchmark wake_element_benchmark dynamics_benchmark
   simulation_benchmark nlp_benchmark)
+foreach(b ad_scalar_benchmark wake_element_benchmark dynamics_benchmark simulation_benchmark nlp_benchmark)
+  target_include_directories(${b} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+endforeach()

@@ -9,6 +9,7 @@
 
 #include <random>
 
+#include "components.hpp"
 #include "kitewake/config/yaml_config.hpp"
 #include "kitewake/interfaces/nlp_backend.hpp"
 #include "kitewake/ocp/periodic_ocp.hpp"
@@ -24,38 +25,31 @@ struct Case {
 };
 
 Case make_case(bool induction, int M, int Nd, int Nf) {
-  static PluginRegistry registry;
-  static bool loaded = false;
-  if (!loaded) registry.discover(plugin_search_path()), loaded = true;
-  ParameterSpec s("bench");
-  s.component("wake", ComponentKind::wake, "", "w");
-  s.component("convection", ComponentKind::convection, "", "c");
-  s.component("dynamics", ComponentKind::dynamics, "", "d");
-  const Parameters p = load_yaml_text(
+  static kitewake::testing::YamlComponents c(
       "wake: {type: hybrid, near_wake_time: 1, own_loop_time: 1, other_loop_time: 2}\n"
-      "convection: far\ndynamics: {type: dual_kite, fictitious_forces: true}\n",
-      "bench", s, registry);
+      "convection: far\ndynamics: {type: dual_kite, fictitious_forces: true}\n"
+      "solver: {type: ipopt, max_iter: 10, print_level: 0}\n");
   OcpSettings os;
   os.phase_fix = "dq0.y";
   os.induction = induction;
   os.wake_elements = M, os.duplicates = Nd, os.window_neighbours = Nf;
-  auto model = registry.create_as<KiteDynamics>(p.get_component("dynamics"), ComponentKind::dynamics, "d");
+  auto model = c.make<KiteDynamics>("dynamics", ComponentKind::dynamics);
   std::shared_ptr<const ElementWakeModel> wake;
   std::shared_ptr<const ConvectionLaw> conv;
   if (induction) {
-    wake = registry.create_as<ElementWakeModel>(p.get_component("wake"), ComponentKind::wake, "w");
-    conv = registry.create_as<ConvectionLaw>(p.get_component("convection"), ComponentKind::convection, "c");
+    wake = c.make<ElementWakeModel>("wake", ComponentKind::wake);
+    conv = c.make<ConvectionLaw>("convection", ComponentKind::convection);
   }
-  Case c;
-  c.ocp = std::make_unique<PeriodicOcp>(model, wake, conv, os);
-  c.ocp->weights() = OcpWeights{1, 0, 0, 1e-6, 1};
-  const auto x = c.ocp->initial();
-  c.y = c.ocp->nlp().to_scaled(x);
+  Case k;
+  k.ocp = std::make_unique<PeriodicOcp>(model, wake, conv, os);
+  k.ocp->weights() = OcpWeights{1, 0, 0, 1e-6, 1};
+  const auto x = k.ocp->initial();
+  k.y = k.ocp->nlp().to_scaled(x);
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-1, 1);
-  c.lambda.resize(c.ocp->nlp().num_constraints());
-  for (auto& l : c.lambda) l = u(rng);
-  return c;
+  k.lambda.resize(k.ocp->nlp().num_constraints());
+  for (auto& l : k.lambda) l = u(rng);
+  return k;
 }
 
 Case& get(int which) {
@@ -84,14 +78,8 @@ void BM_Hessian(benchmark::State& st) {
 }
 void BM_IpoptIteration(benchmark::State& st) {
   Case& c = get(static_cast<int>(st.range(0)));
-  static PluginRegistry registry;
-  static std::shared_ptr<NlpBackend> ipopt = [] {
-    registry.discover(plugin_search_path());
-    ParameterSpec s("bench");
-    s.component("solver", ComponentKind::solver, "", "s");
-    const Parameters p = load_yaml_text("solver: {type: ipopt, max_iter: 10, print_level: 0}\n", "bench", s, registry);
-    return registry.create_as<NlpBackend>(p.get_component("solver"), ComponentKind::solver, "s");
-  }();
+  static kitewake::testing::YamlComponents solver("solver: {type: ipopt, max_iter: 10, print_level: 0}\n");
+  static std::shared_ptr<NlpBackend> ipopt = solver.make<NlpBackend>("solver", ComponentKind::solver);
   int iterations = 0;
   for (auto _ : st) {
     const NlpResult r = ipopt->solve(c.ocp->nlp());

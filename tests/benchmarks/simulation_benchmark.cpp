@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "components.hpp"
 #include "kitewake/config/yaml_config.hpp"
 #include "kitewake/plugin/registry.hpp"
 #include "kitewake/sim/dae_integrator.hpp"
@@ -20,24 +21,11 @@ using namespace kitewake;
 using V = Vec3<double>;
 constexpr double pi = std::numbers::pi;
 
-struct Components {
-  PluginRegistry registry;
-  Parameters p;
-  Components() {
-    registry.discover(plugin_search_path());
-    ParameterSpec s("bench");
-    s.component("wake", ComponentKind::wake, "", "w");
-    s.component("convection", ComponentKind::convection, "", "c");
-    s.component("dynamics", ComponentKind::dynamics, "", "d");
-    p = load_yaml_text(
-        "wake: {type: hybrid, near_wake_time: 0.5, own_loop_time: 0.5, other_loop_time: 10.62}\n"
-        "convection: far\ndynamics: single_kite\n",
-        "bench", s, registry);
-  }
-  template <class I>
-  std::shared_ptr<I> make(const char* slot, ComponentKind k) {
-    return registry.create_as<I>(p.get_component(slot), k, slot);
-  }
+// The wake and dynamics of the benchmarks.
+struct Components : kitewake::testing::YamlComponents {
+  Components()
+      : YamlComponents("wake: {type: hybrid, near_wake_time: 0.5, own_loop_time: 0.5, other_loop_time: 10.62}\n"
+                       "convection: far\ndynamics: single_kite\n") {}
 };
 
 // The dual kite's circular initial-guess orbit (models/examples/dual_kite_circle.csv).

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "components.hpp"
 #include "kitewake/config/yaml_config.hpp"
 #include "kitewake/ocp/periodic_ocp.hpp"
 #include "kitewake/ocp/radau.hpp"
@@ -48,24 +49,10 @@ TEST(Radau, DerivativeMatrixIsExactForDegreeDPolynomials) {
 }
 
 namespace {
-struct Components {
-  PluginRegistry registry;
-  Parameters p;
-  Components() {
-    registry.discover(plugin_search_path());
-    ParameterSpec s("test");
-    s.component("wake", ComponentKind::wake, "", "w");
-    s.component("convection", ComponentKind::convection, "", "c");
-    s.component("dynamics", ComponentKind::dynamics, "", "d");
-    p = load_yaml_text(
-        "wake: {type: hybrid, near_wake_time: 1, own_loop_time: 1, other_loop_time: 2}\n"
-        "convection: far\ndynamics: {type: dual_kite, fictitious_forces: true}\n",
-        "test.yaml", s, registry);
-  }
-  template <class I>
-  std::shared_ptr<I> make(const char* slot, ComponentKind k) {
-    return registry.create_as<I>(p.get_component(slot), k, slot);
-  }
+struct Components : kitewake::testing::YamlComponents {
+  Components()
+      : YamlComponents("wake: {type: hybrid, near_wake_time: 1, own_loop_time: 1, other_loop_time: 2}\n"
+                       "convection: far\ndynamics: {type: dual_kite, fictitious_forces: true}\n") {}
 };
 
 // Max relative error of the exact Jacobian and Hessian against central
