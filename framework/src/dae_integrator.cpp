@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 #include "kitewake/core/error.hpp"
 
@@ -19,6 +20,16 @@ const double kA[3][3] = {{(88 - 7 * s6) / 360, (296 - 169 * s6) / 1800, (-2 + 3 
 
 bool finite(const Eigen::VectorXd& v) { return v.allFinite(); }
 }  // namespace
+
+double DaeIntegrator::weight(double y) const { return opt_.atol + opt_.rtol * std::abs(y); }
+
+// Converged: the update (in units of the error tolerance) is below
+// newton_tol, or it stopped shrinking while already well inside the
+// tolerance (round-off: with rtol near 1e-10 and forces of 1e5 N the update
+// cannot fall further).
+bool DaeIntegrator::newton_converged(double scale, double previous) const {
+  return scale < opt_.newton_tol || (scale < 0.1 && scale > 0.5 * previous);
+}
 
 DaeIntegrator::DaeIntegrator(const KiteDynamics& model, DaeInputs inputs, DaeIntegratorOptions options)
     : model_(model), in_(std::move(inputs)), opt_(options) {
@@ -73,10 +84,12 @@ void DaeIntegrator::jacobians(double t, std::span<const double> xdot, std::span<
   }
 }
 
-void DaeIntegrator::initialize(double t, std::span<const double> x, std::span<double> xdot, std::span<double> z) const {
+bool DaeIntegrator::solve_consistent(double t, std::span<const double> x, std::span<double> xdot, std::span<double> z,
+                                     int max_iterations) const {
   const std::size_t m = nx_ + nz_;
   std::vector<double> Fxdot, Fx, Fz;
-  for (int it = 0; it < 30; ++it) {
+  double previous = std::numeric_limits<double>::infinity();
+  for (int it = 0; it < max_iterations; ++it) {
     const auto r = residual(t, xdot, x, z);
     Eigen::VectorXd R = Eigen::Map<const Eigen::VectorXd>(r.data(), m);
     if (!finite(R))
@@ -94,19 +107,27 @@ void DaeIntegrator::initialize(double t, std::span<const double> x, std::span<do
     for (std::size_t k = 0; k < nx_; ++k) xdot[k] += d[k];
     for (std::size_t k = 0; k < nz_; ++k) z[k] += d[nx_ + k];
     double scale = 0;
-    for (std::size_t k = 0; k < nx_; ++k) scale = std::max(scale, std::abs(d[k]) / (opt_.atol + opt_.rtol * std::abs(xdot[k])));
-    for (std::size_t k = 0; k < nz_; ++k) scale = std::max(scale, std::abs(d[nx_ + k]) / (opt_.atol + opt_.rtol * std::abs(z[k])));
-    if (scale < 1e-6) return;
+    for (std::size_t k = 0; k < nx_; ++k) scale = std::max(scale, std::abs(d[k]) / weight(xdot[k]));
+    for (std::size_t k = 0; k < nz_; ++k) scale = std::max(scale, std::abs(d[nx_ + k]) / weight(z[k]));
+    if (newton_converged(scale, previous)) return true;
+    previous = scale;
   }
-  throw RunError(fmt::format("t = {} s: consistent initialization (solving F = 0 for xdot and z) did not converge", t));
+  return false;
+}
+
+void DaeIntegrator::initialize(double t, std::span<const double> x, std::span<double> xdot, std::span<double> z) const {
+  if (!solve_consistent(t, x, xdot, z, 30))
+    throw RunError(fmt::format("t = {} s: consistent initialization (solving F = 0 for xdot and z) did not converge", t));
 }
 
 bool DaeIntegrator::radau_step(double t, double h, const std::vector<double>& x, const std::vector<double>& z,
                                std::vector<double>& x_out, std::vector<double>& z_out) const {
   const std::size_t m = nx_ + nz_, N = 3 * m;
   std::vector<double> xdot0(nx_, 0.0), z0 = z;
+  // Start Newton from the consistent derivatives at t (a few iterations
+  // suffice: they are only the starting guess and the Jacobian's point).
   try {
-    initialize(t, x, xdot0, z0);
+    solve_consistent(t, x, xdot0, z0, 3);
   } catch (const RunError&) {
     return false;
   }
@@ -128,6 +149,7 @@ bool DaeIntegrator::radau_step(double t, double h, const std::vector<double>& x,
     for (std::size_t k = 0; k < nz_; ++k) Y[i * m + nx_ + k] = z0[k];
   }
   std::vector<double> Xi(nx_);
+  double previous = std::numeric_limits<double>::infinity();
   for (int it = 0; it < opt_.max_newton; ++it) {
     Eigen::VectorXd G(N);
     for (int i = 0; i < 3; ++i) {
@@ -145,8 +167,11 @@ bool DaeIntegrator::radau_step(double t, double h, const std::vector<double>& x,
     if (!finite(d)) return false;
     Y += d;
     double scale = 0;
-    for (std::size_t k = 0; k < N; ++k) scale = std::max(scale, std::abs(d[k]) / (opt_.atol + opt_.rtol * std::abs(Y[k])));
-    if (scale < opt_.newton_tol / opt_.rtol) {
+    for (std::size_t k = 0; k < N; ++k) scale = std::max(scale, std::abs(d[k]) / weight(Y[k]));
+    // A simplified Newton iteration that grows its update diverges: give up
+    // at once so that the step is retried smaller.
+    if (it > 1 && scale > previous) return false;
+    if (newton_converged(scale, previous)) {
       x_out.assign(nx_, 0.0);
       for (std::size_t k = 0; k < nx_; ++k) {
         double s = x[k];
@@ -156,6 +181,7 @@ bool DaeIntegrator::radau_step(double t, double h, const std::vector<double>& x,
       z_out.assign(Y.data() + 2 * m + nx_, Y.data() + 3 * m);
       return true;
     }
+    previous = scale;
   }
   return false;
 }

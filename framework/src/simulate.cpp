@@ -36,6 +36,13 @@ ParameterSpec simulate_spec() {
   s.real("rtol", 1e-6, "1", "time_marching: relative tolerance of the integrator.").above(0);
   s.real("atol", 1e-6, "1", "time_marching: absolute tolerance of the integrator.").above(0);
   s.real("max_step", 0.05, "s", "time_marching: largest integrator step.").above(0);
+  s.real("wake_step", 0.02, "s",
+         "time_marching with a wake: each wing sheds one element per wake step (from its state at the step's "
+         "midpoint); the induced velocity at the wings is updated every half step.")
+      .above(0);
+  s.boolean("induction_in_shedding", false,
+            "time_marching: shed with the apparent wind including the induced velocity (default: the kinematic "
+            "one, as the periodic wake and the optimizer).");
   s.integer("steps_per_period", 200, "wake_buildup: time steps per period (one element shed per wing and step).")
       .at_least(8);
   s.string("trajectory", "", "CSV of one period of the orbit (header: see `kitewake simulate --help`), relative to this file.");

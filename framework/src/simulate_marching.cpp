@@ -1,8 +1,10 @@
 // kitewake simulate, mode time_marching: the kite DAE integrated in time
 // (sim/dae_integrator.hpp) with controls from a time series, coupled with
 // the wake it sheds from a vortex-free start (paper B Eq. 18-23 in discrete
-// form: one element per wing and step, rigid convection fixed at shedding).
-// The induced velocity at each wing is held over a step (explicit coupling).
+// form, sim/wake_marcher.hpp: one element per wing and wake step, shed at the
+// step's midpoint, rigid convection fixed at shedding). The induced velocity
+// at each wing is updated every half wake step and held in between
+// (explicit coupling); the integrator's own steps are adaptive inside.
 
 #include <fmt/format.h>
 
@@ -17,19 +19,13 @@
 #include "kitewake/io/csv.hpp"
 #include "kitewake/io/plot.hpp"
 #include "kitewake/sim/dae_integrator.hpp"
+#include "kitewake/sim/wake_marcher.hpp"
 
 namespace fs = std::filesystem;
 
 namespace kitewake {
 
 namespace {
-
-struct ShedElement {
-  WakeElement<double> e;
-  Vec3<double> velocity;
-  double ds, born;
-  int wing;
-};
 
 // Linear interpolation of a controls table, held constant outside it.
 class ControlSeries {
@@ -74,6 +70,7 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
   const bool coupled = sc.has("wake") || sc.has("convection");
   if (coupled && (!sc.has("wake") || !sc.has("convection")))
     throw InputError(sc.file.string() + ": time_marching with a wake needs both wake and convection");
+  if (coupled && !(p.get_real("wake_step") > 0)) throw InputError(key("wake_step") + ": must be positive");
   if (coupled && !(p.get_real("near_wake_cutoff") > 0))
     throw InputError(key("near_wake_cutoff") + ": must be positive when the wake is coupled");
 
@@ -146,103 +143,95 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
   for (std::size_t i = 0; i < L.wings.size(); ++i)
     for (const char* c : {"x", "y", "z"}) cols.push_back(fmt::format("induced_{}_{}", c, i + 1));
   std::vector<std::vector<double>> rows;
-  std::vector<ShedElement> elements;
-  const double cutoff = p.get_real("near_wake_cutoff");
+  std::unique_ptr<MarchedWake> marched;
+  if (coupled) marched = std::make_unique<MarchedWake>(wake, conv, p.get_real("near_wake_cutoff"));
   std::vector<double> u(L.controls.size()), outputs(L.outputs.size());
   std::vector<WingState<double>> ws(L.wings.size());
-  auto args_at = [&](double t, const std::vector<double>& xs, const std::vector<double>& zs) {
+  const std::vector<Vec3<double>> no_induction(L.wings.size());
+  auto args = [&](double t, std::span<const Vec3<double>> w) {
     in.controls(t, u);
     DaeArguments<double> a;
-    a.time = t, a.xdot = xdot, a.x = xs, a.u = u, a.z = zs, a.theta = theta, a.induced = induced;
+    a.time = t, a.xdot = xdot, a.x = x, a.u = u, a.z = z, a.theta = theta, a.induced = w;
     return a;
   };
-  auto args = [&](double t) { return args_at(t, x, z); };
   auto record = [&](double t) {
     std::vector<double> row{t};
     row.insert(row.end(), x.begin(), x.end());
     row.insert(row.end(), z.begin(), z.end());
-    model->outputs(args(t), outputs);
+    model->outputs(args(t, induced), outputs);
     row.insert(row.end(), outputs.begin(), outputs.end());
     model->invariants(x, theta, inv);
     row.insert(row.end(), inv.begin(), inv.end());
     for (const auto& w : induced) row.insert(row.end(), {w.x, w.y, w.z});
     rows.push_back(row);
   };
-  auto induced_at = [&](const Vec3<double>& q, int observer, double t) {
-    Vec3<double> s{};
-    for (const auto& el : elements) {
-      const double age = t - el.born;
-      const bool own = el.wing == observer;
-      if (own && age < cutoff) continue;
-      s += wake->element_velocity(q, el.e, ElementTag{age, own}) * el.ds;
-    }
-    return s;
+  // The wake's induction at the wings' current positions, held by the DAE
+  // until the next update (explicit coupling, every half wake step).
+  auto update_induction = [&](double t) {
+    if (!coupled) return;
+    model->wing_states(args(t, induced), ws);
+    for (std::size_t i = 0; i < ws.size(); ++i) induced[i] = marched->induced_velocity(ws[i].position, static_cast<int>(i));
   };
 
   const double duration = p.get_real("duration"), every = p.get_real("output_interval");
+  const double wake_step = p.get_real("wake_step");
+  const bool induced_apparent_wind = p.get_bool("induction_in_shedding");
   double t = 0, h = std::min(0.01, opt.max_step), next_out = 0, max_drift = 0;
   int steps = 0;
+  // Integrates to `target`, stopping at every output instant on the way.
+  auto integrate_to = [&](double target) {
+    while (t < target - 1e-12) {
+      if (t >= next_out - 1e-12) {
+        record(t);
+        next_out += every;
+      }
+      double h_try = std::min({h, target - t, next_out - t});
+      if (h_try < 1e-12) h_try = std::min(h, target - t);
+      integ.advance(t, x, z, h_try);
+      h = h_try;
+      ++steps;
+      model->invariants(x, theta, inv);
+      for (double v : inv) max_drift = std::max(max_drift, std::abs(v));
+    }
+    t = std::max(t, target);
+  };
   nlohmann::json summary;
   summary["mode"] = "time_marching";
   summary["dynamics"] = sc.root.get_component("dynamics").type;
   summary["wake_coupled"] = coupled;
+  if (coupled) summary["wake_step_s"] = wake_step;
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](const std::string& status) {
     write_csv(out / "timeseries.csv", cols, rows);
     summary["status"] = status;
     summary["final_time_s"] = t;
     summary["steps"] = steps;
-    summary["elements"] = elements.size();
+    summary["elements"] = marched ? marched->elements().size() : 0;
     summary["max_constraint_drift_m"] = max_drift;
     summary["cpu_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
   };
   try {
-    while (t < duration - 1e-12) {
-      if (t >= next_out - 1e-12) {
-        record(t);
-        next_out += every;
+    if (!coupled) {
+      integrate_to(duration);
+    } else {
+      // Wake steps of wake_step (the last one shorter): each wing sheds one
+      // element from its state at the step's midpoint (MarchedWake), with the
+      // kinematic apparent wind unless induction_in_shedding (as the
+      // periodic wake of mode periodic_orbit and the optimizer).
+      while (t < duration - 1e-12) {
+        const double t_start = t, dt = std::min(wake_step, duration - t);
+        update_induction(t);
+        integrate_to(t_start + 0.5 * dt);
+        update_induction(t);
+        model->wing_states(args(t, induced_apparent_wind ? std::span<const Vec3<double>>(induced)
+                                                         : std::span<const Vec3<double>>(no_induction)),
+                           ws);
+        const std::vector<WingState<double>> midpoint = ws;
+        integrate_to(t_start + dt);
+        marched->step(dt, midpoint, L.wings);
       }
-      if (coupled) {
-        model->wing_states(args(t), ws);
-        for (std::size_t i = 0; i < ws.size(); ++i) induced[i] = induced_at(ws[i].position, static_cast<int>(i), t);
-      }
-      const double t_old = t;
-      const std::vector<double> x_old = x, z_old = z;
-      double h_try = std::min({h, duration - t, next_out - t + 1e-12});
-      if (h_try < 1e-12) h_try = std::min(h, duration - t);
-      const double taken = integ.advance(t, x, z, h_try);
-      h = h_try;
-      ++steps;
-      model->invariants(x, theta, inv);
-      for (double v : inv) max_drift = std::max(max_drift, std::abs(v));
-      if (coupled) {
-        // Shed the step's elements from the state at its start (kinematic
-        // apparent wind plus the induction held over the step).
-        model->wing_states(args_at(t_old, x_old, z_old), ws);
-        for (auto& el : elements) el.e.position += el.velocity * taken;
-        for (std::size_t i = 0; i < ws.size(); ++i) {
-          SheddingInput<double> si;
-          si.wing_position = ws[i].position;
-          si.apparent_wind = ws[i].apparent_wind;
-          si.lift_direction = ws[i].lift_direction;
-          si.lift_coefficient = ws[i].lift_coefficient;
-          si.span = L.wings[i].span;
-          si.aspect_ratio = L.wings[i].aspect_ratio;
-          si.span_efficiency = L.wings[i].span_efficiency;
-          ConvectionInput<double> ci;
-          ci.wind = ws[i].wind;
-          ci.induced = induced[i];
-          ci.lift_coefficient = ws[i].lift_coefficient;
-          ci.airspeed = norm(ws[i].apparent_wind);
-          ci.aspect_ratio = si.aspect_ratio;
-          ci.span_efficiency = si.span_efficiency;
-          ShedElement el{wake->shed(si), conv->convection_velocity(ci), norm(ws[i].apparent_wind) * taken,
-                         t_old + 0.5 * taken, static_cast<int>(i)};
-          el.e.position += el.velocity * (0.5 * taken);
-          elements.push_back(el);
-        }
-      }
+      update_induction(t);
     }
     record(t);
   } catch (const RunError& e) {

@@ -6,15 +6,11 @@
 
 namespace kitewake {
 
-WakeMarcher::WakeMarcher(std::vector<PeriodicWing> wings, std::shared_ptr<const ElementWakeModel> wake,
-                         std::shared_ptr<const ConvectionLaw> convection, Vec3<double> wind, double near_wake_cutoff,
-                         double dt)
-    : wings_(std::move(wings)), wake_(std::move(wake)), convection_(std::move(convection)), wind_(wind),
-      cutoff_(near_wake_cutoff), dt_(dt) {
-  if (!(dt > 0)) throw InputError("wake marching: the time step must be positive");
-}
+MarchedWake::MarchedWake(std::shared_ptr<const ElementWakeModel> wake, std::shared_ptr<const ConvectionLaw> convection,
+                         double near_wake_cutoff)
+    : wake_(std::move(wake)), convection_(std::move(convection)), cutoff_(near_wake_cutoff) {}
 
-Vec3<double> WakeMarcher::induced_velocity(const Vec3<double>& point, int observer) const {
+Vec3<double> MarchedWake::induced_velocity(const Vec3<double>& point, int observer) const {
   Vec3<double> u{};
   for (const auto& el : elements_) {
     const double age = t_ - el.born;
@@ -25,42 +21,68 @@ Vec3<double> WakeMarcher::induced_velocity(const Vec3<double>& point, int observ
   return u;
 }
 
-void WakeMarcher::step() {
+void MarchedWake::step(double dt, std::span<const WingState<double>> wings, std::span<const WingInfo> info) {
+  if (!(dt > 0)) throw InputError("wake marching: the time step must be positive");
   // The element of this step stands for the wake shed during [t, t + dt]: it
   // is shed at the midpoint ts = t + dt/2 and has moved dt/2 by t + dt (the
   // midpoint rule in the wake age, as the sum of Eq. 51).
-  const double ts = t_ + 0.5 * dt_;
-  std::vector<Element> born;
-  for (int i = 0; i < static_cast<int>(wings_.size()); ++i) {
-    const auto& tr = wings_[i].trajectory;
-    const Vec3<double> q = tr.position(ts);
-    const Vec3<double> ua = wind_ - tr.velocity(ts);
-    const Vec3<double> r = q - tr.anchor(ts);
-    Vec3<double> et = cross(ua, r / norm(r));
-    et = et / norm(et);
-    Vec3<double> el = cross(et, ua);
-    el = el / norm(el);
+  const double ts = t_ + 0.5 * dt;
+  std::vector<MarchedElement> born;
+  for (std::size_t i = 0; i < wings.size(); ++i) {
+    const WingState<double>& w = wings[i];
     SheddingInput<double> in;
-    in.wing_position = q;
-    in.apparent_wind = ua;
-    in.lift_direction = el * std::cos(tr.roll(ts)) - et * std::sin(tr.roll(ts));
-    in.lift_coefficient = tr.lift_coefficient(ts);
-    in.span = wings_[i].wing.span;
-    in.aspect_ratio = wings_[i].wing.aspect_ratio;
-    in.span_efficiency = wings_[i].wing.span_efficiency;
+    in.wing_position = w.position;
+    in.apparent_wind = w.apparent_wind;
+    in.lift_direction = w.lift_direction;
+    in.lift_coefficient = w.lift_coefficient;
+    in.span = info[i].span;
+    in.aspect_ratio = info[i].aspect_ratio;
+    in.span_efficiency = info[i].span_efficiency;
     ConvectionInput<double> c;
-    c.wind = wind_;
-    c.induced = induced_velocity(q, i);
-    c.lift_coefficient = in.lift_coefficient;
-    c.airspeed = norm(ua);
+    c.wind = w.wind;
+    c.induced = induced_velocity(w.position, static_cast<int>(i));
+    c.lift_coefficient = w.lift_coefficient;
+    c.airspeed = norm(w.apparent_wind);
     c.aspect_ratio = in.aspect_ratio;
     c.span_efficiency = in.span_efficiency;
-    born.push_back({wake_->shed(in), convection_->convection_velocity(c), norm(ua) * dt_, ts, i});
+    born.push_back({wake_->shed(in), convection_->convection_velocity(c), c.airspeed * dt, ts, static_cast<int>(i)});
   }
-  for (auto& el : elements_) el.e.position += el.velocity * dt_;
-  for (auto& el : born) el.e.position += el.velocity * (0.5 * dt_);
+  for (auto& el : elements_) el.e.position += el.velocity * dt;
+  for (auto& el : born) el.e.position += el.velocity * (0.5 * dt);
   elements_.insert(elements_.end(), born.begin(), born.end());
-  t_ += dt_;
+  t_ += dt;
+}
+
+WakeMarcher::WakeMarcher(std::vector<PeriodicWing> wings, std::shared_ptr<const ElementWakeModel> wake,
+                         std::shared_ptr<const ConvectionLaw> convection, Vec3<double> wind, double near_wake_cutoff,
+                         double dt)
+    : wings_(std::move(wings)), wake_(std::move(wake), std::move(convection), near_wake_cutoff), wind_(wind), dt_(dt) {
+  if (!(dt > 0)) throw InputError("wake marching: the time step must be positive");
+  for (const auto& w : wings_) info_.push_back(w.wing);
+}
+
+void WakeMarcher::step() {
+  // The wing's state at the midpoint from its trajectory: kinematic apparent
+  // wind, and the lift direction of Eq. 13-14 rolled by psi.
+  const double ts = time() + 0.5 * dt_;
+  std::vector<WingState<double>> states;
+  for (const auto& wing : wings_) {
+    const auto& tr = wing.trajectory;
+    WingState<double> w;
+    w.position = tr.position(ts);
+    w.velocity = tr.velocity(ts);
+    w.wind = wind_;
+    w.apparent_wind = wind_ - w.velocity;
+    const Vec3<double> r = w.position - tr.anchor(ts);
+    Vec3<double> et = cross(w.apparent_wind, r / norm(r));
+    et = et / norm(et);
+    Vec3<double> el = cross(et, w.apparent_wind);
+    el = el / norm(el);
+    w.lift_direction = el * std::cos(tr.roll(ts)) - et * std::sin(tr.roll(ts));
+    w.lift_coefficient = tr.lift_coefficient(ts);
+    states.push_back(w);
+  }
+  wake_.step(dt_, states, info_);
 }
 
 }  // namespace kitewake

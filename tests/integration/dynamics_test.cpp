@@ -206,6 +206,38 @@ TEST(DaeIntegrator, ConicalPendulumStaysOnItsCircleWithFifthOrderAccuracy) {
   EXPECT_LT(d2, 1e-8);
 }
 
+TEST(DaeIntegrator, TightTolerancesConvergeOnAFastCrosswindKite) {
+  // A kite at 113 m/s on a 180 m tether (lift about 2.5e5 N, as the single
+  // kite's optimal loop): self-convergence in the tolerance. At rtol 1e-8 the
+  // Newton update cannot fall to 1e-10 of the state (round-off), which once
+  // made the step collapse; the solutions must converge as rtol falls.
+  Model M("{type: single_kite}");
+  auto run = [&](double rtol) {
+    DaeIntegratorOptions opt;
+    opt.rtol = opt.atol = rtol;
+    const DaeIntegrator I = integrator(M, {180.06, 0.0125}, opt);
+    std::vector<double> x{155.27, 8.69, 83.19, -6.31, 112.87, 0.0, 1.5, -0.0189}, xd(8, 0.0), z{1400.0};
+    // Project the velocity onto the tether's tangent plane (c' = 0).
+    const double r2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+    const double qv = (x[0] * x[3] + x[1] * x[4] + x[2] * x[5]) / r2;
+    for (int c = 0; c < 3; ++c) x[3 + c] -= qv * x[c];
+    I.initialize(0, x, xd, z);
+    double t = 0, step = 0.01;
+    while (t < 1.0 - 1e-12) {
+      double hh = std::min(step, 1.0 - t);
+      I.advance(t, x, z, hh);
+      step = hh;
+    }
+    return x;
+  };
+  const auto a = run(1e-6), b = run(1e-8), c = run(1e-9);
+  double e6 = 0, e8 = 0;
+  for (int k = 0; k < 3; ++k) e6 = std::max(e6, std::abs(a[k] - c[k])), e8 = std::max(e8, std::abs(b[k] - c[k]));
+  std::printf("position after 1 s against rtol 1e-9: %.2e m (rtol 1e-6), %.2e m (rtol 1e-8)\n", e6, e8);
+  EXPECT_LT(e8, 1e-4);
+  EXPECT_LT(e8, 0.1 * e6);
+}
+
 TEST(DaeIntegrator, InconsistentStateIsAClearError) {
   // A wing at the ground station (zero tether length): F = 0 cannot be solved.
   Model M("{type: single_kite}");

@@ -21,7 +21,9 @@ struct DaeIntegratorOptions {
   double rtol = 1e-6, atol = 1e-6;
   double initial_step = 1e-2, min_step = 1e-8, max_step = 0.1;
   int max_newton = 12;
-  double newton_tol = 1e-10;  // on the scaled Newton update
+  // Newton stops when its update is below newton_tol in the weighted norm of
+  // atol + rtol |y| (a small fraction of the error the step may make).
+  double newton_tol = 1e-3;
 };
 
 // Inputs that are functions of time: controls, and the induced velocity at
@@ -50,6 +52,12 @@ class KITEWAKE_API DaeIntegrator {
                                std::span<const double> z) const;
 
  private:
+  // Newton on F(xdot, x, z) = 0 for xdot and z at fixed x; true if it
+  // converged within max_iterations (throws RunError on a non-finite residual).
+  bool solve_consistent(double t, std::span<const double> x, std::span<double> xdot, std::span<double> z,
+                        int max_iterations) const;
+  double weight(double y) const;
+  bool newton_converged(double scale, double previous) const;
   bool radau_step(double t, double h, const std::vector<double>& x, const std::vector<double>& z,
                   std::vector<double>& x_out, std::vector<double>& z_out) const;
   void jacobians(double t, std::span<const double> xdot, std::span<const double> x, std::span<const double> z,
