@@ -27,6 +27,8 @@ add_library(kitewake_framework SHARED
   src/simulate_marching.cpp
   src/steady.cpp
   src/sweep.cpp
+  src/scenario_yaml.cpp
+  src/optimize_replay.cpp
   src/text.cpp
   src/trevisi_lifting_line.cpp
   src/value.cpp

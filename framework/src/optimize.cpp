@@ -1,3 +1,4 @@
+#include "optimize_replay.hpp"
 #include "kitewake/commands/optimize.hpp"
 
 #include <fmt/format.h>
@@ -508,6 +509,8 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_outputs(out, *final_ocp, x, steps, wall, "solved");
+  if (!write_replay(out, sc, *final_ocp, final_ocp->trajectory(x), s.induction))
+    fmt::print("no replay.yaml: role reversal on a model without a control symmetry\n");
 }
 
 }  // namespace kitewake

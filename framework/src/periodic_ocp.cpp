@@ -423,6 +423,8 @@ OcpTrajectory PeriodicOcp::trajectory(std::span<const double> x) const {
     return v;
   };
   NodeSizes ns{nx_, nu_, nz_, nth_, nw_, nwings_};
+  t.x0 = get(X_[0][0]);
+  for (int k = 0; k < s_.intervals; ++k) t.interval_controls.push_back(get(U_[k]));
   for (int k = 0; k < s_.intervals; ++k)
     for (int j = 1; j <= s_.degree; ++j) {
       t.time.push_back((k + rc_.points[j - 1]) / s_.intervals * t.period);

@@ -31,6 +31,12 @@ ParameterSpec simulate_spec() {
   s.real("duration", 0, "s", "time_marching: simulated time (required).").at_least(0);
   s.real("output_interval", 0.05, "s", "time_marching: interval of the rows of timeseries.csv.").above(0);
   s.string("controls", "", "time_marching: CSV with t and the model's control names (default: all zero).");
+  s.enumeration("controls_interpolation", {"linear", "hold"}, "linear",
+                "time_marching: between the samples of `controls`, linear, or hold (each sample's value until the "
+                "next, as the optimizer's piecewise-constant controls in controls.csv).");
+  s.real("controls_period", 0, "s",
+         "time_marching: repeat the controls table with this period (0: hold its last row after its end).")
+      .at_least(0);
   s.options("initial_state", "time_marching: initial values of states and parameters by name (others: the "
                               "model's nominal values), e.g. {q.x: 300, l: 400}.");
   s.real("rtol", 1e-6, "1", "time_marching: relative tolerance of the integrator.").above(0);

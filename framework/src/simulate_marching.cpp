@@ -27,10 +27,13 @@ namespace kitewake {
 
 namespace {
 
-// Linear interpolation of a controls table, held constant outside it.
+// A controls table: linear interpolation or a zero-order hold (the value of
+// the last sample at or before t, as the piecewise-constant controls of the
+// optimizer), held constant outside the table, or repeated every `period`.
 class ControlSeries {
  public:
-  ControlSeries(const fs::path& file, const std::vector<VariableInfo>& controls) {
+  ControlSeries(const fs::path& file, const std::vector<VariableInfo>& controls, bool hold, double period)
+      : hold_(hold), period_(period) {
     std::vector<std::string> cols{"t"};
     for (const auto& c : controls) cols.push_back(c.name);
     const CsvTable t = CsvTable::read(file, cols);
@@ -45,15 +48,19 @@ class ControlSeries {
     if (t_.empty()) throw InputError(file.string() + ": no control samples");
   }
   void at(double t, std::span<double> u) const {
+    if (period_ > 0) t -= period_ * std::floor(t / period_);
     const auto it = std::upper_bound(t_.begin(), t_.end(), t);
     if (it == t_.begin()) return std::copy(u_.front().begin(), u_.front().end(), u.begin()), void();
     if (it == t_.end()) return std::copy(u_.back().begin(), u_.back().end(), u.begin()), void();
     const std::size_t i = static_cast<std::size_t>(it - t_.begin());
+    if (hold_) return std::copy(u_[i - 1].begin(), u_[i - 1].end(), u.begin()), void();
     const double s = (t - t_[i - 1]) / (t_[i] - t_[i - 1]);
     for (std::size_t k = 0; k < u.size(); ++k) u[k] = (1 - s) * u_[i - 1][k] + s * u_[i][k];
   }
 
  private:
+  bool hold_;
+  double period_;
   std::vector<double> t_;
   std::vector<std::vector<double>> u_;
 };
@@ -112,7 +119,9 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
   std::unique_ptr<ControlSeries> controls;
   if (!p.get_string("controls").empty()) {
     const fs::path rel(p.get_string("controls"));
-    controls = std::make_unique<ControlSeries>(rel.is_absolute() ? rel : fs::absolute(sc.file).parent_path() / rel, L.controls);
+    controls = std::make_unique<ControlSeries>(rel.is_absolute() ? rel : fs::absolute(sc.file).parent_path() / rel,
+                                               L.controls, p.get_string("controls_interpolation") == "hold",
+                                               p.get_real("controls_period"));
   }
   std::vector<Vec3<double>> induced(L.wings.size());
   DaeInputs in;
@@ -177,16 +186,18 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
   const double wake_step = p.get_real("wake_step");
   const bool induced_apparent_wind = p.get_bool("induction_in_shedding");
   double t = 0, h = std::min(0.01, opt.max_step), next_out = 0, max_drift = 0;
-  int steps = 0;
+  int steps = 0, outputs_done = 0;
   // Integrates to `target`, stopping at every output instant on the way.
+  // Instants closer than `eps` count as reached: sums of steps carry
+  // round-off, and a step of 1e-12 s would fail as too small.
   auto integrate_to = [&](double target) {
-    while (t < target - 1e-12) {
-      if (t >= next_out - 1e-12) {
+    const double eps = 1e-7 * std::max(1.0, std::abs(target));
+    while (t < target - eps) {
+      if (t >= next_out - eps) {
         record(t);
-        next_out += every;
+        next_out = ++outputs_done * every;
       }
-      double h_try = std::min({h, target - t, next_out - t});
-      if (h_try < 1e-12) h_try = std::min(h, target - t);
+      double h_try = std::min(h, std::min(target, next_out) - t);
       integ.advance(t, x, z, h_try);
       h = h_try;
       ++steps;
@@ -219,7 +230,7 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
       // element from its state at the step's midpoint (MarchedWake), with the
       // kinematic apparent wind unless induction_in_shedding (as the
       // periodic wake of mode periodic_orbit and the optimizer).
-      while (t < duration - 1e-12) {
+      while (t < duration - 1e-7 * std::max(1.0, duration)) {
         const double t_start = t, dt = std::min(wake_step, duration - t);
         update_induction(t);
         integrate_to(t_start + 0.5 * dt);

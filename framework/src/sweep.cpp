@@ -22,6 +22,7 @@
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/core/error.hpp"
 #include "kitewake/io/plot.hpp"
+#include "scenario_yaml.hpp"
 
 namespace fs = std::filesystem;
 
@@ -156,15 +157,7 @@ std::vector<Case> make_cases(const SweepFile& s) {
 
 // The base scenario with the case's changes, relative paths made absolute.
 std::string case_yaml(const fs::path& base, const Case& c) {
-  YAML::Node root = YAML::LoadFile(base.string());
-  const fs::path dir = fs::absolute(base).parent_path();
-  auto absolute = [&](YAML::Node n) {
-    if (n && n.IsScalar() && !n.Scalar().empty() && fs::path(n.Scalar()).is_relative())
-      n = (dir / n.Scalar()).lexically_normal().string();
-  };
-  if (root["plugin_path"] && root["plugin_path"].IsSequence())
-    for (std::size_t i = 0; i < root["plugin_path"].size(); ++i) absolute(root["plugin_path"][i]);
-  if (root["optimize"] && root["optimize"].IsMap()) absolute(root["optimize"]["warm_start"]);
+  YAML::Node root = load_scenario_yaml(base);
   for (const auto& ch : c.changes) {
     std::vector<std::string> parts;
     std::stringstream ss(ch.key);

@@ -15,7 +15,20 @@ Vec3<double> MarchedWake::induced_velocity(const Vec3<double>& point, int observ
   for (const auto& el : elements_) {
     const double age = t_ - el.born;
     const bool own = el.wing == observer;
-    if (own && age < cutoff_) continue;
+    const double older = age + 0.5 * el.dt;
+    if (own && older <= cutoff_) continue;
+    if (own && age - 0.5 * el.dt < cutoff_) {
+      // The element stands for the ages [age - dt/2, age + dt/2], and the part
+      // younger than the cutoff is ignored: the midpoint rule on the older
+      // part alone, at its mid-age, where that wake lies further down the
+      // chord (it left the wing earlier, at |u_a| = ds/dt). This keeps the
+      // sum second order when the cutoff is not a whole number of steps.
+      const double mid = 0.5 * (cutoff_ + older), fraction = (older - cutoff_) / el.dt;
+      WakeElement<double> part = el.e;
+      part.position += part.chord * (el.ds / el.dt * (mid - age));
+      u += wake_->element_velocity(point, part, ElementTag{mid, own}) * (el.ds * fraction);
+      continue;
+    }
     u += wake_->element_velocity(point, el.e, ElementTag{age, own}) * el.ds;
   }
   return u;
@@ -45,7 +58,7 @@ void MarchedWake::step(double dt, std::span<const WingState<double>> wings, std:
     c.airspeed = norm(w.apparent_wind);
     c.aspect_ratio = in.aspect_ratio;
     c.span_efficiency = in.span_efficiency;
-    born.push_back({wake_->shed(in), convection_->convection_velocity(c), c.airspeed * dt, ts, static_cast<int>(i)});
+    born.push_back({wake_->shed(in), convection_->convection_velocity(c), c.airspeed * dt, dt, ts, static_cast<int>(i)});
   }
   for (auto& el : elements_) el.e.position += el.velocity * dt;
   for (auto& el : born) el.e.position += el.velocity * (0.5 * dt);

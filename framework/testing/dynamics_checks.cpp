@@ -99,6 +99,14 @@ void register_dynamics_checks(const PluginRegistry& registry, const PluginRecord
         ASSERT_LT(static_cast<std::size_t>(l.symmetry[i]), l.states.size());
         EXPECT_EQ(static_cast<std::size_t>(l.symmetry[l.symmetry[i]]), i) << "the role reversal is an involution";
       }
+      ASSERT_EQ(l.control_symmetry.size(), l.controls.size()) << "a role-reversal model maps every control too";
+      for (std::size_t i = 0; i < l.control_symmetry.size(); ++i) {
+        ASSERT_GE(l.control_symmetry[i], 0);
+        ASSERT_LT(static_cast<std::size_t>(l.control_symmetry[i]), l.controls.size());
+        EXPECT_EQ(static_cast<std::size_t>(l.control_symmetry[l.control_symmetry[i]]), i)
+            << "the controls' role reversal is an involution";
+        EXPECT_EQ(l.controls[i].unit, l.controls[l.control_symmetry[i]].unit) << l.controls[i].name;
+      }
     }
   });
 

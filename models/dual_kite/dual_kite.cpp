@@ -123,6 +123,9 @@ DualKite::DualKite(const Parameters& p)
     L.symmetry[wing_offset(0) + k] = wing_offset(1) + k;
     L.symmetry[wing_offset(1) + k] = wing_offset(0) + k;
   }
+  // ... and wing 1's controls with wing 2's (dCL, dpsi, then f when present).
+  L.control_symmetry = {2, 3, 0, 1};
+  if (fictitious_) L.control_symmetry.insert(L.control_symmetry.end(), {7, 8, 9, 4, 5, 6});
 }
 
 double DualKite::guess_loop_period() const { return CircleGuess{}.period(); }

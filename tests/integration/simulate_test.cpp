@@ -15,6 +15,8 @@
 #include "kitewake/kernels/vortex_loop.hpp"
 #include "kitewake/plugin/registry.hpp"
 #include "kitewake/sim/wake_marcher.hpp"
+#include "kitewake/sim/periodic_wake.hpp"
+#include "components.hpp"
 #include "test_files.hpp"
 
 using namespace kitewake;
@@ -80,18 +82,12 @@ PeriodicWing circle_wing() {
 }
 
 struct Components {
-  PluginRegistry registry;
+  kitewake::testing::YamlComponents y;
   std::shared_ptr<ElementWakeModel> wake;
   std::shared_ptr<ConvectionLaw> conv;
-  explicit Components(const std::string& yaml) {
-    registry.discover(plugin_search_path());
-    ParameterSpec s("test");
-    s.component("wake", ComponentKind::wake, "", "w");
-    s.component("convection", ComponentKind::convection, "", "c");
-    const Parameters p = load_yaml_text(yaml, "test.yaml", s, registry);
-    wake = registry.create_as<ElementWakeModel>(p.get_component("wake"), ComponentKind::wake, "wake");
-    conv = registry.create_as<ConvectionLaw>(p.get_component("convection"), ComponentKind::convection, "conv");
-  }
+  explicit Components(const std::string& yaml)
+      : y(yaml), wake(y.make<ElementWakeModel>("wake", ComponentKind::wake)),
+        conv(y.make<ConvectionLaw>("convection", ComponentKind::convection)) {}
 };
 
 // Periodic-wake settings for the circle: wind 12 m/s along x, N periods of
@@ -147,4 +143,68 @@ TEST(WakeBuildup, FarConvectionSettlesNearThePeriodicFixedPoint) {
   const V um = m.induced_velocity(q, 0), up = periodic.induced_velocity(q, m.time(), 0);
   std::printf("far convection after 6 periods: %.3e m/s of %.3e m/s\n", norm(um - up), norm(up));
   EXPECT_LT(norm(um - up), 0.01 * norm(up));
+}
+
+TEST(TimeMarching, KiteAtRestConvergesToThePeriodicWakeOfItsOrbitWithSecondOrder) {
+  // simulate's time_marching: the single kite's DAE integrated with the wake
+  // it sheds from a vortex-free start (vortex loops, `far` convection). With
+  // much drag it settles at rest in the wind within about 30 s, at the
+  // equilibrium its own wake shifts a little: a periodic orbit of any period.
+  // Two checks of the marched induced velocity at the wing after 40 s:
+  // (1) self-convergence at second order in the wake step (midpoint rule in
+  // the wake age; 0.04 s does not divide the 0.5 s near-wake cutoff, so the
+  // partial element at the cutoff is exercised), (2) its Richardson limit
+  // against the periodic wake of mode periodic_orbit (PeriodicWake, adaptive
+  // quadrature of Eq. 18-19) on that orbit with the same 40 s of history.
+  // The remaining gap (we measured 5e-5 of the value) is the memory of the
+  // kite's settling: its early wake lies elsewhere than a still wing's.
+  const double l = 100, el = 42 * pi / 180, duration = 40, cutoff = 0.5;
+  auto march = [&](double wake_step) {
+    const std::string name = fmt::format("marching_rest_{}", wake_step);
+    const auto yaml = write(name + ".yaml",
+                            fmt::format("dynamics: {{type: single_kite, wind_speed: 10, cd0: 0.3}}\n"
+                                        "wake: {{type: vortex_loop, near_wake_time: {0}, core_radius: 1.4}}\n"
+                                        "convection: far\n"
+                                        "simulate:\n  mode: time_marching\n  duration: {1}\n  output_interval: 0.5\n"
+                                        "  near_wake_cutoff: {0}\n  wake_step: {2}\n  rtol: 1.0e-8\n  atol: 1.0e-8\n"
+                                        "  initial_state: {{q.x: {3}, q.y: 0, q.z: {4}, dq.x: 0, dq.y: 0, dq.z: 0, "
+                                        "CL: 0.6, psi: 0, l: {5}}}\n",
+                                        cutoff, duration, wake_step, l * std::cos(el), l * std::sin(el), l));
+    run_simulate(load_scenario(yaml), dir() + name);
+    return CsvTable::read(dir() + name + "/timeseries.csv",
+                          {"t", "q.x", "q.y", "q.z", "dq.x", "dq.y", "dq.z", "CL", "psi", "lambda", "tether_force", "airspeed",
+                           "reel_out_power", "length_error", "induced_x_1", "induced_y_1", "induced_z_1"});
+  };
+  const CsvTable coarse = march(0.04), medium = march(0.02), fine = march(0.01);
+  const std::size_t last = fine.rows() - 1;
+  ASSERT_NEAR(fine.number(last, "t"), duration, 1e-9);
+  EXPECT_LT(std::hypot(fine.number(last, "dq.x"), fine.number(last, "dq.z")), 1e-3) << "the kite is at rest";
+  // The reference: a wing held at the fine run's final position.
+  const V q{fine.number(last, "q.x"), fine.number(last, "q.y"), fine.number(last, "q.z")};
+  const std::vector<double> ts{0, 1, 2, 3};
+  PeriodicWing wing{PrescribedTrajectory(ts, std::vector<V>(4, q), std::vector<double>(4, fine.number(last, "CL")),
+                                         std::vector<double>(4, fine.number(last, "psi")), 4.0),
+                    WingInfo{"wing", std::sqrt(20.0 * 10.0), 10, 1.0}};
+  wing.trajectory.set_anchor(V{0, 0, 0});
+  Components c("wake: {type: vortex_loop, near_wake_time: 0.5, core_radius: 1.4}\nconvection: far\n");
+  PeriodicWakeSettings s;
+  s.wind = {10, 0, 0};
+  s.near_wake_cutoff = cutoff;
+  s.history = duration;
+  s.quadrature.abs_tol = 1e-10;
+  s.quadrature.rel_tol = 1e-12;
+  const PeriodicWake periodic({wing}, c.wake, c.conv, s);
+  const V ref = periodic.induced_velocity(q, duration, 0);
+  auto induced = [&](const CsvTable& t) {
+    const std::size_t r = t.rows() - 1;
+    return V{t.number(r, "induced_x_1"), t.number(r, "induced_y_1"), t.number(r, "induced_z_1")};
+  };
+  const V u1 = induced(coarse), u2 = induced(medium), u3 = induced(fine);
+  const double d12 = norm(u1 - u2), d23 = norm(u2 - u3);
+  const V limit = u3 + (u3 - u2) / 3.0;  // Richardson, second order
+  std::printf("kite at rest: marched differences %.3e / %.3e m/s (wake steps 0.04-0.02 / 0.02-0.01 s), Richardson "
+              "limit vs periodic wake %.3e of %.4f m/s\n", d12, d23, norm(limit - ref), norm(ref));
+  EXPECT_NEAR(d12 / d23, 4.0, 0.6);
+  EXPECT_LT(norm(limit - ref), 1e-4 * norm(ref));
+  EXPECT_LT(norm(u3 - ref), 2e-4 * norm(ref));
 }

@@ -56,6 +56,10 @@ struct DaeLayout {
   // Role reversal (paper B Eq. 60): state i at t = T matches state symmetry[i]
   // at t = 0. Empty when the model has no such symmetry.
   std::vector<int> symmetry;
+  // The same for the controls: over the second half of a role-reversal loop
+  // the controls are those of the first half with control i taking the value
+  // of control control_symmetry[i] (used to replay a loop open-loop).
+  std::vector<int> control_symmetry;
 };
 
 template <class S>

@@ -65,8 +65,11 @@ struct OcpWeights {
 struct OcpTrajectory {
   double period = 0;
   std::vector<double> theta;
-  std::vector<double> time;  // t = 0, then every collocation node
+  std::vector<double> time;  // every collocation node (t = 0 is not one)
   std::vector<std::vector<double>> x, u, z, w, outputs;
+  std::vector<double> x0;  // the state at t = 0
+  // The piecewise-constant controls: u of interval k on [k, k + 1) T / N.
+  std::vector<std::vector<double>> interval_controls;
 };
 
 class KITEWAKE_API PeriodicOcp {

@@ -17,7 +17,7 @@
 
 namespace kitewake {
 
-inline constexpr std::uint32_t kAbiVersion = 3;  // 2: KiteDynamics::invariants; 3: periodic_guess, homotopy, position_index
+inline constexpr std::uint32_t kAbiVersion = 4;  // 2: KiteDynamics::invariants; 3: periodic_guess, homotopy, position_index; 4: DaeLayout::control_symmetry
 inline constexpr std::uint32_t kHandshakeMagic = 0x4b57504cu;  // "KWPL"
 // The single exported symbol of a plugin library.
 inline constexpr const char* kEntrySymbol = "kitewake_plugin_entry_v1";

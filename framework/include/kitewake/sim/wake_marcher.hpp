@@ -29,7 +29,8 @@ struct MarchedElement {
   WakeElement<double> e;
   Vec3<double> velocity;  // convection, fixed at shedding
   double ds;              // |u_a| dt
-  double born;            // shedding time
+  double dt;              // the step it stands for: ages [age - dt/2, age + dt/2]
+  double born;            // shedding time (the step's midpoint)
   int wing;
 };
 
