@@ -7,6 +7,7 @@
 dynamics:
   type: single_kite
   fictitious_forces: true
+  min_height: 50        # keep the loop clear of the ground
 wake:
   type: hybrid
   near_wake_time: 0.5

@@ -174,7 +174,29 @@ cli_test(sweep_unknown_key 2 "2 case.s. are not valid scenarios.*case 1 .dynamic
   ${_kw} sweep ${_cfg}/sweep_bad_key.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
 # The single-kite case with its own hybrid wake solves, and the wake costs
 # force against the same problem without induction (momentum theory: the
-# axial induction lowers the wind the kite works with); we get -2.5 %.
+# axial induction lowers the wind the kite works with); we get -2.4 %.
 add_test(NAME cli.optimize_single_kite_hybrid_wake_costs_force
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3/wake\" && sed 's/  induction: true/  induction: false/' \"$2\" > \"$3/ni.yaml\" && \"$1\" optimize \"$3/ni.yaml\" --out \"$3/ni\" && python3 -c \"import json,sys; w=json.load(open(sys.argv[1]))['avg_tether_force_N']; n=json.load(open(sys.argv[2]))['avg_tether_force_N']; print(w, n, (w-n)/n); sys.exit(0 if 0.9*n < w < n else 1)\" \"$3/wake/summary.json\" \"$3/ni/summary.json\"" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/single_kite_hybrid.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite)
+set_tests_properties(cli.optimize_single_kite_hybrid_wake_costs_force PROPERTIES FIXTURES_SETUP optimized_single_kite)
+
+# ---- open-loop replay of an optimum (replay.yaml, controls.csv) ----
+# An independent integration of the DAE (Radau IIA, rtol 1e-8) under the
+# optimal controls follows the collocation solution over a whole loop: the
+# dual kite with role reversal (the second half's controls swapped; we get
+# 0.6 mm) and the single kite with plain periodicity (we get 4 cm).
+add_test(NAME cli.replay_ni_dual_kite_follows_the_optimal_loop
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_replay.py ${_kw} ${CMAKE_CURRENT_BINARY_DIR}/optimize_ni follow 0.01)
+set_tests_properties(cli.replay_ni_dual_kite_follows_the_optimal_loop PROPERTIES FIXTURES_REQUIRED optimized_ni)
+add_test(NAME cli.replay_ni_single_kite_follows_the_optimal_loop
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_replay.py ${_kw} ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite/ni follow 0.2)
+set_tests_properties(cli.replay_ni_single_kite_follows_the_optimal_loop PROPERTIES FIXTURES_REQUIRED optimized_single_kite)
+# Issue 5: the DAE with the wake marched from a vortex-free start, five loops
+# under the wake-aware optimum's controls; over the last loop the marched
+# induced velocity against the periodic wake (mode periodic_orbit) of the
+# loop flown. Open loop the orbit drifts (it misses closing by 1.7 m), which
+# limits the agreement: we get 8 %. The kite at rest (a steady orbit) gives
+# second-order convergence to 6e-5 instead (TimeMarching test).
+add_test(NAME cli.replay_single_kite_marched_wake_near_the_periodic_wake
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_replay.py ${_kw} ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite/wake periodic_wake 0.15)
+set_tests_properties(cli.replay_single_kite_marched_wake_near_the_periodic_wake PROPERTIES FIXTURES_REQUIRED optimized_single_kite)

@@ -230,8 +230,12 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
       // element from its state at the step's midpoint (MarchedWake), with the
       // kinematic apparent wind unless induction_in_shedding (as the
       // periodic wake of mode periodic_orbit and the optimizer).
-      while (t < duration - 1e-7 * std::max(1.0, duration)) {
-        const double t_start = t, dt = std::min(wake_step, duration - t);
+      // Step ends k wake_step (not summed, so the run ends at `duration`).
+      const double eps = 1e-7 * std::max(1.0, duration);
+      for (long k = 1; t < duration - eps; ++k) {
+        double t_end = std::min(duration, static_cast<double>(k) * wake_step);
+        if (duration - t_end < eps) t_end = duration;
+        const double t_start = t, dt = t_end - t_start;
         update_induction(t);
         integrate_to(t_start + 0.5 * dt);
         update_induction(t);
@@ -239,7 +243,8 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
                                                          : std::span<const Vec3<double>>(no_induction)),
                            ws);
         const std::vector<WingState<double>> midpoint = ws;
-        integrate_to(t_start + dt);
+        integrate_to(t_end);
+        t = t_end;
         marched->step(dt, midpoint, L.wings);
       }
       update_induction(t);

@@ -44,7 +44,7 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
     // Nominal: 400 m of tether at 30 deg elevation, crosswind at 40 m/s.
     const double l = 400, el = kPi / 6, v = 40;
     auto& L = layout_;
-    L.states = {var("q.x", "m", l * std::cos(el), 100), var("q.y", "m", 0, 100), var("q.z", "m", l * std::sin(el), 100, 0),
+    L.states = {var("q.x", "m", l * std::cos(el), 100), var("q.y", "m", 0, 100), var("q.z", "m", l * std::sin(el), 100, p.get_real("min_height")),
                 var("dq.x", "m/s", 0, 30), var("dq.y", "m/s", v, 30), var("dq.z", "m/s", 0, 30),
                 var("CL", "1", 1.0, 1.0, 0.0, 1.5), var("psi", "rad", 0.0, 0.5236, -kPi / 6, kPi / 6)};
     L.controls = {var("dCL", "1/s", 0, 5, -5, 5), var("dpsi", "rad/s", 0, 0.1, -0.1, 0.1)};
@@ -76,6 +76,7 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
     KiteParameters::declare(s, {20, 10, 1.0, 0.01, 40, 970});
     WindProfile::declare(s, 10.0);
     s.boolean("reeling", false, "Tether length as a state with reel-out speed and acceleration.");
+    s.real("min_height", 0.0, "m", "Lowest altitude of the wing: the lower bound of q.z in optimal control.").at_least(0);
     return s;
   }
 
