@@ -167,7 +167,7 @@ set_tests_properties(cli.optimize_small_nlopt_agrees_with_ipopt PROPERTIES TIMEO
 # The same table from one worker, from two workers and from two MPI ranks;
 # a second run resumes and computes nothing.
 add_test(NAME cli.sweep_serial_parallel_mpi_and_resume_agree
-  COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3/serial\" --workers 1 && \"$1\" sweep \"$2\" --out \"$3/serial\" | grep -q '4 cases, 4 finished before' && \"$1\" sweep \"$2\" --out \"$3/workers\" --workers 2 && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 \"$1\" sweep \"$2\" --out \"$3/mpi\" && python3 \"$4\" \"$3/serial/results.csv\" \"$3/workers/results.csv\" \"$3/mpi/results.csv\"" _
+  COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3/serial\" --workers 1 && \"$1\" sweep \"$2\" --out \"$3/serial\" | grep -q '4 cases, 4 finished before' && \"$1\" sweep \"$2\" --out \"$3/workers\" --workers 2 && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 \"$1\" sweep \"$2\" --out \"$3/mpi\" && python3 \"$4\" --expect-warm 2:0 \"$3/serial/results.csv\" \"$3/workers/results.csv\" \"$3/mpi/results.csv\"" _
     ${_kw} ${_cfg}/sweep_small.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_small ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_sweeps.py)
 set_tests_properties(cli.sweep_serial_parallel_mpi_and_resume_agree PROPERTIES TIMEOUT 600)
 cli_test(sweep_unknown_key 2 "2 case.s. are not valid scenarios.*case 1 .dynamics.wind_sped=10.: .*unknown key 'wind_sped'. did you mean 'wind_speed'"

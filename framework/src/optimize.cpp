@@ -53,6 +53,10 @@ ParameterSpec optimize_spec() {
   s.real("fictitious_penalty", 1000.0, "1", "Weight on the squared scaled fictitious forces in the power step.")
       .at_least(0);
   s.string("warm_start", "", "A solution.json of the same problem to start from (skips the homotopy).");
+  s.boolean("warm_start_fallback", false,
+            "If the warm start does not cover every variable with its multipliers (a different discretization), "
+            "or its solve fails, run the homotopy instead (what `kitewake sweep` asks for when it starts a case "
+            "from its neighbour).");
   return s;
 }
 
@@ -66,7 +70,8 @@ struct StepReport {
 };
 
 void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
-                   const std::vector<StepReport>& steps, double wall_s, const std::string& status) {
+                   const std::vector<StepReport>& steps, double wall_s, const std::string& status,
+                   const nlohmann::json& warm_start) {
   const DaeLayout& L = ocp.model().layout();
   const OcpTrajectory t = ocp.trajectory(x);
   // trajectory.csv
@@ -123,6 +128,7 @@ void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vecto
                   {"objective", s.result.objective}});
   }
   summary["steps"] = js;
+  if (!warm_start.empty()) summary["warm_start"] = warm_start;
   summary["iterations"] = iterations;
   summary["cpu_s"] = cpu;
   summary["cpu_per_iter_s"] = iterations > 0 ? cpu / iterations : 0.0;
@@ -258,6 +264,7 @@ std::vector<std::string> names_of(const BlockNlp& nlp) {
 struct WarmStartFile {
   std::vector<double> x;
   double objective_reference = 0;
+  int missing = 0;  // variables of this problem not in the file
   bool has_multipliers = false;
   NlpWarmStart warm;  // scaled for `nlp`
 };
@@ -286,6 +293,7 @@ WarmStartFile read_warm_start(const fs::path& file, const BlockNlp& nlp) {
     fmt::print("warm start: {} variables not in {} (first: {}); those keep the guess\n", missing, file.string(),
                first_missing);
   WarmStartFile w;
+  w.missing = missing;
   w.x = std::move(x);
   w.objective_reference = j.value("objective_reference", 0.0);
   if (missing == 0 && j.contains("lambda") && j.contains("constraint_names")) {
@@ -380,6 +388,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
   const double reg = p.get_real("regularization");
   std::vector<double> x = ni->initial();
   std::vector<StepReport> steps;
+  nlohmann::json warm_report = nlohmann::json::object();  // summary.json's warm_start
   NlpWarmStart warm;
   bool have_warm = false;
   const double wake_barrier = std::getenv("KITEWAKE_WAKE_BARRIER") ? std::atof(std::getenv("KITEWAKE_WAKE_BARRIER")) : 1e-4;
@@ -400,7 +409,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
     steps.push_back({name, r, wall, &ocp == final_ocp});
     if (!converged(r.status)) {
       const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      write_outputs(out, ocp, x, steps, total, to_string(r.status));
+      write_outputs(out, ocp, x, steps, total, to_string(r.status), warm_report);
       throw RunError(fmt::format("optimize: homotopy step '{}' did not converge ({}: {}){}; the last iterate is in {}",
                                  name, to_string(r.status), r.solver_status,
                                  ocp.nlp().last_error.empty() ? "" : " - " + ocp.nlp().last_error, out.string()));
@@ -443,24 +452,49 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
   const bool hold_period = s.induction && p.get_bool("hold_period_for_wake");
   if (hold_period && full) full->fix_period(true, full->nlp().variables()[full->period_index()].initial);
   const std::string warm_file = p.get_string("warm_start");
+  const bool fallback = p.get_bool("warm_start_fallback");
+  bool warm_started = false;
   if (!warm_file.empty()) {
     const fs::path wf = fs::path(warm_file).is_absolute() ? fs::path(warm_file) : sc.file.parent_path() / warm_file;
+    warm_report["file"] = wf.string();
     PeriodicOcp& o = *final_ocp;
     if (full) o.nlp().autoscale_rows(read_warm_start(wf, o.nlp()).x);  // the wake rows, as in the homotopy
     auto w = read_warm_start(wf, o.nlp());
-    x = std::move(w.x);
-    o.set_homotopy_controls_free(false);
-    o.fix_period(false, 0);
-    o.weights() = OcpWeights{1, 0, 0, reg, 1};
-    if (!w.has_multipliers) o.lift_wake(x);
-    if (w.objective_reference > 0) o.set_objective_reference_value(w.objective_reference);
-    else o.set_objective_reference(x);
-    if (w.has_multipliers) {
-      warm = std::move(w.warm);
-      have_warm = true;
+    if (fallback && (w.missing > 0 || !w.has_multipliers)) {
+      warm_report["used"] = false;
+      warm_report["note"] = w.missing > 0 ? fmt::format("{} variables of this problem are not in it", w.missing)
+                                          : std::string("it has no multipliers");
+      fmt::print("warm start from {} not used ({}); running the homotopy\n", wf.string(),
+                 warm_report["note"].get<std::string>());
+    } else {
+      const std::vector<double> guess = x;
+      x = std::move(w.x);
+      o.set_homotopy_controls_free(false);
+      o.fix_period(false, 0);
+      o.weights() = OcpWeights{1, 0, 0, reg, 1};
+      if (!w.has_multipliers) o.lift_wake(x);
+      if (w.objective_reference > 0) o.set_objective_reference_value(w.objective_reference);
+      else o.set_objective_reference(x);
+      if (w.has_multipliers) {
+        warm = std::move(w.warm);
+        have_warm = true;
+      }
+      try {
+        solve(o, "warm_start");
+        warm_started = true;
+        warm_report["used"] = true;
+      } catch (const RunError& e) {
+        if (!fallback) throw;
+        warm_report["used"] = false;
+        warm_report["note"] = "its solve failed; the homotopy ran instead";
+        fmt::print("warm start failed ({}); running the homotopy\n", e.what());
+        x = guess;
+        have_warm = false;
+        if (hold_period && full) full->fix_period(true, full->nlp().variables()[full->period_index()].initial);
+      }
     }
-    solve(o, "warm_start");
-  } else {
+  }
+  if (!warm_started) {
     ni->set_objective_reference(x);
     bool on_full = false;
     for (const auto& h : p.get_string_vector("homotopy")) {
@@ -508,7 +542,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_outputs(out, *final_ocp, x, steps, wall, "solved");
+  write_outputs(out, *final_ocp, x, steps, wall, "solved", warm_report);
   if (!write_replay(out, sc, *final_ocp, final_ocp->trajectory(x), s.induction))
     fmt::print("no replay.yaml: role reversal on a model without a control symmetry\n");
 }

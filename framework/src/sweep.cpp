@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -38,6 +39,7 @@ struct Case {
   int index = 0;
   std::vector<Change> changes;  // empty: the base case
   std::string label;
+  int parent = -1;  // the neighbour it is warm-started from (-1: none)
 };
 
 struct SweepFile {
@@ -45,6 +47,7 @@ struct SweepFile {
   std::string mode = "one_at_a_time";
   bool include_base = true;
   int workers = 0;
+  bool warm_start = true;  // from the case's neighbour
   std::vector<std::pair<std::string, std::vector<std::string>>> vary;
 };
 
@@ -110,11 +113,18 @@ SweepFile read_sweep(const fs::path& file) {
         throw InputError(where(file, kv.second) + ": mode: '" + s.mode + "' is not one_at_a_time or cartesian");
     } else if (k == "include_base") s.include_base = kv.second.as<bool>();
     else if (k == "workers") s.workers = kv.second.as<int>();
+    else if (k == "warm_start") {
+      const std::string w = kv.second.Scalar();
+      if (w != "neighbour" && w != "none")
+        throw InputError(where(file, kv.second) + ": warm_start: '" + w + "' is not neighbour or none");
+      s.warm_start = w == "neighbour";
+    }
     else if (k == "vary") {
       if (!kv.second.IsMap()) throw InputError(where(file, kv.second) + ": vary: a map of dotted keys to values");
       for (const auto& e : kv.second) s.vary.emplace_back(e.first.Scalar(), values_of(file, e.first.Scalar(), e.second));
     } else {
-      throw InputError(where(file, kv.first) + ": unknown key '" + k + "' (base, mode, include_base, workers, vary)");
+      throw InputError(where(file, kv.first) + ": unknown key '" + k +
+                       "' (base, mode, include_base, workers, warm_start, vary)");
     }
   }
   if (s.base.empty()) throw InputError(file.string() + ": base: required (the scenario file to vary)");
@@ -155,9 +165,90 @@ std::vector<Case> make_cases(const SweepFile& s) {
   return cases;
 }
 
-// The base scenario with the case's changes, relative paths made absolute.
-std::string case_yaml(const fs::path& base, const Case& c) {
+std::optional<double> number(const std::string& v) {
+  try {
+    std::size_t n = 0;
+    const double d = std::stod(v, &n);
+    if (n == v.size()) return d;
+  } catch (...) {
+  }
+  return std::nullopt;
+}
+
+// The base scenario's value at a dotted key, if it is a number there.
+std::optional<double> base_number(const YAML::Node& root, const std::string& key) {
+  YAML::Node n;
+  n.reset(root);  // rebinding, not assignment (which would overwrite the tree)
+  std::stringstream ss(key);
+  for (std::string part; std::getline(ss, part, '.');) {
+    if (!n.IsMap() || !n[part]) return std::nullopt;
+    const YAML::Node child = n[part];
+    n.reset(child);
+  }
+  return n.IsScalar() ? number(n.Scalar()) : std::nullopt;
+}
+
+// Each case's neighbour to warm-start from, fixed before anything runs so
+// that the table does not depend on which process finishes first (a case
+// waits for its neighbour). One at a time: the nearest of the base value and
+// the key's values between the case's and the base's (so a list fanning out
+// from the base is a chain from it); without a base, the previous value in
+// the list. Cartesian: the case one step back in the first key that is not
+// at its first value (a spanning tree of the grid from the first case). So
+// the cases form chains along the first key, the abscissa of results.png,
+// at fixed values of the others: a power curve's wake cases start from the
+// wake case of the neighbouring wind speed, which has the same variables.
+void assign_neighbours(std::vector<Case>& cases, const SweepFile& s) {
+  if (!s.warm_start) return;
+  if (s.mode == "cartesian") {
+    std::vector<std::size_t> radix;
+    for (const auto& [k, v] : s.vary) radix.push_back(v.size());
+    for (auto& c : cases) {
+      std::vector<std::size_t> digit(radix.size());
+      std::size_t r = static_cast<std::size_t>(c.index);
+      for (std::size_t j = radix.size(); j-- > 0;) digit[j] = r % radix[j], r /= radix[j];
+      std::size_t j = 0;
+      while (j < radix.size() && digit[j] == 0) ++j;
+      if (j == radix.size()) continue;
+      --digit[j];
+      std::size_t p = 0;
+      for (std::size_t k = 0; k < radix.size(); ++k) p = p * radix[k] + digit[k];
+      c.parent = static_cast<int>(p);
+    }
+    return;
+  }
+  const YAML::Node root = load_scenario_yaml(s.base);
+  for (auto& c : cases) {
+    if (c.changes.empty()) continue;
+    const Change& ch = c.changes[0];
+    std::vector<const Case*> same;  // earlier cases of the same key, in list order
+    for (const auto& o : cases)
+      if (&o != &c && !o.changes.empty() && o.changes[0].key == ch.key) same.push_back(&o);
+    if (!s.include_base) {
+      for (const Case* o : same)
+        if (o->index < c.index) c.parent = o->index;
+      continue;
+    }
+    c.parent = 0;
+    const auto v = number(ch.value), b = base_number(root, ch.key);
+    if (!v || !b) continue;
+    double best = std::abs(*v - *b);
+    for (const Case* o : same) {
+      const auto w = number(o->changes[0].value);
+      if (w && (*w - *v) * (*b - *w) > 0 && std::abs(*w - *v) < best) best = std::abs(*w - *v), c.parent = o->index;
+    }
+  }
+}
+
+// The base scenario with the case's changes, relative paths made absolute,
+// and the warm start from `warm` (a solution.json) if given.
+std::string case_yaml(const fs::path& base, const Case& c, const fs::path& warm = {}) {
   YAML::Node root = load_scenario_yaml(base);
+  if (!warm.empty()) {
+    if (!root["optimize"] || !root["optimize"].IsMap()) root["optimize"] = YAML::Node(YAML::NodeType::Map);
+    root["optimize"]["warm_start"] = warm.string();
+    root["optimize"]["warm_start_fallback"] = true;
+  }
   for (const auto& ch : c.changes) {
     std::vector<std::string> parts;
     std::stringstream ss(ch.key);
@@ -268,6 +359,15 @@ void record(const fs::path& out, const Case& c, int code, double wall) {
   r["sweep_wall_s"] = wall;
   const nlohmann::json s = read_json(d / "out" / "summary.json");
   r["status"] = code == 2 ? "bad_input" : (s.is_object() ? s.value("status", "failed") : "failed");
+  // Where it started from: its neighbour's solution, or the homotopy.
+  if (s.is_object() && s.contains("warm_start") && c.parent >= 0) {
+    const auto& w = s["warm_start"];
+    r["warm_start"] = w.value("used", false)
+                          ? fmt::format("case {}", c.parent)
+                          : fmt::format("homotopy (case {}: {})", c.parent, w.value("note", std::string("not used")));
+  } else {
+    r["warm_start"] = c.parent >= 0 ? fmt::format("homotopy (case {} did not solve)", c.parent) : "homotopy";
+  }
   write_file_atomically(d / "result.json", r.dump(2) + "\n");
   fs::remove(d / "claim");
 }
@@ -309,7 +409,7 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
   const bool has_base = s.mode == "one_at_a_time" && s.include_base && res[0].value("status", "") == "solved";
   std::vector<std::string> keys;
   for (const auto& [k, v] : s.vary) keys.push_back(k);
-  const std::vector<std::string> metrics{"status", "exit_code", "iterations", "final_nlp_iterations", "cpu_s",
+  const std::vector<std::string> metrics{"status", "exit_code", "warm_start", "iterations", "final_nlp_iterations", "cpu_s",
                                          "cpu_per_iter_s", "wall_per_iter_s", "avg_tether_force_N", "avg_airspeed_mps",
                                          "half_period_s", "period_s"};
   std::set<std::string> params;
@@ -408,7 +508,8 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
 
 void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& opt) {
   const SweepFile s = read_sweep(file);
-  const std::vector<Case> cases = make_cases(s);
+  std::vector<Case> cases = make_cases(s);
+  assign_neighbours(cases, s);
   fs::create_directories(out / "cases");
   // Validate every case's scenario before running any (bad keys: exit 2 now).
   std::vector<std::string> errors;
@@ -443,8 +544,19 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
     std::chrono::steady_clock::time_point t0;
   };
   std::map<pid_t, Running> running;
+  auto solved = [&](int i) {
+    return i >= 0 && read_json(case_dir(out, cases[static_cast<std::size_t>(i)]) / "result.json").value("status", "") ==
+                         "solved";
+  };
   auto start = [&](const Case& c) {
     const fs::path d = case_dir(out, c);
+    // Warm start from the neighbour if it solved (its solution.json), with the
+    // homotopy as the fallback; otherwise the scenario as validated.
+    if (solved(c.parent))
+      write_file_atomically(d / "scenario.yaml",
+                            case_yaml(s.base, c, fs::absolute(case_dir(out, cases[c.parent]) / "out" / "solution.json")));
+    else
+      write_file_atomically(d / "scenario.yaml", case_yaml(s.base, c));
     const pid_t pid = ::fork();
     if (pid < 0) throw RunError("sweep: fork failed");
     if (pid == 0) {
@@ -479,18 +591,32 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
     std::fflush(stdout);
     running.erase(it);
   };
-  // This rank's share first (every size-th case), then whatever is left unclaimed.
+  // This rank's share first (every size-th case), then whatever is left
+  // unclaimed; a case whose neighbour has not finished waits for it.
+  std::vector<const Case*> order;
   for (int pass = 0; pass < 2; ++pass)
-    for (const auto& c : cases) {
-      if (pass == 0 && c.index % size != rank) continue;
-      if (finished(out, c) || !claim(out, c)) continue;
-      if (finished(out, c)) {  // finished between the check and the claim
-        fs::remove(case_dir(out, c) / "claim");
+    for (const auto& c : cases)
+      if ((c.index % size == rank) == (pass == 0)) order.push_back(&c);
+  while (true) {
+    bool waiting = false;
+    for (const Case* c : order) {
+      if (finished(out, *c)) continue;
+      if (c->parent >= 0 && !finished(out, cases[static_cast<std::size_t>(c->parent)])) {
+        waiting = true;
+        continue;
+      }
+      if (!claim(out, *c)) continue;
+      if (finished(out, *c)) {  // finished between the check and the claim
+        fs::remove(case_dir(out, *c) / "claim");
         continue;
       }
       while (static_cast<int>(running.size()) >= workers) wait_one();
-      start(c);
+      start(*c);
     }
+    if (!waiting) break;
+    if (!running.empty()) wait_one();
+    else std::this_thread::sleep_for(std::chrono::milliseconds(200));  // a neighbour runs elsewhere
+  }
   while (!running.empty()) wait_one();
   bool all = true;
   for (const auto& c : cases) all = all && finished(out, c);

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""compare_sweeps.py A/results.csv B/results.csv ...: the same table.
+"""compare_sweeps.py [--expect-warm C:P,...] A/results.csv B/results.csv ...: the same table.
 
 Rows must agree in every column but timings and iteration counts (which
-depend on the thread count); numbers to a relative 1e-6.
+depend on the thread count); numbers to a relative 1e-6. With --expect-warm,
+case C of the first table must have been warm-started from case P and have
+taken fewer than half of P's iterations (P itself ran the whole homotopy).
 """
 import csv
 import sys
@@ -21,8 +23,20 @@ def same(a, b):
         return a == b
 
 def main():
-    ref = rows(sys.argv[1])
-    for other in sys.argv[2:]:
+    args = sys.argv[1:]
+    warm = []
+    if args and args[0] == "--expect-warm":
+        warm = [tuple(int(x) for x in pair.split(":")) for pair in args[1].split(",")]
+        args = args[2:]
+    ref = rows(args[0])
+    for c, p in warm:
+        r, q = ref[c], ref[p]
+        if r["warm_start"] != f"case {p}" or not int(r["iterations"]) < int(q["iterations"]) / 2:
+            print(f"case {c}: warm start '{r['warm_start']}', {r['iterations']} iterations against case {p}'s "
+                  f"{q['iterations']}; expected a warm start from case {p} in under half as many")
+            return 1
+        print(f"case {c}: warm-started from case {p}, {r['iterations']} iterations against {q['iterations']}")
+    for other in args[1:]:
         t = rows(other)
         if len(t) != len(ref):
             print(f"{other}: {len(t)} rows, {sys.argv[1]} has {len(ref)}")
@@ -32,7 +46,7 @@ def main():
                 if k not in SKIP and not same(r[k], s.get(k, "")):
                     print(f"{other}: case {r['case']} column {k}: {s.get(k)} against {r[k]}")
                     return 1
-    print(f"{len(sys.argv) - 1} tables agree ({len(ref)} rows)")
+    print(f"{len(args)} tables agree ({len(ref)} rows)")
     return 0
 
 if __name__ == "__main__":

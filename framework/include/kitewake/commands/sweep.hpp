@@ -12,6 +12,14 @@
 // one per core) and, under `mpirun -np N kitewake sweep ...`, N ranks, each
 // taking every N-th case (rank and size from the launcher's environment;
 // the ranks coordinate through the shared directory, no MPI library calls).
+// With `warm_start: neighbour` (the default) each case starts from the
+// solution of one neighbouring case, chosen before anything runs (the nearest
+// value towards the base case, one at a time; one step back along the first
+// key, cartesian), and waits for it: the table then does not depend on which
+// process finished first. The optimizer falls back to its homotopy when the
+// neighbour's solution does not cover the case's variables (another wake
+// discretization) or its warm-started solve fails; the table's warm_start
+// column says which happened.
 // The first process to see every case finished writes DIR/results.csv and
 // DIR/results.json (rows in case order, the same table as a serial run) and,
 // for one-at-a-time sweeps, DIR/tradeoff.csv/png: E of paper B Eq. 61 against
