@@ -99,4 +99,3 @@ BENCHMARK(BM_KitewakeDual16);
 BENCHMARK(BM_EigenAutoDiffFixed16);
 BENCHMARK(BM_EigenAutoDiffCapped16);
 BENCHMARK(BM_KitewakeDual2Hessian);
-BENCHMARK_MAIN();

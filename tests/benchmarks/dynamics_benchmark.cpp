@@ -77,4 +77,3 @@ void BM_DualKiteResidualAndJacobian(benchmark::State& state) {
 
 BENCHMARK(BM_DualKiteResidual);
 BENCHMARK(BM_DualKiteResidualAndJacobian);
-BENCHMARK_MAIN();

@@ -95,5 +95,3 @@ BENCHMARK(BM_Hessian)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IpoptIteration)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace
-
-BENCHMARK_MAIN();

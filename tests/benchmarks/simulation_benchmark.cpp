@@ -92,4 +92,3 @@ void BM_SingleKiteMarchedPeriodWithoutWake(benchmark::State& state) {
 
 BENCHMARK(BM_PeriodicWakeDualKitePeriod)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SingleKiteMarchedPeriodWithoutWake)->Unit(benchmark::kMillisecond);
-BENCHMARK_MAIN();

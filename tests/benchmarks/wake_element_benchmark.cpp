@@ -55,4 +55,3 @@ BENCHMARK(element<Dual2, true>)->Name("loop_element/value+gradient+hessian");
 BENCHMARK(element<double, false>)->Name("dipole_element/value");
 BENCHMARK(element<Dual1, false>)->Name("dipole_element/value+gradient");
 BENCHMARK(element<Dual2, false>)->Name("dipole_element/value+gradient+hessian");
-BENCHMARK_MAIN();
