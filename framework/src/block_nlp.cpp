@@ -212,7 +212,38 @@ void BlockNlp::finalize(unsigned seed) {
         inst.hes_index.push_back(it->second);
       }
   }
+  std::vector<std::vector<int>> jac_slots, hes_slots;
+  for (const auto& inst : instances_) jac_slots.push_back(inst.jac_index), hes_slots.push_back(inst.hes_index);
+  jac_sum_.build(jac_slots, jac_.rows.size());
+  hes_sum_.build(hes_slots, hes_.rows.size());
   finalized_ = true;
+}
+
+void BlockNlp::SlotSum::build(const std::vector<std::vector<int>>& entry_of_slot, std::size_t entries) {
+  offset.assign(entry_of_slot.size() + 1, 0);
+  for (std::size_t n = 0; n < entry_of_slot.size(); ++n)
+    offset[n + 1] = offset[n] + static_cast<int>(entry_of_slot[n].size());
+  start.assign(entries + 1, 0);
+  for (const auto& v : entry_of_slot)
+    for (int k : v)
+      if (k >= 0) ++start[static_cast<std::size_t>(k) + 1];
+  for (std::size_t k = 0; k < entries; ++k) start[k + 1] += start[k];
+  slots.assign(static_cast<std::size_t>(start[entries]), 0);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (std::size_t n = 0; n < entry_of_slot.size(); ++n)
+    for (std::size_t e = 0; e < entry_of_slot[n].size(); ++e)
+      if (const int k = entry_of_slot[n][e]; k >= 0) slots[static_cast<std::size_t>(fill[k]++)] = offset[n] + static_cast<int>(e);
+  contrib.assign(static_cast<std::size_t>(offset.back()), 0.0);
+}
+
+void BlockNlp::SlotSum::reduce(std::span<double> values) const {
+  const long n = static_cast<long>(values.size());
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (long k = 0; k < n; ++k) {
+    double s = 0;
+    for (int j = start[k]; j < start[k + 1]; ++j) s += contrib[static_cast<std::size_t>(slots[j])];
+    values[static_cast<std::size_t>(k)] = s;
+  }
 }
 
 std::vector<double> BlockNlp::to_si(std::span<const double> y) const {
@@ -316,42 +347,23 @@ bool BlockNlp::constraints(std::span<const double> y, std::span<double> g) {
 }
 
 
-namespace {
-// Runs body(instance, thread_values) over all instances on the OpenMP threads,
-// each thread summing into its own copy of the values; then adds them up.
-// An exception in any body is rethrown after the parallel region.
+// Runs body(instance) over all instances on the OpenMP threads (they write
+// disjoint slots); an exception in any body is rethrown afterwards.
 template <class Body>
-void parallel_sum(std::size_t count, std::span<double> values, Body&& body) {
-  std::fill(values.begin(), values.end(), 0.0);
-#ifdef _OPENMP
-  const int threads = count > 64 ? omp_get_max_threads() : 1;
-#else
-  const int threads = 1;
-#endif
-  std::vector<std::vector<double>> buf(static_cast<std::size_t>(threads), std::vector<double>(values.size(), 0.0));
+void BlockNlp::parallel_over_instances(Body&& body) {
+  const long count = static_cast<long>(instances_.size());
   std::exception_ptr error;
-#pragma omp parallel num_threads(threads)
-  {
-#ifdef _OPENMP
-    auto& v = buf[static_cast<std::size_t>(omp_get_thread_num())];
-#else
-    auto& v = buf[0];
-#endif
-#pragma omp for schedule(static)  // static: the same split every call, so results are reproducible
-    for (std::size_t n = 0; n < count; ++n) {
-      try {
-        body(n, v);
-      } catch (...) {
+#pragma omp parallel for schedule(static) if (count > 64)
+  for (long n = 0; n < count; ++n) {
+    try {
+      body(static_cast<std::size_t>(n));
+    } catch (...) {
 #pragma omp critical
-        if (!error) error = std::current_exception();
-      }
+      if (!error) error = std::current_exception();
     }
   }
   if (error) std::rethrow_exception(error);
-  for (const auto& b : buf)
-    for (std::size_t k = 0; k < values.size(); ++k) values[k] += b[k];
 }
-}  // namespace
 
 template <class Sink>
 void BlockNlp::dual1_passes(const Instance& inst, std::span<const double> x, Sink&& sink) const {
@@ -372,14 +384,15 @@ void BlockNlp::dual1_passes(const Instance& inst, std::span<const double> x, Sin
 bool BlockNlp::jacobian(std::span<const double> y, std::span<double> values) {
   return guarded("jacobian", [&] {
     const auto x = to_si(y);
-    parallel_sum(instances_.size(), values, [&](std::size_t n, std::vector<double>& vals) {
+    parallel_over_instances([&](std::size_t n) {
       const Instance& inst = instances_[n];
       if (!inst.to_constraints) return;  // objective-only blocks: gradient() has them
+      double* slot = jac_sum_.contrib.data() + jac_sum_.offset[n];
       dual1_passes(inst, x, [&](int e, const BlockShape::JacEntry& je, double d) {
-        const int idx = inst.jac_index[e];
-        if (idx >= 0) vals[idx] += d * vars_[inst.inputs[je.in]].scale / cons_[inst.rows[je.out]].scale;
+        if (inst.jac_index[e] >= 0) slot[e] = d * vars_[inst.inputs[je.in]].scale / cons_[inst.rows[je.out]].scale;
       });
     });
+    jac_sum_.reduce(values);
     for (std::size_t k = 0; k < values.size(); ++k)
       if (!std::isfinite(values[k]))
         throw RunError("Jacobian entry of " + cons_[jac_.rows[k]].name + " by " + vars_[jac_.cols[k]].name + " is not finite");
@@ -406,12 +419,13 @@ bool BlockNlp::hessian(std::span<const double> y, double sigma, std::span<const 
                        std::span<double> values) {
   return guarded("hessian", [&] {
     const auto x = to_si(y);
-    parallel_sum(instances_.size(), values, [&](std::size_t n, std::vector<double>& vals) {
+    parallel_over_instances([&](std::size_t n) {
       thread_local std::vector<double> local, w;
       thread_local std::vector<Dual2> in, out;
       const Instance& inst = instances_[n];
       const BlockShape& s = *inst.shape;
       if (s.hes_pairs.empty()) return;
+      double* slot = hes_sum_.contrib.data() + hes_sum_.offset[n];
       w.resize(s.n_out);
       bool any = false;
       for (int o = 0; o < s.n_out; ++o) {
@@ -419,7 +433,10 @@ bool BlockNlp::hessian(std::span<const double> y, double sigma, std::span<const 
         w[o] = r == kObjective ? sigma : lambda[r] / cons_[r].scale;
         any = any || w[o] != 0.0;
       }
-      if (!any) return;
+      if (!any) {
+        std::fill(slot, slot + inst.hes_index.size(), 0.0);
+        return;
+      }
       gather(inst, x, local);
       in.resize(s.n_in), out.resize(s.n_out);
       int e = 0;
@@ -434,10 +451,11 @@ bool BlockNlp::hessian(std::span<const double> y, double sigma, std::span<const 
           double h = 0;
           for (int o = 0; o < s.n_out; ++o) h += w[o] * out[o].d[he.sb].d[he.sa];
           const int vi = inst.inputs[he.i], vj = inst.inputs[he.j];
-          vals[inst.hes_index[e++]] += h * vars_[vi].scale * vars_[vj].scale;
+          slot[e++] = h * vars_[vi].scale * vars_[vj].scale;
         }
       }
     });
+    hes_sum_.reduce(values);
     for (std::size_t k = 0; k < values.size(); ++k)
       if (!std::isfinite(values[k])) throw RunError("Hessian entry is not finite");
   });

@@ -532,23 +532,29 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
   const int size = std::max(1, env_int("OMPI_COMM_WORLD_SIZE", "PMI_SIZE"));
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int workers = opt.workers > 0 ? opt.workers : s.workers > 0 ? s.workers : std::max(1, cores / size);
-  const int threads = std::max(1, cores / (workers * size));
+  // OpenMP threads per case: the rank's cores shared among the cases that can
+  // run now (a warm-start chain may leave a single case running: it gets
+  // every core instead of its share).
+  const int rank_cores = std::max(1, cores / size);
+  const int threads = std::max(1, rank_cores / workers);
   std::size_t done = 0;
   for (const auto& c : cases) done += finished(out, c);
-  fmt::print("sweep {}: {} cases, {} finished before; rank {} of {}, {} worker(s), {} thread(s) each\n", file.string(),
-             cases.size(), done, rank, size, workers, threads);
+  fmt::print("sweep {}: {} cases, {} finished before; rank {} of {}, {} worker(s), {} thread(s) each (more when "
+             "fewer cases can run)\n",
+             file.string(), cases.size(), done, rank, size, workers, threads);
   std::fflush(stdout);
 
   struct Running {
     const Case* c;
     std::chrono::steady_clock::time_point t0;
+    int threads;
   };
   std::map<pid_t, Running> running;
   auto solved = [&](int i) {
     return i >= 0 && read_json(case_dir(out, cases[static_cast<std::size_t>(i)]) / "result.json").value("status", "") ==
                          "solved";
   };
-  auto start = [&](const Case& c) {
+  auto start = [&](const Case& c, int threads) {
     const fs::path d = case_dir(out, c);
     // Warm start from the neighbour if it solved (its solution.json), with the
     // homotopy as the fallback; otherwise the scenario as validated.
@@ -573,7 +579,7 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
       ::execv(exe.c_str(), const_cast<char* const*>(argv));
       ::_exit(127);
     }
-    running[pid] = {&c, std::chrono::steady_clock::now()};
+    running[pid] = {&c, std::chrono::steady_clock::now(), threads};
   };
   auto wait_one = [&] {
     int st = 0;
@@ -597,11 +603,16 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
   for (int pass = 0; pass < 2; ++pass)
     for (const auto& c : cases)
       if ((c.index % size == rank) == (pass == 0)) order.push_back(&c);
+  auto ready = [&](const Case& c) {
+    return !finished(out, c) &&
+           (c.parent < 0 || finished(out, cases[static_cast<std::size_t>(c.parent)]));
+  };
   while (true) {
     bool waiting = false;
-    for (const Case* c : order) {
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const Case* c = order[k];
       if (finished(out, *c)) continue;
-      if (c->parent >= 0 && !finished(out, cases[static_cast<std::size_t>(c->parent)])) {
+      if (!ready(*c)) {
         waiting = true;
         continue;
       }
@@ -611,7 +622,11 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
         continue;
       }
       while (static_cast<int>(running.size()) >= workers) wait_one();
-      start(*c);
+      int used = 0, can_start = 0;
+      for (const auto& [pid, r] : running) used += r.threads;
+      for (std::size_t j = k; j < order.size(); ++j) can_start += ready(*order[j]) && !fs::exists(case_dir(out, *order[j]) / "claim");
+      can_start = std::min(std::max(1, can_start + 1), workers - static_cast<int>(running.size()));
+      start(*c, std::max(1, (rank_cores - used) / std::max(1, can_start)));
     }
     if (!waiting) break;
     if (!running.empty()) wait_one();

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <ctime>
 
@@ -67,6 +69,20 @@ bool set_option(Ipopt::OptionsList& o, const std::string& name, const OptionValu
       v);
 }
 
+// Sets the thread count of the BLAS that MUMPS calls, when it is OpenBLAS
+// (Debian's libblas.so.3 alternative); a reference BLAS has no threads.
+void set_blas_threads(int n) {
+  if (n <= 0) return;
+  using SetThreads = void (*)(int);
+  for (const char* lib : {"libblas.so.3", "libopenblas.so.0"}) {
+    void* h = ::dlopen(lib, RTLD_LAZY | RTLD_NOLOAD);
+    if (!h) continue;
+    auto f = reinterpret_cast<SetThreads>(::dlsym(h, "openblas_set_num_threads"));
+    ::dlclose(h);
+    if (f) return f(n);
+  }
+}
+
 }  // namespace
 
 ParameterSpec IpoptBackend::parameters() {
@@ -79,12 +95,18 @@ ParameterSpec IpoptBackend::parameters() {
                 "Exact Lagrangian Hessian, or Ipopt's L-BFGS approximation. Problems that provide "
                 "no Hessian always use L-BFGS.");
   s.string("linear_solver", "mumps", "Sparse linear solver (Debian's Ipopt has MUMPS only).");
+  s.integer("blas_threads", 1,
+            "Threads of the (Open)BLAS under MUMPS. 1 makes results independent of the machine's core count: a "
+            "threaded BLAS sums in another order, and on the non-convex wake problems that can change the local "
+            "optimum found. 0 leaves the BLAS's default (all cores; about 13 % faster per iteration on the "
+            "reference case on 2 cores).")
+      .at_least(0);
   s.options("options", "Further Ipopt options, e.g. {mu_init: 1e-2, warm_start_init_point: yes}.");
   return s;
 }
 
 IpoptBackend::IpoptBackend(const Parameters& p)
-    : exact_hessian_(p.get_string("hessian") == "exact") {
+    : exact_hessian_(p.get_string("hessian") == "exact"), blas_threads_(static_cast<int>(p.get_int("blas_threads"))) {
   options_ = {{"tol", p.get_real("tol")},
               {"max_iter", p.get_int("max_iter")},
               {"print_level", p.get_int("print_level")},
@@ -123,6 +145,7 @@ NlpResult IpoptBackend::solve(NlpProblem& problem, const NlpWarmStart* warm) con
     o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
     o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
   }
+  set_blas_threads(blas_threads_);
   const std::clock_t c0 = std::clock();
   Ipopt::ApplicationReturnStatus init = app->Initialize();
   if (init != Ipopt::Solve_Succeeded)

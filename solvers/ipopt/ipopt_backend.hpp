@@ -23,6 +23,7 @@ class IpoptBackend final : public NlpBackend {
 
   OptionMap options_;  // typed parameters first, then the pass-through map
   bool exact_hessian_;
+  int blas_threads_;
 };
 
 }  // namespace kitewake::solvers

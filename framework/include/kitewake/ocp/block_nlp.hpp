@@ -129,6 +129,20 @@ class KITEWAKE_API BlockNlp final : public NlpProblem {
   // shape entry, derivative) for every structurally nonzero entry.
   template <class Sink>
   void dual1_passes(const Instance& inst, std::span<const double> x, Sink&& sink) const;
+  // The blocks' contributions to a pattern's entries, one slot each, summed
+  // per entry in instance order: the same floating-point sums for any number
+  // of threads (with a per-thread split the optimizer's path, and on the
+  // non-convex wake problems its local optimum, depended on the core count).
+  struct SlotSum {
+    std::vector<int> offset;         // per instance: its first slot
+    std::vector<int> start, slots;   // per entry: its slots, start[k] .. start[k + 1]
+    std::vector<double> contrib;     // one value per slot, written by the blocks
+    void build(const std::vector<std::vector<int>>& entry_of_slot, std::size_t entries);
+    void reduce(std::span<double> values) const;
+  };
+  SlotSum jac_sum_, hes_sum_;
+  template <class Body>
+  void parallel_over_instances(Body&& body);
   bool guarded(const char* what, const std::function<void()>& f);
   void gather(const Instance& in, std::span<const double> x, std::vector<double>& local) const;
 
