@@ -6,6 +6,12 @@ base: dual_kite_paper_ref.yaml
 mode: one_at_a_time
 include_base: true      # case 0: the reference (M 24, N_d 3, N_f 4)
 workers: 1              # one case at a time, so the timings are comparable
+# Every case through the whole homotopy: a warm-started solve takes 5-25
+# iterations, over which the solver's set-up (MUMPS's analysis) no longer
+# averages out, so its CPU time per iteration would not compare with the
+# others'. (Warm started, the N_d and N_f cases take 4-15 s instead of 1-2 min
+# and land on the same optima.)
+warm_start: none
 vary:
   optimize.wake_elements: [8, 16]
   optimize.duplicates: [0, 1, 2]

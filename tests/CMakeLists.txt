@@ -139,7 +139,7 @@ add_test(NAME cli.simulate_optimized_orbit
 set_tests_properties(cli.simulate_optimized_orbit PROPERTIES FIXTURES_REQUIRED optimized_ni)
 
 # Paper B Table 4, hybrid column, reference discretization (Table 3): E of
-# Eq. 61 within 10 % (we get 5.5 %); about 2 minutes on 2 cores.
+# Eq. 61 within 10 % (we get 5.2 %); about 3 minutes on 2 cores.
 add_test(NAME cli.optimize_hybrid_reference_reproduces_table4
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" && for f in summary.json trajectory.csv solution.json orbit.csv orbit.png induced_velocity.png; do test -s \"$3/$f\" || exit 1; done && ! grep -qi nan \"$3/trajectory.csv\" && python3 \"$4\" \"$3/summary.json\" hybrid 0.10" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_ref.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_ref

@@ -463,7 +463,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
     if (fallback && (w.missing > 0 || !w.has_multipliers)) {
       warm_report["used"] = false;
       warm_report["note"] = w.missing > 0 ? fmt::format("{} variables of this problem are not in it", w.missing)
-                                          : std::string("it has no multipliers");
+                                          : std::string("its rows differ from this problem's (no multipliers for them)");
       fmt::print("warm start from {} not used ({}); running the homotopy\n", wf.string(),
                  warm_report["note"].get<std::string>());
     } else {
