@@ -170,6 +170,12 @@ add_test(NAME cli.sweep_serial_parallel_mpi_and_resume_agree
   COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3/serial\" --workers 1 && \"$1\" sweep \"$2\" --out \"$3/serial\" | grep -q '4 cases, 4 finished before' && \"$1\" sweep \"$2\" --out \"$3/workers\" --workers 2 && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 \"$1\" sweep \"$2\" --out \"$3/mpi\" && python3 \"$4\" --expect-warm 2:0 \"$3/serial/results.csv\" \"$3/workers/results.csv\" \"$3/mpi/results.csv\"" _
     ${_kw} ${_cfg}/sweep_small.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_small ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_sweeps.py)
 set_tests_properties(cli.sweep_serial_parallel_mpi_and_resume_agree PROPERTIES TIMEOUT 600)
+# One at a time: the base at the default wind (11.98 m/s), then 10 and 9 m/s;
+# 10 starts from the base and 9 from 10, each in under half the base's
+# iterations.
+add_test(NAME cli.sweep_warm_start_chain
+  COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3\" --workers 2 && python3 \"$4\" --expect-warm 1:0,2:1 \"$3/results.csv\"" _
+    ${_kw} ${_cfg}/sweep_chain.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_chain ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_sweeps.py)
 cli_test(sweep_unknown_key 2 "2 case.s. are not valid scenarios.*case 1 .dynamics.wind_sped=10.: .*unknown key 'wind_sped'. did you mean 'wind_speed'"
   ${_kw} sweep ${_cfg}/sweep_bad_key.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
 # The single-kite case with its own hybrid wake solves, and the wake costs

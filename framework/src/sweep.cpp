@@ -175,17 +175,25 @@ std::optional<double> number(const std::string& v) {
   return std::nullopt;
 }
 
-// The base scenario's value at a dotted key, if it is a number there.
-std::optional<double> base_number(const YAML::Node& root, const std::string& key) {
-  YAML::Node n;
-  n.reset(root);  // rebinding, not assignment (which would overwrite the tree)
+// The base scenario's value at a dotted key, as validated (so a default the
+// file does not spell out counts), if it is a number.
+std::optional<double> base_number(const Parameters& root, const std::string& key) {
+  const Parameters* p = &root;
   std::stringstream ss(key);
-  for (std::string part; std::getline(ss, part, '.');) {
-    if (!n.IsMap() || !n[part]) return std::nullopt;
-    const YAML::Node child = n[part];
-    n.reset(child);
+  std::vector<std::string> parts;
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (!p || !p->contains(parts[i])) return std::nullopt;
+    const Value& v = p->at(parts[i]);
+    if (i + 1 < parts.size()) {
+      const auto* c = std::get_if<ComponentConfig>(&v);
+      p = c ? c->parameters.get() : nullptr;
+      continue;
+    }
+    if (const auto* d = std::get_if<double>(&v)) return *d;
+    if (const auto* n = std::get_if<std::int64_t>(&v)) return static_cast<double>(*n);
   }
-  return n.IsScalar() ? number(n.Scalar()) : std::nullopt;
+  return std::nullopt;
 }
 
 // Each case's neighbour to warm-start from, fixed before anything runs so
@@ -217,7 +225,7 @@ void assign_neighbours(std::vector<Case>& cases, const SweepFile& s) {
     }
     return;
   }
-  const YAML::Node root = load_scenario_yaml(s.base);
+  const Scenario base = load_scenario(s.base);
   for (auto& c : cases) {
     if (c.changes.empty()) continue;
     const Change& ch = c.changes[0];
@@ -230,7 +238,7 @@ void assign_neighbours(std::vector<Case>& cases, const SweepFile& s) {
       continue;
     }
     c.parent = 0;
-    const auto v = number(ch.value), b = base_number(root, ch.key);
+    const auto v = number(ch.value), b = base_number(base.root, ch.key);
     if (!v || !b) continue;
     double best = std::abs(*v - *b);
     for (const Case* o : same) {
