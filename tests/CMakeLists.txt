@@ -186,6 +186,14 @@ add_test(NAME cli.optimize_single_kite_hybrid_wake_costs_force
     ${_kw} ${PROJECT_SOURCE_DIR}/models/single_kite_hybrid.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite)
 set_tests_properties(cli.optimize_single_kite_hybrid_wake_costs_force PROPERTIES FIXTURES_SETUP optimized_single_kite)
 
+# The same optimization on one thread gives bit for bit what the fixture got
+# on all cores: block derivatives are summed per entry in block order and the
+# BLAS under MUMPS is held to one thread (ipopt.blas_threads).
+add_test(NAME cli.optimize_result_does_not_depend_on_the_thread_count
+  COMMAND sh -c "OMP_NUM_THREADS=1 \"$1\" optimize \"$2\" --out \"$3/one_thread\" > /dev/null && python3 -c \"import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); print(repr(a['avg_tether_force_N']), repr(b['avg_tether_force_N']), a['iterations'], b['iterations']); sys.exit(0 if a['avg_tether_force_N'] == b['avg_tether_force_N'] and a['iterations'] == b['iterations'] else 1)\" \"$3/one_thread/summary.json\" \"$3/wake/summary.json\"" _
+    ${_kw} ${PROJECT_SOURCE_DIR}/models/single_kite_hybrid.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite)
+set_tests_properties(cli.optimize_result_does_not_depend_on_the_thread_count PROPERTIES FIXTURES_REQUIRED optimized_single_kite)
+
 # ---- open-loop replay of an optimum (replay.yaml, controls.csv) ----
 # An independent integration of the DAE (Radau IIA, rtol 1e-8) under the
 # optimal controls follows the collocation solution over a whole loop: the
