@@ -632,7 +632,8 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
       while (static_cast<int>(running.size()) >= workers) wait_one();
       int used = 0, can_start = 0;
       for (const auto& [pid, r] : running) used += r.threads;
-      for (std::size_t j = k; j < order.size(); ++j) can_start += ready(*order[j]) && !fs::exists(case_dir(out, *order[j]) / "claim");
+      for (std::size_t j = k; j < order.size(); ++j)
+        can_start += ready(*order[j]) && !fs::exists(case_dir(out, *order[j]) / "claim");
       can_start = std::min(std::max(1, can_start + 1), workers - static_cast<int>(running.size()));
       start(*c, std::max(1, (rank_cores - used) / std::max(1, can_start)));
     }

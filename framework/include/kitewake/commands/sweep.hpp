@@ -19,7 +19,9 @@
 // process finished first. The optimizer falls back to its homotopy when the
 // neighbour's solution does not cover the case's variables (another wake
 // discretization) or its warm-started solve fails; the table's warm_start
-// column says which happened.
+// column says which happened. A process that died on another host leaves
+// its claim file behind (on this host such claims are taken over): remove
+// cases/<n>/claim by hand, or a case waiting for that one waits forever.
 // The first process to see every case finished writes DIR/results.csv and
 // DIR/results.json (rows in case order, the same table as a serial run) and,
 // for one-at-a-time sweeps, DIR/tradeoff.csv/png: E of paper B Eq. 61 against
