@@ -1,4 +1,3 @@
-#include "optimize_replay.hpp"
 #include "kitewake/commands/optimize.hpp"
 
 #include <fmt/format.h>
@@ -14,6 +13,7 @@
 #include "kitewake/io/csv.hpp"
 #include "kitewake/io/plot.hpp"
 #include "kitewake/ocp/periodic_ocp.hpp"
+#include "optimize_replay.hpp"
 
 namespace fs = std::filesystem;
 

@@ -241,11 +241,10 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
         update_induction(t);
         model->wing_states(args(t, induced_apparent_wind ? std::span<const Vec3<double>>(induced)
                                                          : std::span<const Vec3<double>>(no_induction)),
-                           ws);
-        const std::vector<WingState<double>> midpoint = ws;
+                           ws);  // the midpoint states (integrate_to does not touch ws)
         integrate_to(t_end);
         t = t_end;
-        marched->step(dt, midpoint, L.wings);
+        marched->step(dt, ws, L.wings);
       }
       update_induction(t);
     }

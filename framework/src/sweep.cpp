@@ -374,7 +374,7 @@ void record(const fs::path& out, const Case& c, int code, double wall) {
                           ? fmt::format("case {}", c.parent)
                           : fmt::format("homotopy (case {}: {})", c.parent, w.value("note", std::string("not used")));
   } else {
-    r["warm_start"] = c.parent >= 0 ? fmt::format("homotopy (case {} did not solve)", c.parent) : "homotopy";
+    r["warm_start"] = c.parent >= 0 ? fmt::format("homotopy (no warm start from case {})", c.parent) : "homotopy";
   }
   write_file_atomically(d / "result.json", r.dump(2) + "\n");
   fs::remove(d / "claim");
