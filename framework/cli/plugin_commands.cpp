@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "kitewake/commands/sweep.hpp"
 #include "kitewake/config/scenario.hpp"
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/core/text.hpp"
@@ -104,22 +105,20 @@ void add_plugin_commands(CLI::App& app, const GlobalOptions& global, int& exit_c
   });
 
   auto* check = app.add_subcommand(
-      "check", "Validate a scenario file, report every error and construct its components");
+      "check", "Validate a scenario or sweep file, report every error and construct its components");
   static std::string file_storage;
   auto* file = &file_storage;
-  check->add_option("FILE", *file, "Scenario YAML file")->required();
+  check->add_option("FILE", *file, "Scenario or sweep YAML file")->required();
   check->callback([&global, file, &exit_code] {
-    const Scenario sc = load_scenario(*file, {global.plugin_path.begin(), global.plugin_path.end()});
-    // Constructing the components (without running anything) catches what
-    // only a plugin can check, e.g. an option its library rejects.
-    std::vector<std::string> parts;
-    for (auto kind : {ComponentKind::dynamics, ComponentKind::wake, ComponentKind::convection,
-                      ComponentKind::solver}) {
-      const std::string slot(to_string(kind));
-      if (!sc.has(slot)) continue;
-      sc.registry->create(sc.root.get_component(slot), kind);
-      parts.push_back(slot + " = " + sc.root.get_component(slot).type);
+    if (is_sweep_file(*file)) {
+      // Every case as `sweep` would write it, validated and constructed.
+      const int cases = check_sweep(*file);
+      fmt::print("{}: ok (a sweep of {} cases)\n", *file, cases);
+      exit_code = 0;
+      return;
     }
+    const Scenario sc = load_scenario(*file, {global.plugin_path.begin(), global.plugin_path.end()});
+    const std::vector<std::string> parts = construct_components(sc);
     fmt::print("{}: ok{}\n", *file, parts.empty() ? "" : " (" + join(parts) + ")");
     exit_code = 0;
   });

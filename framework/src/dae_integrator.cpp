@@ -7,16 +7,14 @@
 #include <limits>
 
 #include "kitewake/core/error.hpp"
+#include "kitewake/sim/radau_iia_tableau.hpp"
 
 namespace kitewake {
 
 namespace {
-const double s6 = std::sqrt(6.0);
-// Radau IIA, 3 stages.
-const double kC[3] = {(4 - s6) / 10, (4 + s6) / 10, 1.0};
-const double kA[3][3] = {{(88 - 7 * s6) / 360, (296 - 169 * s6) / 1800, (-2 + 3 * s6) / 225},
-                         {(296 + 169 * s6) / 1800, (88 + 7 * s6) / 360, (-2 - 3 * s6) / 225},
-                         {(16 - s6) / 36, (16 + s6) / 36, 1.0 / 9}};
+const RadauIIATableau kTableau = radau_iia_tableau();
+const auto& kC = kTableau.c;
+const auto& kA = kTableau.a;
 
 bool finite(const Eigen::VectorXd& v) { return v.allFinite(); }
 }  // namespace
@@ -120,7 +118,7 @@ void DaeIntegrator::initialize(double t, std::span<const double> x, std::span<do
     throw RunError(fmt::format("t = {} s: consistent initialization (solving F = 0 for xdot and z) did not converge", t));
 }
 
-bool DaeIntegrator::radau_step(double t, double h, const std::vector<double>& x, const std::vector<double>& z,
+bool DaeIntegrator::fixed_step(double t, double h, const std::vector<double>& x, const std::vector<double>& z,
                                std::vector<double>& x_out, std::vector<double>& z_out) const {
   const std::size_t m = nx_ + nz_, N = 3 * m;
   std::vector<double> xdot0(nx_, 0.0), z0 = z;
@@ -168,9 +166,8 @@ bool DaeIntegrator::radau_step(double t, double h, const std::vector<double>& x,
     Y += d;
     double scale = 0;
     for (std::size_t k = 0; k < N; ++k) scale = std::max(scale, std::abs(d[k]) / weight(Y[k]));
-    // A simplified Newton iteration that grows its update diverges: give up
-    // at once so that the step is retried smaller.
-    if (it > 1 && scale > previous) return false;
+    // Converged (or stalled at round-off inside the tolerance) first: only an
+    // update that grows while still outside it means divergence.
     if (newton_converged(scale, previous)) {
       x_out.assign(nx_, 0.0);
       for (std::size_t k = 0; k < nx_; ++k) {
@@ -181,6 +178,9 @@ bool DaeIntegrator::radau_step(double t, double h, const std::vector<double>& x,
       z_out.assign(Y.data() + 2 * m + nx_, Y.data() + 3 * m);
       return true;
     }
+    // A simplified Newton iteration that grows its update diverges: give up
+    // at once so that the step is retried smaller.
+    if (it > 1 && scale > previous) return false;
     previous = scale;
   }
   return false;
@@ -193,8 +193,8 @@ double DaeIntegrator::advance(double& t, std::vector<double>& x, std::vector<dou
     if (h < opt_.min_step)
       throw RunError(fmt::format("t = {:.6g} s: the integrator's step fell below {:.3g} s (Newton failed or the "
                                  "error could not be controlled)", t, opt_.min_step));
-    const bool ok = radau_step(t, h, x, z, x1, z1) && radau_step(t, h / 2, x, z, xa, za) &&
-                    radau_step(t + h / 2, h / 2, xa, za, x2, z2);
+    const bool ok = fixed_step(t, h, x, z, x1, z1) && fixed_step(t, h / 2, x, z, xa, za) &&
+                    fixed_step(t + h / 2, h / 2, xa, za, x2, z2);
     if (!ok) {
       h /= 4;
       continue;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <omp.h>
 
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/core/error.hpp"
@@ -133,6 +134,7 @@ void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vecto
   summary["cpu_s"] = cpu;
   summary["cpu_per_iter_s"] = iterations > 0 ? cpu / iterations : 0.0;
   summary["wall_s"] = wall_s;
+  summary["threads"] = omp_get_max_threads();  // the evaluation's OpenMP threads (results do not depend on it)
   summary["variables"] = ocp.nlp().num_variables();
   summary["constraints"] = ocp.nlp().num_constraints();
   summary["jacobian_nonzeros"] = ocp.nlp().jacobian_pattern().nnz();

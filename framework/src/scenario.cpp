@@ -81,4 +81,15 @@ Scenario load_scenario(const fs::path& file, const std::vector<fs::path>& extra_
   return sc;
 }
 
+std::vector<std::string> construct_components(const Scenario& sc) {
+  std::vector<std::string> parts;
+  for (auto kind : {ComponentKind::dynamics, ComponentKind::wake, ComponentKind::convection, ComponentKind::solver}) {
+    const std::string slot(to_string(kind));
+    if (!sc.has(slot)) continue;
+    sc.registry->create(sc.root.get_component(slot), kind);
+    parts.push_back(slot + " = " + sc.root.get_component(slot).type);
+  }
+  return parts;
+}
+
 }  // namespace kitewake

@@ -512,21 +512,18 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
   }
 }
 
-}  // namespace
-
-void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& opt) {
-  const SweepFile s = read_sweep(file);
-  std::vector<Case> cases = make_cases(s);
-  assign_neighbours(cases, s);
+// Writes each case's scenario to DIR/cases/<n>/scenario.yaml (unless there)
+// and loads it and constructs its components; throws one InputError naming
+// every invalid case.
+void validate_cases(const fs::path& file, const SweepFile& s, const std::vector<Case>& cases, const fs::path& out) {
   fs::create_directories(out / "cases");
-  // Validate every case's scenario before running any (bad keys: exit 2 now).
   std::vector<std::string> errors;
   for (const auto& c : cases) {
     const fs::path d = case_dir(out, c);
     fs::create_directories(d);
     if (!fs::exists(d / "scenario.yaml")) write_file_atomically(d / "scenario.yaml", case_yaml(s.base, c));
     try {
-      load_scenario(d / "scenario.yaml");
+      construct_components(load_scenario(d / "scenario.yaml"));
     } catch (const InputError& e) {
       errors.push_back(fmt::format("case {} ({}): {}", c.index, c.label, e.what()));
     }
@@ -536,6 +533,40 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
     for (const auto& e : errors) m += "\n" + e;
     throw InputError(m);
   }
+}
+
+}  // namespace
+
+bool is_sweep_file(const fs::path& file) {
+  try {
+    const YAML::Node root = YAML::LoadFile(file.string());
+    return root.IsMap() && root["vary"];
+  } catch (const YAML::Exception&) {
+    return false;  // not readable as YAML: the scenario loader reports why
+  }
+}
+
+int check_sweep(const fs::path& file) {
+  const SweepFile s = read_sweep(file);
+  std::vector<Case> cases = make_cases(s);
+  const fs::path scratch = fs::temp_directory_path() / fmt::format("kitewake_check_{}", ::getpid());
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } cleanup{scratch};
+  validate_cases(file, s, cases, scratch);
+  return static_cast<int>(cases.size());
+}
+
+void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& opt) {
+  const SweepFile s = read_sweep(file);
+  std::vector<Case> cases = make_cases(s);
+  assign_neighbours(cases, s);
+  // Validate every case's scenario before running any (bad keys: exit 2 now).
+  validate_cases(file, s, cases, out);
   const int rank = std::max(0, env_int("OMPI_COMM_WORLD_RANK", "PMI_RANK"));
   const int size = std::max(1, env_int("OMPI_COMM_WORLD_SIZE", "PMI_SIZE"));
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -7,6 +7,8 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "kitewake/plugin/registry.hpp"
 #include "kitewake/testing/conformance.hpp"
@@ -19,6 +21,26 @@ void add_test(const std::string& suite, const std::string& name, std::function<v
 
 // Creates the plugin of `record` from its example parameters.
 std::shared_ptr<Component> create_example(const PluginRegistry& registry, const PluginRecord& record);
+
+// A parameter set a plugin is checked at: the example parameters with some
+// keys overridden (YAML text).
+struct ParameterVariant {
+  std::string label;
+  std::vector<std::pair<std::string, std::string>> overrides;
+};
+
+// The sets that reach every form of a plugin: the defaults; each other choice
+// of every enumeration and the other value of every boolean, one at a time;
+// for wakes, the time parameters at staggered finite values.
+std::vector<ParameterVariant> parameter_variants(const PluginRecord& record);
+
+std::shared_ptr<Component> create_variant(const PluginRegistry& registry, const PluginRecord& record,
+                                          const ParameterVariant& variant);
+
+// Runs `check` on the plugin built at each variant (labelled in failures);
+// variants the plugin's constructor rejects are noted and skipped.
+void for_each_variant(const PluginRegistry& registry, const PluginRecord& record,
+                      const std::function<void(const Component&, const std::string&)>& check);
 
 // Fails the current test with the report's failures, if any.
 void expect_ok(const DerivativeReport& report, const std::string& where);

@@ -1,6 +1,7 @@
 #include "kitewake/testing/conformance.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <functional>
 
 #include "checks.hpp"
@@ -8,21 +9,89 @@
 
 namespace kitewake::testing {
 
-Parameters example_parameters(const ParameterSpec& spec, const PluginRegistry& registry) {
-  // The YAML loader fills defaults (nested components included); required
-  // keys get their examples, written as YAML so they pass the same checks.
+namespace {
+// The YAML loader fills defaults (nested components included); required keys
+// get their examples, written as YAML so they pass the same checks; then the
+// overrides (key, YAML text).
+Parameters parameters_with(const ParameterSpec& spec, const PluginRegistry& registry,
+                           const std::vector<std::pair<std::string, std::string>>& overrides) {
   std::string yaml = "{";
   bool first = true;
-  for (const auto& d : spec.entries()) {
-    if (!d.required() || !d.example) continue;
-    yaml += (first ? "" : ", ") + d.name + ": " + to_string(*d.example);
+  auto add = [&](const std::string& key, const std::string& text) {
+    yaml += (first ? "" : ", ") + key + ": " + text;
     first = false;
+  };
+  for (const auto& d : spec.entries()) {
+    const bool overridden = std::any_of(overrides.begin(), overrides.end(), [&](auto& o) { return o.first == d.name; });
+    if (d.required() && d.example && !overridden) add(d.name, to_string(*d.example));
   }
+  for (const auto& [key, text] : overrides) add(key, text);
   yaml += "}";
-  return load_yaml_text(yaml, "(example parameters)", spec, registry);
+  return load_yaml_text(yaml, "(conformance parameters)", spec, registry);
+}
+}  // namespace
+
+Parameters example_parameters(const ParameterSpec& spec, const PluginRegistry& registry) {
+  return parameters_with(spec, registry, {});
 }
 
 namespace detail {
+
+std::vector<ParameterVariant> parameter_variants(const PluginRecord& record) {
+  const ParameterSpec& spec = record.descriptor.spec;
+  std::vector<ParameterVariant> v{{"default parameters", {}}};
+  // Solvers are checked on problems some of their algorithms cannot take
+  // (equality constraints); their options are not varied.
+  if (record.descriptor.kind == ComponentKind::solver) return v;
+  for (const auto& d : spec.entries()) {
+    if (d.type == ParamType::enumeration) {
+      for (const auto& choice : d.choices)
+        if (!d.default_value || to_string(*d.default_value) != to_string(Value(choice)))
+          v.push_back({d.name + " = " + choice, {{d.name, choice}}});
+    } else if (d.type == ParamType::boolean && d.default_value) {
+      const bool flipped = !std::get<bool>(*d.default_value);
+      v.push_back({d.name + " = " + (flipped ? "true" : "false"), {{d.name, flipped ? "true" : "false"}}});
+    }
+  }
+  // Wakes: every time parameter (unit s: near-wake cut-offs, hybrid's T_A and
+  // T_B) at 0.5 s, 1 s, 1.5 s, ... in declaration order, so that the element
+  // ages the checks sample fall on both sides of each switch between forms.
+  if (record.descriptor.kind == ComponentKind::wake) {
+    ParameterVariant staggered{"time parameters at 0.5 s, 1 s, ...", {}};
+    for (const auto& d : spec.entries())
+      if (d.type == ParamType::real && d.unit == "s")
+        staggered.overrides.push_back({d.name, std::to_string(0.5 * (staggered.overrides.size() + 1))});
+    if (!staggered.overrides.empty()) v.push_back(std::move(staggered));
+  }
+  return v;
+}
+
+std::shared_ptr<Component> create_variant(const PluginRegistry& registry, const PluginRecord& record,
+                                          const ParameterVariant& variant) {
+  ComponentConfig c;
+  c.type = record.descriptor.name;
+  c.slot = std::string(to_string(record.descriptor.kind));
+  c.parameters = std::make_shared<Parameters>(parameters_with(record.descriptor.spec, registry, variant.overrides));
+  return registry.create(c, record.descriptor.kind);
+}
+
+void for_each_variant(const PluginRegistry& registry, const PluginRecord& record,
+                      const std::function<void(const Component&, const std::string&)>& check) {
+  for (const auto& variant : parameter_variants(record)) {
+    std::shared_ptr<Component> c;
+    try {
+      c = create_variant(registry, record, variant);
+    } catch (const std::exception& e) {
+      // A combination the plugin rejects (e.g. T_A below T) is not a failure
+      // of the plugin; the defaults must construct (constructs_from_defaults).
+      if (variant.overrides.empty()) throw;
+      std::printf("[ note ] %s: not checked at %s: %s\n", record.descriptor.name.c_str(), variant.label.c_str(), e.what());
+      continue;
+    }
+    SCOPED_TRACE(variant.label);
+    check(*c, variant.label);
+  }
+}
 
 namespace {
 class FunctionTest : public ::testing::Test {
@@ -41,11 +110,7 @@ void add_test(const std::string& suite, const std::string& name, std::function<v
 }
 
 std::shared_ptr<Component> create_example(const PluginRegistry& registry, const PluginRecord& record) {
-  ComponentConfig c;
-  c.type = record.descriptor.name;
-  c.slot = std::string(to_string(record.descriptor.kind));
-  c.parameters = std::make_shared<Parameters>(example_parameters(record.descriptor.spec, registry));
-  return registry.create(c, record.descriptor.kind);
+  return create_variant(registry, record, {});
 }
 
 void expect_ok(const DerivativeReport& report, const std::string& where) {

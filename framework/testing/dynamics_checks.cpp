@@ -125,9 +125,7 @@ void register_dynamics_checks(const PluginRegistry& registry, const PluginRecord
         for (const auto& x : *group) v.push_back(x.nominal + 0.01 * x.scale * u(g));
       for (std::size_t i = 0; i < 3 * s.nw; ++i) v.push_back(u(g));  // induced velocity, m/s
       ASSERT_EQ(v.size(), s.inputs());
-      DerivativeCheckOptions opt;
-      opt.max_hessian_chunks = 2;
-      expect_ok(check_derivatives(DaeFn{m}, v, opt), "sample " + std::to_string(k));
+      expect_ok(check_derivatives(DaeFn{m}, v), "sample " + std::to_string(k));
     }
   });
 }

@@ -1,7 +1,9 @@
 // Conformance checks for wake plugins (both faces of kitewake/interfaces/wake_model.hpp).
 
 #include <cmath>
+#include <cstdio>
 #include <optional>
+#include <set>
 
 #include "checks.hpp"
 #include "kitewake/interfaces/wake_model.hpp"
@@ -73,14 +75,26 @@ struct SteadyFn {
   }
 };
 
+// Ages on both sides of the staggered time parameters (0.5 s, 1 s, 1.5 s) of
+// parameter_variants, and far beyond; own and other wake.
 const std::vector<ElementTag>& sample_tags() {
-  static const std::vector<ElementTag> tags{
-      {0.05, true}, {0.05, false}, {1.0, true}, {1.0, false}, {20.0, true}, {20.0, false}, {1e3, false}};
+  static const std::vector<ElementTag> tags{{0.05, true},  {0.05, false}, {0.75, true}, {0.75, false},
+                                            {1.25, true},  {1.25, false}, {20.0, true}, {20.0, false},
+                                            {1e3, false}};
   return tags;
 }
 
 std::string tag_text(const ElementTag& t) {
   return std::string(t.own_wake ? "own" : "other") + " wake, age " + std::to_string(t.age) + " s";
+}
+
+const char* form_name(ElementForm f) {
+  switch (f) {
+    case ElementForm::ignored: return "ignored";
+    case ElementForm::loop: return "loop";
+    case ElementForm::dipole: return "dipole";
+  }
+  return "?";
 }
 
 }  // namespace
@@ -101,71 +115,105 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
   if (!face) return;
   if (*face == WakeFace::steady) {
     add_test(suite, "steady_induction_scalar_types_and_derivatives", [r, reg, name] {
-      auto c = create_example(*reg, *r);
-      auto* m = dynamic_cast<const SteadyWakeModel*>(c.get());
-      ASSERT_TRUE(m);
-      auto g = rng_for(name, "steady");
-      std::uniform_real_distribution<double> u(0.0, 1.0);
-      for (int k = 0; k < 6; ++k) {
-        const std::vector<double> x{0.5 + u(g), 0.05 + 0.25 * u(g)};
-        expect_ok(check_derivatives(SteadyFn{m}, x), "operating point " + std::to_string(k));
-      }
+      for_each_variant(*reg, *r, [&](const Component& c, const std::string& variant) {
+        auto* m = dynamic_cast<const SteadyWakeModel*>(&c);
+        ASSERT_TRUE(m);
+        auto g = rng_for(name, "steady");
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        for (int k = 0; k < 6; ++k) {
+          const std::vector<double> x{0.5 + u(g), 0.05 + 0.25 * u(g)};
+          expect_ok(check_derivatives(SteadyFn{m}, x), variant + ", operating point " + std::to_string(k));
+        }
+      });
     });
     return;
   }
 
   add_test(suite, "element_velocity_scalar_types_and_derivatives", [r, reg, name] {
-    auto c = create_example(*reg, *r);
-    auto* m = dynamic_cast<const ElementWakeModel*>(c.get());
-    ASSERT_TRUE(m);
-    auto g = rng_for(name, "element_velocity");
-    int evaluated = 0;
-    for (const auto& tag : sample_tags()) {
-      if (m->element_form(tag) == ElementForm::ignored) continue;
-      for (int k = 0; k < 6; ++k) {
-        const auto x = element_sample(g);
-        expect_ok(check_derivatives(ElementVelocity{m, tag}, x), tag_text(tag) + ", sample " + std::to_string(k));
-        ++evaluated;
+    std::set<ElementForm> forms;
+    for_each_variant(*reg, *r, [&](const Component& c, const std::string& variant) {
+      auto* m = dynamic_cast<const ElementWakeModel*>(&c);
+      ASSERT_TRUE(m);
+      auto g = rng_for(name, "element_velocity");
+      for (const auto& tag : sample_tags()) {
+        const ElementForm form = m->element_form(tag);
+        if (form == ElementForm::ignored) continue;
+        forms.insert(form);
+        for (int k = 0; k < 6; ++k) {
+          const auto x = element_sample(g);
+          expect_ok(check_derivatives(ElementVelocity{m, tag}, x),
+                    variant + ", " + tag_text(tag) + " (" + form_name(form) + "), sample " + std::to_string(k));
+        }
       }
-    }
-    EXPECT_GT(evaluated, 0) << "the model ignores elements of every age and origin";
+    });
+    EXPECT_FALSE(forms.empty()) << "the model ignores elements of every age and origin";
+    std::string text;
+    for (ElementForm f : forms) text += std::string(text.empty() ? "" : ", ") + form_name(f);
+    std::printf("[ note ] %s: element forms checked: %s\n", name.c_str(), text.c_str());
   });
 
   add_test(suite, "ignored_elements_induce_nothing", [r, reg] {
-    auto c = create_example(*reg, *r);
-    auto* m = dynamic_cast<const ElementWakeModel*>(c.get());
-    ASSERT_TRUE(m);
-    auto g = rng_for(r->descriptor.name, "ignored");
-    for (const auto& tag : sample_tags()) {
-      if (m->element_form(tag) != ElementForm::ignored) continue;
-      const auto x = element_sample(g);
-      const auto u = ElementVelocity{m, tag}.operator()<double>(std::span<const double>(x));
-      EXPECT_EQ(u, (std::vector<double>{0, 0, 0})) << tag_text(tag);
-    }
+    int evaluated = 0;
+    for_each_variant(*reg, *r, [&](const Component& c, const std::string& variant) {
+      auto* m = dynamic_cast<const ElementWakeModel*>(&c);
+      ASSERT_TRUE(m);
+      auto g = rng_for(r->descriptor.name, "ignored");
+      for (const auto& tag : sample_tags()) {
+        if (m->element_form(tag) != ElementForm::ignored) continue;
+        for (int k = 0; k < 3; ++k) {
+          const auto x = element_sample(g);
+          const auto u = ElementVelocity{m, tag}.operator()<double>(std::span<const double>(x));
+          EXPECT_EQ(u, (std::vector<double>{0, 0, 0})) << variant << ", " << tag_text(tag);
+          // ... and in the AD types: an ignored element has no derivatives either.
+          const auto report = check_derivatives(ElementVelocity{m, tag}, x);
+          expect_ok(report, variant + ", ignored " + tag_text(tag));
+          ++evaluated;
+        }
+      }
+    });
+    if (evaluated == 0) GTEST_SKIP() << "the model ignores no element at any sampled parameter set and age";
   });
 
   add_test(suite, "shedding_scalar_types_and_derivatives", [r, reg, name] {
-    auto c = create_example(*reg, *r);
-    auto* m = dynamic_cast<const ElementWakeModel*>(c.get());
-    ASSERT_TRUE(m);
-    auto g = rng_for(name, "shedding");
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (int k = 0; k < 6; ++k) {
-      const Vec3<double> ua{60 + 20 * u(g), 10 * u(g), 10 * u(g)};
-      Vec3<double> lift = cross(ua, random_unit(g));
-      lift = lift / norm(lift) * (1 + 0.3 * u(g));
-      const std::vector<double> x{100 * u(g), 100 * u(g), 200 + 50 * u(g), ua.x, ua.y, ua.z,
-                                  lift.x,     lift.y,     lift.z,         1 + 0.5 * u(g)};
-      const auto e = Shedding{m}.operator()<double>(std::span<const double>(x));
-      // Paper B Eq. 22: a unit normal and a unit chord, orthogonal.
-      const Vec3<double> n{e[4], e[5], e[6]}, ch{e[7], e[8], e[9]};
-      EXPECT_NEAR(norm(n), 1.0, 1e-12);
-      EXPECT_NEAR(norm(ch), 1.0, 1e-12);
-      EXPECT_NEAR(dot(n, ch), 0.0, 1e-12);
-      expect_ok(check_derivatives(Shedding{m}, x), "shedding sample " + std::to_string(k));
-    }
+    for_each_variant(*reg, *r, [&](const Component& c, const std::string& variant) {
+      auto* m = dynamic_cast<const ElementWakeModel*>(&c);
+      ASSERT_TRUE(m);
+      auto g = rng_for(name, "shedding");
+      std::uniform_real_distribution<double> u(-1.0, 1.0);
+      for (int k = 0; k < 6; ++k) {
+        const Vec3<double> ua{60 + 20 * u(g), 10 * u(g), 10 * u(g)};
+        Vec3<double> lift = cross(ua, random_unit(g));
+        lift = lift / norm(lift) * (1 + 0.3 * u(g));
+        const std::vector<double> x{100 * u(g), 100 * u(g), 200 + 50 * u(g), ua.x, ua.y, ua.z,
+                                    lift.x,     lift.y,     lift.z,         1 + 0.5 * u(g)};
+        const auto e = Shedding{m}.operator()<double>(std::span<const double>(x));
+        // Paper B Eq. 22: a unit normal and a unit chord, orthogonal.
+        const Vec3<double> n{e[4], e[5], e[6]}, ch{e[7], e[8], e[9]};
+        EXPECT_NEAR(norm(n), 1.0, 1e-12) << variant;
+        EXPECT_NEAR(norm(ch), 1.0, 1e-12) << variant;
+        EXPECT_NEAR(dot(n, ch), 0.0, 1e-12) << variant;
+        expect_ok(check_derivatives(Shedding{m}, x), variant + ", shedding sample " + std::to_string(k));
+      }
+    });
   });
-
 }
 
 }  // namespace kitewake::testing::detail
+
+namespace kitewake::testing {
+
+std::set<ElementForm> element_forms_sampled(const PluginRegistry& registry, const PluginRecord& record) {
+  std::set<ElementForm> forms;
+  for (const auto& variant : detail::parameter_variants(record)) {
+    try {
+      const auto c = detail::create_variant(registry, record, variant);
+      if (auto* m = dynamic_cast<const ElementWakeModel*>(c.get()))
+        for (const auto& tag : detail::sample_tags()) forms.insert(m->element_form(tag));
+    } catch (const std::exception&) {
+    }
+  }
+  return forms;
+}
+
+}  // namespace kitewake::testing
+

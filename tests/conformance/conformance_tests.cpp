@@ -1,5 +1,6 @@
 // The conformance kit over every plugin the build produces: the real plugins
-// (next to the framework library) and the test-only examples.
+// (next to the framework library) and the test-only examples; and the kit's
+// own coverage: every form of every shipped wake plugin is evaluated.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -7,9 +8,30 @@
 #include "kitewake/testing/conformance.hpp"
 #include "test_paths.hpp"
 
+namespace {
+kitewake::PluginRegistry registry;
+
+std::set<kitewake::ElementForm> forms_of(const std::string& name) {
+  for (const auto& r : registry.records())
+    if (r.descriptor.name == name) return kitewake::testing::element_forms_sampled(registry, r);
+  ADD_FAILURE() << "no plugin named " << name;
+  return {};
+}
+}  // namespace
+
+TEST(ConformanceKit, ReachesEveryElementFormOfTheShippedWakes) {
+  // Paper B Eq. 19 and 28: hybrid ignores its own near wake, has loops up to
+  // T_A (own) and T_B (other) and dipoles beyond; the single-form wakes have
+  // their form and the near-wake cut-off. At the defaults (T = 0, T_A = T_B =
+  // inf) hybrid has no dipole and nothing is ignored.
+  using F = kitewake::ElementForm;
+  EXPECT_EQ(forms_of("hybrid"), (std::set<F>{F::ignored, F::loop, F::dipole}));
+  EXPECT_EQ(forms_of("vortex_loop"), (std::set<F>{F::ignored, F::loop}));
+  EXPECT_EQ(forms_of("vortex_dipole"), (std::set<F>{F::ignored, F::dipole}));
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
-  static kitewake::PluginRegistry registry;
   try {
     registry.discover(kitewake::plugin_search_path({test_paths::example_plugins}));
   } catch (const std::exception& e) {

@@ -124,8 +124,9 @@ TEST(PeriodicOcp, NoInductionJacobianAndHessianMatchFiniteDifferences) {
   PeriodicOcp ocp(c.make<KiteDynamics>("dynamics", ComponentKind::dynamics), nullptr, nullptr, s);
   double je = 0, he = 0;
   check_derivatives(ocp, je, he);
-  EXPECT_LT(je, 1e-5);
-  EXPECT_LT(he, 1e-3);  // the finite differences of the Lagrangian gradient are good to ~2e-4 here
+  std::printf("no induction: Jacobian %.2e, Hessian %.2e against central differences\n", je, he);
+  EXPECT_LT(je, 3e-9);  // we measured 1.0e-9 and 1.7e-4
+  EXPECT_LT(he, 4e-4);  // the differences' own noise: it falls with the step from 1e-7 to 1e-4
 }
 
 TEST(PeriodicOcp, HybridWakeJacobianAndHessianMatchFiniteDifferences) {
@@ -139,8 +140,9 @@ TEST(PeriodicOcp, HybridWakeJacobianAndHessianMatchFiniteDifferences) {
   EXPECT_GT(ocp.wake_blocks(), 0u);
   double je = 0, he = 0;
   check_derivatives(ocp, je, he);
-  EXPECT_LT(je, 1e-5);
-  EXPECT_LT(he, 1e-3);  // the finite differences of the Lagrangian gradient are good to ~2e-4 here
+  std::printf("hybrid wake: Jacobian %.2e, Hessian %.2e against central differences\n", je, he);
+  EXPECT_LT(je, 2e-7);  // we measured 7.7e-8 and 9.2e-5
+  EXPECT_LT(he, 2.5e-4);
 }
 
 TEST(PeriodicOcp, InvalidWakeDiscretizationIsAnInputError) {

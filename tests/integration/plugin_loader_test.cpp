@@ -2,6 +2,7 @@
 // tests/bad_plugins, asserted on the message; and the lifetime guarantee.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "kitewake/config/scenario.hpp"
 #include "kitewake/interfaces/convection_law.hpp"
@@ -139,8 +140,20 @@ TEST(PluginLoader, ObjectsKeepTheirLibraryLoaded) {
 }
 
 TEST(PluginLoader, EarlierDirectoryShadowsALibraryOfTheSameFileName) {
-  // The same library in two directories is loaded once (from the first).
+  // A copy of the convection library in a second, distinct directory listed
+  // first: its plugins are loaded from there, once (no duplicate-name error),
+  // and the built-in file of the same name is not opened.
+  const fs::path other = fs::temp_directory_path() / ("kitewake_shadow_" + std::to_string(::getpid()));
+  fs::create_directories(other);
+  fs::copy_file(builtin_dir() / "kitewake_convection.so", other / "kitewake_convection.so",
+                fs::copy_options::overwrite_existing);
+  ASSERT_NE(fs::canonical(other), fs::canonical(builtin_dir()));
   PluginRegistry r;
-  EXPECT_NO_THROW(r.discover({builtin_dir(), builtin_dir() / ".." / "plugins"}));
-  EXPECT_EQ(r.of_kind(ComponentKind::convection).size(), 3u);
+  EXPECT_NO_THROW(r.discover({other, builtin_dir()}));
+  const auto conv = r.of_kind(ComponentKind::convection);
+  ASSERT_EQ(conv.size(), 3u);
+  for (const auto* rec : conv) EXPECT_EQ(fs::canonical(rec->file.parent_path()), fs::canonical(other)) << rec->descriptor.name;
+  // The other kinds still come from the built-in directory.
+  EXPECT_FALSE(r.of_kind(ComponentKind::wake).empty());
+  fs::remove_all(other);
 }

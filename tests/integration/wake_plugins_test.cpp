@@ -1,11 +1,15 @@
 // The wake plugins through the registry, as a user composes them.
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
+#include "components.hpp"
 #include "kitewake/config/yaml_config.hpp"
+#include "kitewake/interfaces/convection_law.hpp"
 #include "kitewake/interfaces/wake_model.hpp"
 #include "kitewake/plugin/registry.hpp"
+#include "test_paths.hpp"
 
 using namespace kitewake;
 
@@ -89,4 +93,65 @@ TEST(Shedding, PaperBEquation30CirculationAndFrame) {
   EXPECT_NEAR(e.normal.x, -0.8, 1e-15);
   EXPECT_NEAR(e.normal.z, 0.6, 1e-15);
   EXPECT_EQ(e.position.y, 2);
+}
+
+TEST(NearConvection, DeficitAlongTheWindWhenTheWindIsNotAlongX) {
+  // Paper B Eq. 33, u_conv = u_inf - C_L |u_a| / (pi AR e) e, with e the
+  // free-stream direction (`direction: wind`, a wind turned 53 deg off x and
+  // rising) or the global x axis (`direction: x`, the formula verbatim).
+  kitewake::testing::YamlComponents wind("convection: {type: near, direction: wind}\n");
+  kitewake::testing::YamlComponents xaxis("convection: {type: near, direction: x}\n");
+  const auto lw = wind.make<ConvectionLaw>("convection", ComponentKind::convection);
+  const auto lx = xaxis.make<ConvectionLaw>("convection", ComponentKind::convection);
+  ConvectionInput<double> in;
+  in.wind = {6, 8, 1.5};
+  in.induced = {-1, 2, 3};  // not used by `near`
+  in.lift_coefficient = 1.1;
+  in.airspeed = 90;
+  in.aspect_ratio = 12;
+  in.span_efficiency = 0.8;
+  const double deficit = 1.1 * 90 / (std::numbers::pi * 12 * 0.8);
+  const Vec3<double> e = in.wind / norm(in.wind);
+  const Vec3<double> uw = lw->convection_velocity(in), ux = lx->convection_velocity(in);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(uw[c], in.wind[c] - deficit * e[c], 1e-13);
+    EXPECT_NEAR(ux[c], in.wind[c] - (c == 0 ? deficit : 0.0), 1e-13);
+  }
+  in.wind = {0, 0, 0};
+  EXPECT_THROW(lw->convection_velocity(in), RunError);  // no direction to take
+}
+
+TEST(SmoothedDipole, SmoothingLengthRegularizesTheDipoleAsItsClosedForm) {
+  // The plugin template (plugins/template): the dipole with a smoothing
+  // length delta, u = 1/(4 pi) [3 r (r.m) - m (r^2 + delta^2)] / (r^2 + delta^2)^(5/2),
+  // m = -Gamma w e_n. At the centre -m / (4 pi delta^3); on the axis e_n at
+  // distance z, (2 z^2 - delta^2) m / (4 pi (z^2 + delta^2)^(5/2)); delta = 0
+  // is the `vortex_dipole` kernel.
+  PluginRegistry registry;
+  registry.discover(plugin_search_path({test_paths::example_plugins}));
+  auto make = [&](const std::string& yaml) {
+    ParameterSpec slot("test");
+    slot.component("wake", ComponentKind::wake, "", "wake");
+    const Parameters p = load_yaml_text(yaml, "test.yaml", slot, registry);
+    return registry.create_as<ElementWakeModel>(p.get_component("wake"), ComponentKind::wake, "element wake");
+  };
+  const double delta = 3.0, gamma = 25, w = 30;
+  const auto smooth = make("wake: {type: smoothed_dipole, smoothing_length: 3.0}");
+  const auto plain = make("wake: {type: smoothed_dipole}");
+  const auto reference = make("wake: vortex_dipole");
+  const Vec3<double> n{0, 0.6, 0.8}, c{1, 0, 0}, q0{5, 5, 100};
+  const WakeElement<double> e{q0, gamma, n, c, w};
+  const Vec3<double> m = n * (-gamma * w);
+  const ElementTag tag{5.0, false};
+  const Vec3<double> centre = smooth->element_velocity(q0, e, tag);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(centre[k], -m[k] / (4 * std::numbers::pi * delta * delta * delta), 1e-12);
+  for (double z : {1.0, 3.0, 10.0}) {
+    const Vec3<double> u = smooth->element_velocity(q0 + n * z, e, tag);
+    const double s2 = z * z + delta * delta;
+    const double f = (2 * z * z - delta * delta) / (4 * std::numbers::pi * s2 * s2 * std::sqrt(s2));
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(u[k], f * m[k], 1e-12 * norm(m) / (z * z * z)) << "z = " << z;
+  }
+  const Vec3<double> q{40, -30, 120};
+  const Vec3<double> a = plain->element_velocity(q, e, tag), b = reference->element_velocity(q, e, tag);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], 1e-15 * norm(b));
 }

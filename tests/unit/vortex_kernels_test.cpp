@@ -52,6 +52,34 @@ TEST(BiotSavart, FiniteFilamentClosedFormAndInfiniteLineLimit) {
   EXPECT_NEAR(far.z, gamma / (2 * pi * h), 1e-12);  // the infinite line
 }
 
+TEST(BiotSavart, RegularizedInfiniteLineIsGammaHOver2PiHSquaredPlusDeltaSquared) {
+  // The algebraic core (h^2 -> h^2 + delta^2) of a straight line: two
+  // opposite semi-infinite filaments from one point give the infinite line,
+  // Gamma h / (2 pi (h^2 + delta^2)), inside the core (h < delta), at its
+  // edge and outside, and zero on the line itself (also at the filaments'
+  // common start, where the unregularized kernel's direction is undefined);
+  // a finite symmetric filament of length l gives that times
+  // (l/2) / sqrt(h^2 + l^2/4).
+  const double gamma = 3, delta = 4.5, l = 300;
+  const V e = unit({0.3, -0.8, 0.5}), p{10, -20, 130}, side = unit(cross(e, V{0, 0, 1}));
+  const V along = unit(cross(e, side));
+  for (double h : {0.0, 0.5, 2.0, 4.5, 9.0, 40.0}) {
+    const V q = p + side * h;
+    const double line = gamma * h / (2 * pi * (h * h + delta * delta));
+    const V semi = semi_infinite_filament_velocity(q, p, e, gamma, delta) +
+                   semi_infinite_filament_velocity(q, p, e * -1.0, -gamma, delta);
+    const V finite = filament_velocity(q, p - e * (l / 2), p + e * (l / 2), gamma, delta);
+    EXPECT_NEAR(dot(semi, along), line, 1e-15) << "h = " << h;
+    EXPECT_NEAR(dot(finite, along), line * (l / 2) / std::sqrt(h * h + l * l / 4), 1e-15) << "h = " << h;
+    EXPECT_NEAR(norm(semi - along * dot(semi, along)), 0.0, 1e-15);
+    EXPECT_NEAR(norm(finite - along * dot(finite, along)), 0.0, 1e-15);
+  }
+  // At a filament's end point with a core: zero, not NaN.
+  for (const V& u : {filament_velocity(p, p, p + e, gamma, delta), filament_velocity(p + e, p, p + e, gamma, delta),
+                     filament_velocity_derivative(p, p, p + e, gamma, side, delta)})
+    EXPECT_EQ(norm(u), 0.0);
+}
+
 TEST(BiotSavart, OnTheFilamentLineTheDocumentedValueIsZeroNotNaN) {
   const V a{0, 0, 0}, b{1, 0, 0};
   for (const V& q : {V{0.5, 0, 0}, V{2, 0, 0}, V{0, 0, 0}, V{1, 0, 0}}) {
@@ -108,6 +136,62 @@ TEST(VortexLoop, ElementIsTheFiniteLoopPerWidthWithSecondOrderConvergence) {
     previous = err;
   }
   EXPECT_LT(previous, 1e-4);
+}
+
+TEST(VortexLoop, CoredElementIsTheCoredFiniteLoopPerWidthWithSecondOrderConvergence) {
+  // With a core radius (4.5 m, as the paper scenarios) the closed-form
+  // element (Eq. 23 regularized) is still the limit of the regularized finite
+  // rectangle (Eq. A1-A10 with h^2 + delta^2) per chordwise length: at points
+  // inside the core of a trailing filament, at its edge and well outside.
+  const auto e = element();
+  const double core = 4.5;
+  const V eb = cross(e.normal, e.chord);
+  for (const V& q : {e.position + eb * (e.width / 2) + e.normal * 1.0 + e.chord * 3.0,
+                     e.position + eb * (-e.width / 2) + e.normal * -4.5, e.position + V{20, -45, 33}}) {
+    const V exact = loop_element_velocity(q, e, core);
+    double previous = 0;
+    for (double ds : {0.4, 0.2, 0.1, 0.05}) {
+      const double err = rel(rectangular_loop_velocity(q, e, ds, core) / ds, exact);
+      if (previous > 0) {
+        EXPECT_NEAR(previous / err, 4.0, 0.1) << "ds = " << ds;
+      }
+      previous = err;
+    }
+    EXPECT_LT(previous, 2e-4);
+  }
+  const V inside = e.position + eb * (e.width / 2) + e.normal * 1.0 + e.chord * 3.0;
+  EXPECT_GT(rel(loop_element_velocity(inside, e, 0.0), loop_element_velocity(inside, e, core)), 0.5)
+      << "the point is not inside the core";
+}
+
+TEST(VortexDipole, CoredElementIsThePotentialFieldOfTheRegularizedDipole) {
+  // u = -1/(4 pi) grad (m . r / (|r|^2 + delta^2)^(3/2)) (the Rosenhead-Moore
+  // regularization): at the element centre -m / (4 pi delta^3); an
+  // irrotational field (its Jacobian is symmetric); far away the plain dipole
+  // with relative error O((delta/r)^2).
+  const auto e = element();
+  const double delta = 4.5;
+  const V m = e.normal * (-e.circulation * e.width);
+  const V centre = dipole_element_velocity(e.position, e, delta);
+  EXPECT_LT(norm(centre + m / (4 * pi * delta * delta * delta)), 1e-15 * norm(m));
+  const V q = e.position + V{3, -2, 1.5};
+  Vec3<Dual1> qd{Dual1(q.x), Dual1(q.y), Dual1(q.z)};
+  qd.x.d[0] = qd.y.d[1] = qd.z.d[2] = 1.0;
+  WakeElement<Dual1> ed{vec3_cast<Dual1>(e.position), Dual1(e.circulation), vec3_cast<Dual1>(e.normal),
+                        vec3_cast<Dual1>(e.chord), Dual1(e.width)};
+  const auto u = dipole_element_velocity(qd, ed, delta);
+  const Dual1* c[3] = {&u.x, &u.y, &u.z};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(c[i]->d[j], c[j]->d[i], 1e-13 * std::abs(c[0]->d[0])) << i << j;
+  double previous = 0;
+  for (double r : {100.0, 200.0, 400.0}) {
+    const V far = e.position + unit({0.4, 0.7, -0.2}) * r;
+    const double err = rel(dipole_element_velocity(far, e, delta), dipole_element_velocity(far, e, 0.0));
+    if (previous > 0) {
+      EXPECT_NEAR(previous / err, 4.0, 0.05) << "r = " << r;
+    }
+    previous = err;
+  }
 }
 
 TEST(VortexLoop, ElementApproachesTheDipoleWithRelativeErrorOfOrderWidthOverDistanceSquared) {

@@ -38,6 +38,15 @@ struct SweepOptions {
   std::filesystem::path executable;  // the kitewake binary to run each case with
 };
 
+// A YAML file whose top level has `vary:` is a sweep file.
+KITEWAKE_API bool is_sweep_file(const std::filesystem::path& file);
+
+// Validates a sweep file as `run_sweep` does before it runs anything: the file
+// itself, then every case's scenario (written to a scratch directory, loaded
+// and its components constructed). Returns the number of cases; throws
+// InputError listing each invalid case.
+KITEWAKE_API int check_sweep(const std::filesystem::path& file);
+
 KITEWAKE_API void run_sweep(const std::filesystem::path& file, const std::filesystem::path& out_dir,
                             const SweepOptions& options);
 

@@ -32,4 +32,9 @@ struct Scenario {
 KITEWAKE_API Scenario load_scenario(const std::filesystem::path& file,
                                     const std::vector<std::filesystem::path>& extra_dirs = {});
 
+// Constructs every component the scenario gives (without running anything),
+// which catches what only a plugin can check, e.g. an option its library
+// rejects (an InputError). Returns "slot = type" for each.
+KITEWAKE_API std::vector<std::string> construct_components(const Scenario& scenario);
+
 }  // namespace kitewake

@@ -11,7 +11,9 @@
 //
 // On the filament's line with delta = 0 (h = 0, including its end points) the
 // kernels return zero: the principal value, since a straight filament induces
-// nothing along its own axis. No NaN, no division by zero.
+// nothing along its own axis. With a core the velocity is smooth through the
+// line and zero on it; at an end point itself (where r1 / |r1| has no
+// direction) the kernels return that zero too. No NaN, no division by zero.
 
 #include <numbers>
 
@@ -28,12 +30,14 @@ template <class S>
 struct FilamentGeometry {
   Vec3<S> r1, r2, r0, c;  // q - a, q - b, b - a, r1 x r2
   S c2, r02;              // |c|^2, |r0|^2
-  bool on_line;           // within kOnLineTolerance of the line (and no core)
+  bool on_line;           // within kOnLineTolerance of the line (and no core), or at an end point
 
   FilamentGeometry(const Vec3<S>& q, const Vec3<S>& a, const Vec3<S>& b, double core_radius)
       : r1(q - a), r2(q - b), r0(b - a), c(cross(r1, r2)), c2(dot(c, c)), r02(dot(r0, r0)) {
-    const double scale = value_of(r02) * (value_of(dot(r1, r1)) + value_of(dot(r2, r2)));
-    on_line = core_radius == 0.0 && !(value_of(c2) > kOnLineTolerance * kOnLineTolerance * scale);
+    const double s1 = value_of(dot(r1, r1)), s2 = value_of(dot(r2, r2));
+    const double scale = value_of(r02) * (s1 + s2);
+    on_line = (core_radius == 0.0 && !(value_of(c2) > kOnLineTolerance * kOnLineTolerance * scale)) ||
+              !(s1 > 0) || !(s2 > 0);
   }
 };
 
@@ -59,7 +63,8 @@ Vec3<S> semi_infinite_filament_velocity(const Vec3<S>& q, const Vec3<S>& a, cons
   const Vec3<S> c = cross(e, r1);
   const S h2 = dot(c, c);
   const S r12 = dot(r1, r1);
-  if (core_radius == 0.0 && !(value_of(h2) > kOnLineTolerance * kOnLineTolerance * value_of(r12)))
+  if ((core_radius == 0.0 && !(value_of(h2) > kOnLineTolerance * kOnLineTolerance * value_of(r12))) ||
+      !(value_of(r12) > 0))
     return {};
   const S g = dot(e, r1) / sqrt(r12) + 1.0;
   return c * (gamma * g / (4.0 * std::numbers::pi * (h2 + core_radius * core_radius)));

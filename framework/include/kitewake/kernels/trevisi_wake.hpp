@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <type_traits>
@@ -174,6 +175,7 @@ template <class S, class Map>
 S solve_fixed_point(const char* what, Map&& map, S x, const ClosureOptions& opt, int& iterations, double& residual) {
   using D = Dual<S, 1>;
   int extra = 2;
+  double previous = std::numeric_limits<double>::infinity();
   for (iterations = 1; iterations <= opt.max_iterations; ++iterations) {
     D xd(x);
     xd.d[0] = S(1.0);
@@ -185,7 +187,13 @@ S solve_fixed_point(const char* what, Map&& map, S x, const ClosureOptions& opt,
       throw RunError(std::string(what) + ": the iteration produced a non-finite value after " +
                      std::to_string(iterations) + " iterations");
     x = next;
-    if (residual <= opt.tolerance && extra-- <= 0) return x;
+    // Converged: the change is below the tolerance, or it stopped shrinking
+    // at round-off (the exact far-wake sums are adaptive quadratures, not
+    // smooth below about 1e-13, so Newton can stall just above a tight
+    // tolerance); then two more steps for the derivatives.
+    const bool stalled = residual < 1e-11 && residual >= 0.5 * previous;
+    if ((residual <= opt.tolerance || stalled || extra < 2) && extra-- <= 0) return x;
+    previous = residual;
   }
   throw RunError(std::string(what) + ": did not converge in " + std::to_string(opt.max_iterations) +
                  " iterations (last relative change " + std::to_string(residual) + ")");

@@ -47,6 +47,11 @@ class KITEWAKE_API DaeIntegrator {
   // time and the cause when the step size falls below min_step.
   double advance(double& t, std::vector<double>& x, std::vector<double>& z, double& h_try) const;
 
+  // One Radau IIA step of exactly h from (t, x, z), without error control
+  // (convergence studies); false if its Newton iteration fails.
+  bool fixed_step(double t, double h, const std::vector<double>& x, const std::vector<double>& z,
+                  std::vector<double>& x_out, std::vector<double>& z_out) const;
+
   // The residual of F for inspection (e.g. constraint rows).
   std::vector<double> residual(double t, std::span<const double> xdot, std::span<const double> x,
                                std::span<const double> z) const;
@@ -58,8 +63,6 @@ class KITEWAKE_API DaeIntegrator {
                         int max_iterations) const;
   double weight(double y) const;
   bool newton_converged(double scale, double previous) const;
-  bool radau_step(double t, double h, const std::vector<double>& x, const std::vector<double>& z,
-                  std::vector<double>& x_out, std::vector<double>& z_out) const;
   void jacobians(double t, std::span<const double> xdot, std::span<const double> x, std::span<const double> z,
                  std::vector<double>& Fxdot, std::vector<double>& Fx, std::vector<double>& Fz) const;
 

@@ -3,7 +3,12 @@
 // registry holds, so a new plugin gets the checks for free.
 //
 // Every plugin: a well-formed parameter spec; constructs from its defaults
-// (and the examples of required keys).
+// (and the examples of required keys). Models are checked at several
+// parameter sets: the defaults, each other choice of every enumeration and
+// boolean (one at a time), and for wakes the time parameters (unit s) at
+// staggered finite values, so that every form (near-wake cut-off, loops,
+// dipoles) is evaluated; a derivative check covers every pair of input
+// chunks of the Hessian and its symmetry.
 // Wake (element face), convection, dynamics, steady wake: finite outputs,
 // determinism, agreement of double / Dual1 / Dual2 values, first derivatives
 // against finite differences, second derivatives against finite differences
@@ -15,16 +20,23 @@
 // The `kitewake-conformance` executable runs the kit; plugin authors can also
 // call register_conformance_tests() from their own GoogleTest main.
 
+#include <set>
 #include <string>
 #include <vector>
 
 #include "kitewake/core/export.hpp"
+#include "kitewake/interfaces/wake_model.hpp"
 #include "kitewake/plugin/registry.hpp"
 
 namespace kitewake::testing {
 
 // The parameters a plugin gets from its spec's defaults and examples alone.
 KITEWAKE_API Parameters example_parameters(const ParameterSpec& spec, const PluginRegistry& registry);
+
+// The element forms (loop, dipole, ignored) the element-wake checks reach for
+// this plugin, over its parameter variants and the sampled element ages:
+// what a plugin's own test can assert to know each of its branches is checked.
+std::set<ElementForm> element_forms_sampled(const PluginRegistry& registry, const PluginRecord& record);
 
 // Registers GoogleTest cases "<kind>/<plugin>.<check>" for every plugin in
 // `registry` whose name is in `only` (all if empty). The registry must outlive

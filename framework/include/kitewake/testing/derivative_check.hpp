@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <span>
 #include <string>
 #include <vector>
@@ -23,14 +24,15 @@ struct DerivativeCheckOptions {
   double jacobian_rtol = 1e-5;    // against finite differences, relative to the row's scale
   double hessian_rtol = 1e-4;
   double fd_step = 1e-6;          // relative step, times max(1, |x_j|)
-  bool check_hessian = true;
-  int max_hessian_chunks = 4;     // limit the chunk pairs of a wide input
+  double symmetry_rtol = 1e-8;    // AD Hessian against its transpose (round-off of iterated solves)
+  bool check_hessian = true;      // every chunk pair of inputs, however wide
 };
 
 struct DerivativeReport {
   std::vector<std::string> failures;  // empty: all agree
   double max_jacobian_error = 0;      // relative, worst entry
   double max_hessian_error = 0;
+  double max_asymmetry = 0;           // relative, worst |H_ij - H_ji|
   bool ok() const { return failures.empty(); }
 };
 
@@ -38,6 +40,13 @@ namespace detail {
 
 inline double rel_err(double a, double b, double scale) {
   return std::abs(a - b) / std::max(scale, 1e-300);
+}
+
+// A number with its significant digits, for messages.
+inline std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
 }
 
 template <class F>
@@ -129,11 +138,15 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
   }
   if (!opt.check_hessian) return rep;
 
-  // Second derivatives by Dual2: outer seeds chunk A, inner seeds chunk B.
+  // Second derivatives by Dual2: outer seeds chunk A, inner seeds chunk B,
+  // for every pair of chunks, so every entry H_ij is computed twice (as
+  // (i, j) and (j, i)); the full Hessian of each output is kept for the
+  // symmetry check.
   const int chunks = (n + kDualDirections - 1) / kDualDirections;
-  int pairs = 0;
-  for (int a = 0; a < chunks && pairs < opt.max_hessian_chunks; ++a) {
-    for (int b = 0; b < chunks && pairs < opt.max_hessian_chunks; ++b, ++pairs) {
+  std::vector<std::vector<double>> H(m, std::vector<double>(static_cast<std::size_t>(n) * n, 0.0));
+  std::vector<double> hessian_scale(m, 0.0);
+  for (int a = 0; a < chunks; ++a) {
+    for (int b = 0; b < chunks; ++b) {
       const int A0 = a * kDualDirections, B0 = b * kDualDirections;
       std::vector<Dual2> xd(n);
       for (int i = 0; i < n; ++i) {
@@ -158,9 +171,11 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
           double scale = 1e-4 * row_scale[r] / std::max(1.0, std::abs(x[i]));
           for (std::size_t j = 0; j < gp[r].size(); ++j)
             scale = std::max({scale, std::abs(y2[r].d[i - A0].d[j]), std::abs(gp[r][j] - gm[r][j]) / (2 * h)});
+          hessian_scale[r] = std::max(hessian_scale[r], scale);
           for (std::size_t j = 0; j < gp[r].size(); ++j) {
             const double ad = y2[r].d[i - A0].d[j];
             const double fd = (gp[r][j] - gm[r][j]) / (2 * h);
+            H[r][static_cast<std::size_t>(i) * n + B0 + j] = ad;
             const double e = detail::rel_err(ad, fd, scale);
             rep.max_hessian_error = std::max(rep.max_hessian_error, e);
             if (!std::isfinite(ad) || e > opt.hessian_rtol)
@@ -175,6 +190,20 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
       }
     }
   }
+  // Symmetry: the outer and inner seeds of Dual2 are different code paths
+  // through the plugin's arithmetic; a term differentiated in one and not the
+  // other shows up here even where finite differences are too noisy.
+  for (std::size_t r = 0; r < m; ++r)
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        const double hij = H[r][static_cast<std::size_t>(i) * n + j], hji = H[r][static_cast<std::size_t>(j) * n + i];
+        const double e = detail::rel_err(hij, hji, std::max(hessian_scale[r], 1e-300));
+        rep.max_asymmetry = std::max(rep.max_asymmetry, e);
+        if (e > opt.symmetry_rtol)
+          fail("d2 output " + std::to_string(r) + ": d input " + std::to_string(i) + " d input " + std::to_string(j) +
+               " = " + detail::num(hij) + " but d input " + std::to_string(j) + " d input " + std::to_string(i) +
+               " = " + detail::num(hji) + " (the Hessian is not symmetric; scale " + detail::num(hessian_scale[r]) + ")");
+      }
   return rep;
 }
 

@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""check_simulate.py CHECK OUT_DIR BOUND: figures of `kitewake simulate` runs.
+
+CHECK `symmetry`: the dual kite on its circular orbit (periodic_orbit mode).
+Wing 2 flies wing 1's path half a period later, so the two wings' mean
+induced velocities, pitot velocities, loads and airspeeds in summary.json
+must agree. BOUND: the largest relative difference, each mean relative to the
+largest mean of its kind (velocities, forces, airspeeds).
+
+CHECK `buildup`: the wake marched from a vortex-free start (wake_buildup
+mode) against the periodic wake over the last period: summary.json's
+last_period_max_difference_over_wind at most BOUND.
+
+CHECK `marching` OUT_DIR BOUND DURATION: the DAE integrated with its wake
+(time_marching mode): status ok, the run reached DURATION (s), one element
+per wing and wake step, and the largest tether-length drift at most BOUND (m).
+
+Every number read must be finite; a missing file or key fails.
+"""
+import json
+import math
+import os
+import sys
+
+
+def load(out_dir):
+    path = os.path.join(out_dir, "summary.json")
+    with open(path) as f:
+        return json.load(f)
+
+
+def finite(name, v):
+    if not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise SystemExit(f"{name} = {v!r} is not a finite number")
+    return v
+
+
+def symmetry(out_dir, bound):
+    s = load(out_dir)
+    w1, w2 = s["wing1"], s["wing2"]
+    if set(w1) != set(w2) or not w1:
+        raise SystemExit("the two wings report different keys")
+    groups = {"velocity": [k for k in w1 if "_u_" in k or k.startswith("mean_u_")],
+              "force": [k for k in w1 if k.startswith("mean_F_")],
+              "airspeed": [k for k in w1 if k == "mean_airspeed"]}
+    if any(not g for g in groups.values()):
+        raise SystemExit(f"summary.json lacks some means: {groups}")
+    worst = 0.0
+    for name, keys in groups.items():
+        scale = max(abs(finite(k, w1[k])) for k in keys)
+        for k in keys:
+            d = abs(finite(k, w1[k]) - finite(k, w2[k])) / scale
+            print(f"{k:18s} wing 1 {w1[k]: .12g}  wing 2 {w2[k]: .12g}  relative difference {d:.2e}")
+            worst = max(worst, d)
+    print(f"largest relative difference {worst:.2e} (bound {bound:.1e})")
+    return 0 if worst <= bound else 1
+
+
+def buildup(out_dir, bound):
+    s = load(out_dir)
+    d = finite("last_period_max_difference_over_wind", s["last_period_max_difference_over_wind"])
+    m = finite("last_period_max_difference_mps", s["last_period_max_difference_mps"])
+    print(f"last period: marched against periodic wake {m:.4g} m/s, {d:.4g} of |u_inf| (bound {bound})")
+    return 0 if 0 < d <= bound else 1
+
+
+def marching(out_dir, bound, duration):
+    s = load(out_dir)
+    t, step = finite("final_time_s", s["final_time_s"]), finite("wake_step_s", s["wake_step_s"])
+    drift = finite("max_constraint_drift_m", s["max_constraint_drift_m"])
+    expected = round(t / step)
+    print(f"status {s['status']}, {t} s, {s['elements']} elements (expected {expected}), drift {drift:.3g} m "
+          f"(bound {bound})")
+    reached = abs(t - duration) <= 1e-9 * duration
+    return 0 if s["status"] == "ok" and reached and s["elements"] == expected and drift <= bound else 1
+
+
+def main():
+    check, out_dir, bound = sys.argv[1], sys.argv[2], float(sys.argv[3])
+    if check == "marching":
+        return marching(out_dir, bound, float(sys.argv[4]))
+    return {"symmetry": symmetry, "buildup": buildup}[check](out_dir, bound)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
