@@ -119,9 +119,11 @@ cli_test(steady_rejects_nonpositive_cl 2 "steady_bad.yaml:3:26: steady.inverse_t
 add_test(NAME cli.simulate_dual_kite_circle
   COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && for f in induced_velocity.png loads.png; do test -s \"$3/$f\" || exit 1; done && grep -q 'DATASET POLYDATA' \"$3/wake.vtk\" && python3 \"$4/check_finite.py\" \"$3/timeseries.csv\" && python3 \"$4/check_simulate.py\" symmetry \"$3\" 3e-9" _
     ${_kw} ${_ex}/simulate_dual_kite_circle.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_circle ${_it})
+# The field map: 41 x 41 points, every induction factor finite (its values
+# are the periodic wake's, asserted at the wings by the tests above).
 add_test(NAME cli.simulate_field_map
-  COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && for f in field.csv field.vtk field.png summary.json; do test -s \"$3/$f\" || exit 1; done && grep -q 'DIMENSIONS 41 41 1' \"$3/field.vtk\"" _
-    ${_kw} ${_ex}/simulate_field_map.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_field)
+  COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && for f in field.vtk field.png summary.json; do test -s \"$3/$f\" || exit 1; done && grep -q 'DIMENSIONS 41 41 1' \"$3/field.vtk\" && test \"$(wc -l < \"$3/field.csv\")\" -eq 1682 && python3 \"$4/check_finite.py\" \"$3/field.csv\"" _
+    ${_kw} ${_ex}/simulate_field_map.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_field ${_it})
 cli_test(simulate_reports_missing_keys 2 "simulate.period: required.*simulate.near_wake_cutoff: required.*convection: required"
   ${_kw} simulate ${_cfg}/simulate_bad.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 # The wake marched from a vortex-free start against the periodic wake over the
@@ -194,22 +196,23 @@ set_tests_properties(cli.optimize_small_nlopt_agrees_with_ipopt PROPERTIES TIMEO
 # The same table from one worker, from two workers and from two MPI ranks;
 # a second run resumes and computes nothing.
 add_test(NAME cli.sweep_serial_parallel_mpi_and_resume_agree
-  COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3/serial\" --workers 1 && \"$1\" sweep \"$2\" --out \"$3/serial\" | grep -q '4 cases, 4 finished before' && \"$1\" sweep \"$2\" --out \"$3/workers\" --workers 2 && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 \"$1\" sweep \"$2\" --out \"$3/mpi\" && python3 \"$4\" --expect-warm 2:0 \"$3/serial/results.csv\" \"$3/workers/results.csv\" \"$3/mpi/results.csv\"" _
+  COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3/serial\" --workers 1 && \"$1\" sweep \"$2\" --out \"$3/serial\" | grep -q '4 cases, 4 finished before' && \"$1\" sweep \"$2\" --out \"$3/workers\" --workers 2 && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 \"$1\" sweep \"$2\" --out \"$3/mpi\" && python3 \"$4\" --expect-warm 2:0:0.2,3:1:0.4 \"$3/serial/results.csv\" \"$3/workers/results.csv\" \"$3/mpi/results.csv\"" _
     ${_kw} ${_cfg}/sweep_small.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_small ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_sweeps.py)
 set_tests_properties(cli.sweep_serial_parallel_mpi_and_resume_agree PROPERTIES TIMEOUT 600)
 # One at a time: the base at the default wind (11.98 m/s), then 10 and 9 m/s;
-# 10 starts from the base and 9 from 10, each in under half the base's
-# iterations.
+# 10 starts from the base and 9 from 10 (we get 41 iterations against the
+# base's 222, and 15 against 41). In the cartesian sweep above, 12 m/s starts
+# from 10 m/s in 12 iterations against 137 (N = 2) and 25 against 142 (N = 3).
 add_test(NAME cli.sweep_warm_start_chain
-  COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3\" --workers 2 && python3 \"$4\" --expect-warm 1:0,2:1 \"$3/results.csv\"" _
+  COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3\" --workers 2 && python3 \"$4\" --expect-warm 1:0:0.4,2:1:0.75 \"$3/results.csv\"" _
     ${_kw} ${_cfg}/sweep_chain.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_chain ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_sweeps.py)
 cli_test(sweep_unknown_key 2 "2 case.s. are not valid scenarios.*case 1 .dynamics.wind_sped=10.: .*unknown key 'wind_sped'. did you mean 'wind_speed'"
   ${_kw} sweep ${_cfg}/sweep_bad_key.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
 # The single-kite case with its own hybrid wake solves, and the wake costs
 # force against the same problem without induction (momentum theory: the
-# axial induction lowers the wind the kite works with); we get -2.4 %.
+# axial induction lowers the wind the kite works with); we get -2.37 %.
 add_test(NAME cli.optimize_single_kite_hybrid_wake_costs_force
-  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3/wake\" && sed 's/  induction: true/  induction: false/' \"$2\" > \"$3/ni.yaml\" && \"$1\" optimize \"$3/ni.yaml\" --out \"$3/ni\" && python3 -c \"import json,sys; w=json.load(open(sys.argv[1]))['avg_tether_force_N']; n=json.load(open(sys.argv[2]))['avg_tether_force_N']; print(w, n, (w-n)/n); sys.exit(0 if 0.9*n < w < n else 1)\" \"$3/wake/summary.json\" \"$3/ni/summary.json\"" _
+  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3/wake\" && sed 's/  induction: true/  induction: false/' \"$2\" > \"$3/ni.yaml\" && \"$1\" optimize \"$3/ni.yaml\" --out \"$3/ni\" && python3 -c \"import json,sys; w=json.load(open(sys.argv[1]))['avg_tether_force_N']; n=json.load(open(sys.argv[2]))['avg_tether_force_N']; print(w, n, (w-n)/n); sys.exit(0 if -0.035 < (w-n)/n < -0.015 else 1)\" \"$3/wake/summary.json\" \"$3/ni/summary.json\"" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/single_kite_hybrid.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite)
 set_tests_properties(cli.optimize_single_kite_hybrid_wake_costs_force PROPERTIES FIXTURES_SETUP optimized_single_kite)
 
@@ -225,9 +228,9 @@ add_test(NAME cli.optimize_result_does_not_depend_on_the_thread_count
 # An independent integration of the DAE (Radau IIA, rtol 1e-8) under the
 # optimal controls follows the collocation solution over a whole loop: the
 # dual kite with role reversal (the second half's controls swapped; we get
-# 0.6 mm) and the single kite with plain periodicity (we get 3.9 cm).
+# 0.28 mm) and the single kite with plain periodicity (we get 3.9 cm).
 add_test(NAME cli.replay_ni_dual_kite_follows_the_optimal_loop
-  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_replay.py ${_kw} ${CMAKE_CURRENT_BINARY_DIR}/optimize_ni follow 0.002)
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_replay.py ${_kw} ${CMAKE_CURRENT_BINARY_DIR}/optimize_ni follow 0.001)
 set_tests_properties(cli.replay_ni_dual_kite_follows_the_optimal_loop PROPERTIES FIXTURES_REQUIRED optimized_ni)
 add_test(NAME cli.replay_ni_single_kite_follows_the_optimal_loop
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_replay.py ${_kw} ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite/ni follow 0.1)

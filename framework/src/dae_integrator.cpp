@@ -166,8 +166,9 @@ bool DaeIntegrator::fixed_step(double t, double h, const std::vector<double>& x,
     Y += d;
     double scale = 0;
     for (std::size_t k = 0; k < N; ++k) scale = std::max(scale, std::abs(d[k]) / weight(Y[k]));
-    // Converged (or stalled at round-off inside the tolerance) first: only an
-    // update that grows while still outside it means divergence.
+    // A simplified Newton iteration that grows its update diverges: give up
+    // at once so that the step is retried smaller.
+    if (it > 1 && scale > previous) return false;
     if (newton_converged(scale, previous)) {
       x_out.assign(nx_, 0.0);
       for (std::size_t k = 0; k < nx_; ++k) {
@@ -178,9 +179,6 @@ bool DaeIntegrator::fixed_step(double t, double h, const std::vector<double>& x,
       z_out.assign(Y.data() + 2 * m + nx_, Y.data() + 3 * m);
       return true;
     }
-    // A simplified Newton iteration that grows its update diverges: give up
-    // at once so that the step is retried smaller.
-    if (it > 1 && scale > previous) return false;
     previous = scale;
   }
   return false;

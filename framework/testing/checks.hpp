@@ -40,7 +40,7 @@ std::shared_ptr<Component> create_variant(const PluginRegistry& registry, const 
 // Runs `check` on the plugin built at each variant (labelled in failures);
 // variants the plugin's constructor rejects are noted and skipped.
 void for_each_variant(const PluginRegistry& registry, const PluginRecord& record,
-                      const std::function<void(const Component&, const std::string&)>& check);
+                      const std::function<void(const Component&, const ParameterVariant&)>& check);
 
 // Fails the current test with the report's failures, if any.
 void expect_ok(const DerivativeReport& report, const std::string& where);

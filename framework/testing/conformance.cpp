@@ -40,9 +40,6 @@ namespace detail {
 std::vector<ParameterVariant> parameter_variants(const PluginRecord& record) {
   const ParameterSpec& spec = record.descriptor.spec;
   std::vector<ParameterVariant> v{{"default parameters", {}}};
-  // Solvers are checked on problems some of their algorithms cannot take
-  // (equality constraints); their options are not varied.
-  if (record.descriptor.kind == ComponentKind::solver) return v;
   for (const auto& d : spec.entries()) {
     if (d.type == ParamType::enumeration) {
       for (const auto& choice : d.choices)
@@ -76,7 +73,7 @@ std::shared_ptr<Component> create_variant(const PluginRegistry& registry, const 
 }
 
 void for_each_variant(const PluginRegistry& registry, const PluginRecord& record,
-                      const std::function<void(const Component&, const std::string&)>& check) {
+                      const std::function<void(const Component&, const ParameterVariant&)>& check) {
   for (const auto& variant : parameter_variants(record)) {
     std::shared_ptr<Component> c;
     try {
@@ -89,7 +86,7 @@ void for_each_variant(const PluginRegistry& registry, const PluginRecord& record
       continue;
     }
     SCOPED_TRACE(variant.label);
-    check(*c, variant.label);
+    check(*c, variant);
   }
 }
 

@@ -1,9 +1,11 @@
 // Conformance checks for NLP-backend plugins: published and closed-form optima.
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "checks.hpp"
+#include "kitewake/core/error.hpp"
 #include "kitewake/interfaces/nlp_backend.hpp"
 
 namespace kitewake::testing::detail {
@@ -112,9 +114,23 @@ class SmallProblem : public NlpProblem {
   SparsityPattern jac_;
 };
 
-std::shared_ptr<const NlpBackend> backend(const PluginRegistry& reg, const PluginRecord& r) {
-  auto c = create_example(reg, r);
-  return std::dynamic_pointer_cast<const NlpBackend>(c);
+// Solves `p` with the backend built at `variant`. A variant other than the
+// defaults may refuse a problem it cannot take with an InputError (NLopt's
+// CCSAQ and MMA take no equality constraints): noted, and not checked.
+bool solve_at(const Component& c, const ParameterVariant& variant, NlpProblem& p, NlpResult& res) {
+  auto* b = dynamic_cast<const NlpBackend*>(&c);
+  if (!b) {
+    ADD_FAILURE() << "not an NLP backend";
+    return false;
+  }
+  try {
+    res = b->solve(p);
+    return true;
+  } catch (const InputError& e) {
+    if (variant.overrides.empty()) ADD_FAILURE() << "the defaults refuse the problem: " << e.what();
+    else std::printf("[ note ] not checked at %s: %s\n", variant.label.c_str(), e.what());
+    return false;
+  }
 }
 
 }  // namespace
@@ -124,44 +140,50 @@ void register_solver_checks(const PluginRegistry& registry, const PluginRecord& 
   const PluginRecord* r = &record;
   const PluginRegistry* reg = &registry;
   add_test(suite, "hock_schittkowski_71_published_optimum", [r, reg] {
-    auto b = backend(*reg, *r);
-    ASSERT_TRUE(b);
-    Hs071 p;
-    const NlpResult res = b->solve(p);
-    ASSERT_TRUE(converged(res.status)) << to_string(res.status) << " (" << res.solver_status << ")";
-    EXPECT_NEAR(res.objective, 17.0140173, 1e-6);
-    ASSERT_EQ(res.x.size(), 4u);
-    EXPECT_NEAR(res.x[0], 1.0, 1e-5);
-    EXPECT_NEAR(res.x[1], 4.7429994, 1e-5);
-    EXPECT_NEAR(res.x[2], 3.8211503, 1e-5);
-    EXPECT_NEAR(res.x[3], 1.3794082, 1e-5);
-    EXPECT_GT(res.iterations, 0);
+    for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& v) {
+      Hs071 p;
+      NlpResult res;
+      if (!solve_at(c, v, p, res)) return;
+      ASSERT_TRUE(converged(res.status)) << to_string(res.status) << " (" << res.solver_status << ")";
+      EXPECT_NEAR(res.objective, 17.0140173, 1e-6);
+      ASSERT_EQ(res.x.size(), 4u);
+      EXPECT_NEAR(res.x[0], 1.0, 1e-5);
+      EXPECT_NEAR(res.x[1], 4.7429994, 1e-5);
+      EXPECT_NEAR(res.x[2], 3.8211503, 1e-5);
+      EXPECT_NEAR(res.x[3], 1.3794082, 1e-5);
+      EXPECT_GT(res.iterations, 0);
+    });
   });
   add_test(suite, "equality_constrained_quadratic_closed_form", [r, reg] {
-    auto b = backend(*reg, *r);
-    ASSERT_TRUE(b);
-    SmallProblem p(false, false);
-    const NlpResult res = b->solve(p);
-    ASSERT_TRUE(converged(res.status)) << to_string(res.status) << " (" << res.solver_status << ")";
-    EXPECT_NEAR(res.x[0], 0.0, 1e-6);
-    EXPECT_NEAR(res.x[1], 1.0, 1e-6);
-    EXPECT_NEAR(res.objective, 2.0, 1e-6);
+    for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& v) {
+      SmallProblem p(false, false);
+      NlpResult res;
+      if (!solve_at(c, v, p, res)) return;
+      ASSERT_TRUE(converged(res.status)) << to_string(res.status) << " (" << res.solver_status << ")";
+      EXPECT_NEAR(res.x[0], 0.0, 1e-6);
+      EXPECT_NEAR(res.x[1], 1.0, 1e-6);
+      EXPECT_NEAR(res.objective, 2.0, 1e-6);
+    });
   });
   add_test(suite, "infeasible_problem_is_not_reported_solved", [r, reg] {
-    auto b = backend(*reg, *r);
-    ASSERT_TRUE(b);
-    SmallProblem p(true, false);
-    const NlpResult res = b->solve(p);
-    EXPECT_FALSE(converged(res.status)) << res.solver_status;
-    EXPECT_EQ(res.x.size(), 2u) << "the last iterate is returned";
+    for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& v) {
+      SmallProblem p(true, false);
+      NlpResult res;
+      if (!solve_at(c, v, p, res)) return;
+      EXPECT_FALSE(converged(res.status)) << res.solver_status;
+      EXPECT_EQ(res.x.size(), 2u) << "the last iterate is returned";
+    });
   });
   add_test(suite, "failed_evaluation_is_a_status_not_a_crash", [r, reg] {
-    auto b = backend(*reg, *r);
-    ASSERT_TRUE(b);
-    SmallProblem p(false, true);
-    NlpResult res;
-    EXPECT_NO_THROW(res = b->solve(p));
-    EXPECT_FALSE(converged(res.status)) << res.solver_status;
+    for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& v) {
+      SmallProblem p(false, true);
+      NlpResult res;
+      bool solved = false;
+      EXPECT_NO_THROW(solved = solve_at(c, v, p, res));
+      if (solved) {
+        EXPECT_FALSE(converged(res.status)) << res.solver_status;
+      }
+    });
   });
 }
 

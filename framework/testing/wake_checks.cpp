@@ -115,7 +115,8 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
   if (!face) return;
   if (*face == WakeFace::steady) {
     add_test(suite, "steady_induction_scalar_types_and_derivatives", [r, reg, name] {
-      for_each_variant(*reg, *r, [&](const Component& c, const std::string& variant) {
+      for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& v) {
+        const std::string& variant = v.label;
         auto* m = dynamic_cast<const SteadyWakeModel*>(&c);
         ASSERT_TRUE(m);
         auto g = rng_for(name, "steady");
@@ -131,7 +132,8 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
 
   add_test(suite, "element_velocity_scalar_types_and_derivatives", [r, reg, name] {
     std::set<ElementForm> forms;
-    for_each_variant(*reg, *r, [&](const Component& c, const std::string& variant) {
+    for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& v) {
+        const std::string& variant = v.label;
       auto* m = dynamic_cast<const ElementWakeModel*>(&c);
       ASSERT_TRUE(m);
       auto g = rng_for(name, "element_velocity");
@@ -154,7 +156,8 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
 
   add_test(suite, "ignored_elements_induce_nothing", [r, reg] {
     int evaluated = 0;
-    for_each_variant(*reg, *r, [&](const Component& c, const std::string& variant) {
+    for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& v) {
+        const std::string& variant = v.label;
       auto* m = dynamic_cast<const ElementWakeModel*>(&c);
       ASSERT_TRUE(m);
       auto g = rng_for(r->descriptor.name, "ignored");
@@ -175,7 +178,8 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
   });
 
   add_test(suite, "shedding_scalar_types_and_derivatives", [r, reg, name] {
-    for_each_variant(*reg, *r, [&](const Component& c, const std::string& variant) {
+    for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& v) {
+        const std::string& variant = v.label;
       auto* m = dynamic_cast<const ElementWakeModel*>(&c);
       ASSERT_TRUE(m);
       auto g = rng_for(name, "shedding");

@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""compare_sweeps.py [--expect-warm C:P,...] A/results.csv B/results.csv ...: the same table.
+"""compare_sweeps.py [--expect-warm C:P:R,...] A/results.csv B/results.csv ...: the same table.
 
 Rows must agree in every column but timings and iteration counts (which
 depend on the thread count); numbers to a relative 1e-6. With --expect-warm,
 case C of the first table must have been warm-started from case P and have
-taken fewer than half of P's iterations (P itself ran the whole homotopy).
+taken at most R times P's iterations (the CMake file gives the measured
+ratios beside the bounds).
 """
 import csv
 import sys
@@ -26,16 +27,17 @@ def main():
     args = sys.argv[1:]
     warm = []
     if args and args[0] == "--expect-warm":
-        warm = [tuple(int(x) for x in pair.split(":")) for pair in args[1].split(",")]
+        warm = [(int(c), int(p), float(r)) for c, p, r in (pair.split(":") for pair in args[1].split(","))]
         args = args[2:]
     ref = rows(args[0])
-    for c, p in warm:
+    for c, p, ratio in warm:
         r, q = ref[c], ref[p]
-        if r["warm_start"] != f"case {p}" or not int(r["iterations"]) < int(q["iterations"]) / 2:
+        if r["warm_start"] != f"case {p}" or not int(r["iterations"]) <= ratio * int(q["iterations"]):
             print(f"case {c}: warm start '{r['warm_start']}', {r['iterations']} iterations against case {p}'s "
-                  f"{q['iterations']}; expected a warm start from case {p} in under half as many")
+                  f"{q['iterations']}; expected a warm start from case {p} in at most {ratio} times as many")
             return 1
-        print(f"case {c}: warm-started from case {p}, {r['iterations']} iterations against {q['iterations']}")
+        print(f"case {c}: warm-started from case {p}, {r['iterations']} iterations against {q['iterations']} "
+              f"(bound {ratio}x)")
     for other in args[1:]:
         t = rows(other)
         if len(t) != len(ref):

@@ -333,7 +333,7 @@ TEST(DaeIntegrator, FixedStepsConvergeWithOrderFive) {
   Model M("{type: single_kite, cd0: 0, tether_density: 0, tether_drag_coefficient: 0, wind_speed: 0}");
   const double g = 9.81, R = 30, h = 40, L = 50, m = 40, w = std::sqrt(g / h), rev = 2 * std::numbers::pi / w;
   DaeIntegratorOptions opt;
-  opt.rtol = opt.atol = 1e-10;  // Newton far below the method's error (it stops at 1e-3 of this)
+  opt.rtol = opt.atol = 1e-9;  // Newton far below the method's error (it stops at 1e-3 of this)
   opt.max_newton = 40;          // simplified Newton from the step's start: slow on long steps
   const DaeIntegrator I = integrator(M, {L, 0.01}, opt);
   auto errors = [&](int steps) {

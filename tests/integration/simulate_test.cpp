@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "kitewake/commands/probe.hpp"
 #include "kitewake/commands/simulate.hpp"
 #include "kitewake/io/csv.hpp"
 #include "kitewake/config/yaml_config.hpp"
@@ -18,6 +19,7 @@
 #include "kitewake/sim/periodic_wake.hpp"
 #include "components.hpp"
 #include "test_files.hpp"
+#include "test_paths.hpp"
 
 using namespace kitewake;
 using V = Vec3<double>;
@@ -124,7 +126,7 @@ TEST(WakeBuildup, MarchedWakeConvergesToThePeriodicWakeWithSecondOrder) {
   const double e1 = difference(96), e2 = difference(192);
   std::printf("marched vs periodic at the wing: %.3e m/s (96 steps), %.3e m/s (192 steps)\n", e1, e2);
   EXPECT_NEAR(e1 / e2, 4.0, 0.4);
-  EXPECT_LT(e2, 2e-3);
+  EXPECT_LT(e2, 4e-4);  // we measured 1.7e-4 m/s
 }
 
 TEST(WakeBuildup, FarConvectionSettlesNearThePeriodicFixedPoint) {
@@ -207,4 +209,63 @@ TEST(TimeMarching, KiteAtRestConvergesToThePeriodicWakeOfItsOrbitWithSecondOrder
   EXPECT_NEAR(d12 / d23, 4.0, 0.6);
   EXPECT_LT(norm(limit - ref), 1e-4 * norm(ref));
   EXPECT_LT(norm(u3 - ref), 2e-4 * norm(ref));
+}
+
+TEST(Examples, ProbeCircleAgreesWithTheWakeMarchedFromAVortexFreeStart) {
+  // models/examples/probe_circle.yaml (hybrid wake of a wing on a circle,
+  // adaptive quadrature of Eq. 18-19 over 6.5 periods of history) against an
+  // independent method: the wake marched from a vortex-free start over the
+  // same 6.5 periods (MarchedWake: one element per step, the midpoint rule in
+  // the wake age) at the example's field points. The example's file, with
+  // four changes that make the two hold the same wake: `free` convection
+  // (`far` would make the build-up's early elements move differently), the
+  // wing's own view (`observer: own`: both apply the near-wake cutoff), and
+  // the time at the end of the history; and a tight quadrature tolerance.
+  const std::string ex = std::string(test_paths::source_dir) + "/models/examples/";
+  std::ifstream in(ex + "probe_circle.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  auto replace = [&](const std::string& a, const std::string& b) {
+    ASSERT_NE(text.find(a), std::string::npos) << a;
+    text.replace(text.find(a), a.size(), b);
+  };
+  // 6.5 periods exactly (the example's 68.07 s rounds it), so that the march
+  // ends at the probe's time.
+  const double P = 10.471975512, history = 6.5 * P;
+  replace("convection: far", "convection: free");
+  replace("  history: 68.07", fmt::format("  history: {}", history));
+  replace("  time: 0\n", fmt::format("  time: {}\n  observer: own\n", history));
+  replace("  tolerance: 1.0e-5", "  tolerance: 1.0e-10");
+  replace("trajectory: circle_trajectory.csv", "trajectory: " + ex + "circle_trajectory.csv");
+  const auto sc = load_scenario(write("probe_circle_free.yaml", text));
+  const CsvTable pts_csv = CsvTable::read(ex + "probe_points.csv", {"x", "y", "z"});
+  std::vector<V> pts;
+  for (std::size_t i = 0; i < pts_csv.rows(); ++i)
+    pts.push_back({pts_csv.number(i, "x"), pts_csv.number(i, "y"), pts_csv.number(i, "z")});
+  const auto probe = probe_velocities(sc, pts);
+
+  Components c("wake: {type: hybrid, other_loop_time: 10.47}\nconvection: free\n");
+  PeriodicWing wing{PrescribedTrajectory::from_csv(ex + "circle_trajectory.csv", P), WingInfo{"wing", 44.72, 10, 0.749}};
+  wing.trajectory.set_anchor(V{-400, 0, 0});
+  auto worst = [&](int steps_per_period) {
+    const double dt = P / steps_per_period;
+    WakeMarcher m({wing}, c.wake, c.conv, V{12, 0, 0}, 0.5, dt);
+    for (int k = 0; k < 13 * steps_per_period / 2; ++k) m.step();
+    EXPECT_NEAR(m.time(), history, 1e-9);
+    double w = 0, scale = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      w = std::max(w, norm(m.induced_velocity(pts[i], 0) - probe[i]));
+      scale = std::max(scale, norm(probe[i]));
+    }
+    return std::pair{w, scale};
+  };
+  // 6.5 periods of 96, 192 and 384 steps. The differences fall (we measured
+  // 1.5e-4, 2.0e-5 and 8.1e-6 m/s of 0.86 m/s: ratios 7.2 and 2.5, the
+  // midpoint rule's O(dt^2) and smaller terms of either sign; not a clean order).
+  const auto [e1, scale] = worst(96);
+  const double e2 = worst(192).first, e3 = worst(384).first;
+  std::printf("probe example against the marched wake: %.3e / %.3e / %.3e m/s (96 / 192 / 384 steps per period) of "
+              "%.3e m/s\n", e1, e2, e3, scale);
+  EXPECT_LT(e2, e1 / 2);
+  EXPECT_LT(e3, e2 / 2);
+  EXPECT_LT(e3, 2e-5 * scale);
 }

@@ -21,15 +21,21 @@ mutations=(
 )
 
 current=""
+# Restores the file and marks it newer than the objects built from the fault
+# (the backup's timestamp predates them: without the touch the restored
+# build would keep the fault).
 restore() {
-  if [ -n "$current" ] && [ -f "$current.mutation-backup" ]; then mv "$current.mutation-backup" "$current"; fi
+  if [ -n "$current" ] && [ -f "$current.mutation-backup" ]; then
+    mv "$current.mutation-backup" "$current"
+    touch "$current"
+  fi
   current=""
 }
 trap 'restore; exit 130' INT TERM
 trap restore EXIT
 
 missed=0
-printf '| fault | file | caught by | result |\n|---|---|---|---|\n' > "$build/mutation_report.md"
+printf '| fault | file | result |\n|---|---|---|\n' > "$build/mutation_report.md"
 for m in "${mutations[@]}"; do
   IFS='|' read -r name file subst regex <<< "$m"
   current="$src/$file"
@@ -44,17 +50,18 @@ for m in "${mutations[@]}"; do
     result="caught by the compiler"
   else
     out=$(ctest --test-dir "$build" -R "$regex" 2>&1)
-    failed=$(printf '%s\n' "$out" | grep -cE '\*\*\*Failed|\(Failed\)' || true)
-    total=$(printf '%s\n' "$out" | sed -nE 's/.*tests passed, ([0-9]+) tests failed out of ([0-9]+).*/\2/p')
-    if [ "${failed:-0}" -gt 0 ]; then
-      result="caught: $failed of ${total:-?} tests fail"
+    # The summary lists each failed test as "  NN - NAME (Failed)".
+    names=$(printf '%s\n' "$out" | sed -nE 's/^[[:space:]]+[0-9]+ - (.*) \(Failed\)$/\1/p')
+    total=$(printf '%s\n' "$out" | sed -nE 's/.*tests failed out of ([0-9]+).*/\1/p')
+    [ -n "$total" ] || total=$(printf '%s\n' "$out" | sed -nE 's/.*tests passed, 0 tests failed out of ([0-9]+).*/\1/p')
+    if [ -n "$names" ]; then
+      result="caught: $(printf '%s\n' "$names" | wc -l) of ${total:-?} named tests fail: $(printf '%s\n' "$names" | paste -sd, - | sed 's/,/, /g')"
     else
-      result="NOT CAUGHT"; missed=1
+      result="NOT CAUGHT (${total:-0} named tests pass)"; missed=1
     fi
-    printf '%s\n' "$out" | grep -E '\*\*\*Failed|\(Failed\)' | sed 's/^/   /'
   fi
   echo "   $result"
-  printf '| %s | `%s` | `%s` | %s |\n' "$name" "$file" "$regex" "$result" >> "$build/mutation_report.md"
+  printf '| %s | `%s` | %s |\n' "$name" "$file" "$result" >> "$build/mutation_report.md"
   restore
 done
 echo "== restoring the build"
