@@ -1,6 +1,9 @@
 #include "kitewake/ocp/block_nlp.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <chrono>
 #include <exception>
 #include <cmath>
 #include <map>
@@ -24,23 +27,31 @@ constexpr int K = kDualDirections;
 std::uint64_t key(int r, int c) { return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(r)) << 32) | static_cast<std::uint32_t>(c); }
 }  // namespace
 
+namespace {
+// One forward-over-reverse sweep (Adjoint1) of a block's Lagrangian Hessian:
+// direction k seeds every nonlinear input of colour 16 s + k. The colours
+// are a distance-2 colouring of the block's Hessian sparsity (no row has two
+// nonzero columns of one colour), so the sweep's (H S)_{i, k} is the single
+// entry H_ij of the column j of that colour.
+struct HessianSweep {
+  struct Entry {
+    int i, j;  // local inputs: row i, column j (an unordered pair of the pattern)
+    int k;     // the direction that carries column j
+  };
+  std::vector<std::vector<int>> seeds;  // per direction: the inputs it seeds
+  std::vector<Entry> entries;
+};
+}  // namespace
+
 // The sparsity of one block object, in its local input numbering.
 struct BlockNlp::BlockShape {
   struct JacEntry {
     int out, in, slot;  // slot: the input's place in its chunk
   };
-  struct HesEntry {
-    int i, j;    // local inputs, i in the inner chunk, j in the outer chunk
-    int sa, sb;  // their slots
-  };
   std::vector<std::vector<int>> jac_chunks;       // active inputs, 16 per chunk
   std::vector<std::vector<JacEntry>> jac_entries;  // per chunk, in chunk order
-  std::vector<std::vector<int>> hes_chunks;       // nonlinear inputs, 16 per chunk
-  struct Pair {
-    int a, b;
-    std::vector<HesEntry> entries;
-  };
-  std::vector<Pair> hes_pairs;
+  std::vector<int> nonlinear;  // inputs with a nonzero Hessian entry (the rest enter as constants)
+  std::vector<HessianSweep> hes_sweeps;
   int n_in = 0, n_out = 0;
 };
 
@@ -91,6 +102,70 @@ std::vector<std::vector<T>> chunks_of(const std::vector<T>& v) {
   for (std::size_t i = 0; i < v.size(); i += K)
     c.emplace_back(v.begin() + i, v.begin() + std::min(v.size(), i + K));
   return c;
+}
+// The forward-over-reverse sweeps of a block's Hessian (`nz`: its sparsity,
+// lower triangle of n x n, over the nonlinear inputs). Symmetry allows a
+// colouring with fewer colours than a plain distance-2 one (which needs at
+// least the densest row's count: 30 for the dual kite's node): the dense
+// columns D (node 0's states, theta, ... in a dynamics block) get a colour
+// each, and the others only need distinct colours among the columns of each
+// of *their* rows. An entry (i, j) is then read from a row outside D at the
+// other end's colour: a D column's colour is unique everywhere, and two
+// columns outside D that share a row outside D differ. D is the k densest
+// columns for the k that needs the fewest colours (dual kite node: 25
+// colours, 2 sweeps, where plain colouring needs 36, 3 sweeps).
+std::vector<HessianSweep> hessian_sweeps(const std::vector<int>& nonlinear, const std::vector<char>& nz, int n) {
+  auto nonzero = [&](int i, int j) { return nz[static_cast<std::size_t>(std::max(i, j)) * n + std::min(i, j)] != 0; };
+  std::vector<int> order = nonlinear;
+  std::vector<int> degree(n, 0);
+  for (int j : nonlinear)
+    for (int i : nonlinear) degree[j] += nonzero(i, j);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return degree[a] > degree[b]; });
+  std::vector<char> dense(n, 0);
+  // Colours the columns outside D greedily, densest first; returns the count.
+  auto colour_rest = [&](std::vector<int>& colour) {
+    int colours = 0;
+    for (int j : order) {
+      if (dense[j]) continue;
+      std::vector<char> taken(static_cast<std::size_t>(colours) + 1, 0);
+      for (int i : nonlinear) {
+        if (dense[i] || !nonzero(i, j)) continue;
+        for (int j2 : nonlinear)
+          if (!dense[j2] && colour[j2] >= 0 && nonzero(i, j2)) taken[static_cast<std::size_t>(colour[j2])] = 1;
+      }
+      int c = 0;
+      while (taken[static_cast<std::size_t>(c)]) ++c;
+      colour[j] = c;
+      colours = std::max(colours, c + 1);
+    }
+    return colours;
+  };
+  std::size_t best_k = 0;
+  int best = -1;
+  for (std::size_t k = 0; k <= order.size(); ++k) {
+    std::fill(dense.begin(), dense.end(), 0);
+    for (std::size_t t = 0; t < k; ++t) dense[order[t]] = 1;
+    std::vector<int> colour(n, -1);
+    const int total = static_cast<int>(k) + colour_rest(colour);
+    if (best < 0 || total < best) best = total, best_k = k;
+  }
+  std::fill(dense.begin(), dense.end(), 0);
+  for (std::size_t t = 0; t < best_k; ++t) dense[order[t]] = 1;
+  std::vector<int> colour(n, -1);
+  const int rest = colour_rest(colour);
+  for (std::size_t t = 0; t < best_k; ++t) colour[order[t]] = rest + static_cast<int>(t);
+  const int colours = rest + static_cast<int>(best_k);
+  std::vector<HessianSweep> sweeps(static_cast<std::size_t>((colours + K - 1) / K));
+  for (auto& sw : sweeps) sw.seeds.resize(K);
+  for (int j : nonlinear) sweeps[static_cast<std::size_t>(colour[j] / K)].seeds[static_cast<std::size_t>(colour[j] % K)].push_back(j);
+  for (std::size_t a = 0; a < nonlinear.size(); ++a)
+    for (std::size_t b = 0; b <= a; ++b) {
+      int row = nonlinear[a], col = nonlinear[b];
+      if (!nonzero(row, col)) continue;
+      if (dense[row]) std::swap(row, col);  // read at a row outside D (or between two D columns)
+      sweeps[static_cast<std::size_t>(colour[col] / K)].entries.push_back({row, col, colour[col] % K});
+    }
+  return sweeps;
 }
 }  // namespace
 
@@ -163,22 +238,8 @@ void BlockNlp::finalize(unsigned seed) {
           if (jac_nz[o * n + ch[k]]) e.push_back({o, ch[k], static_cast<int>(k)});
       shape->jac_entries.push_back(std::move(e));
     }
-    shape->hes_chunks = chunks_of(nonlinear);
-    const int nc = static_cast<int>(shape->hes_chunks.size());
-    for (int a = 0; a < nc; ++a)
-      for (int bb = a; bb < nc; ++bb) {
-        BlockShape::Pair p{a, bb, {}};
-        const auto& A = shape->hes_chunks[a];
-        const auto& B = shape->hes_chunks[bb];
-        for (std::size_t ka = 0; ka < A.size(); ++ka)
-          for (std::size_t kb = 0; kb < B.size(); ++kb) {
-            const int i = A[ka], j = B[kb];
-            if (a == bb && j > i) continue;  // one entry per unordered pair
-            if (hes_nz[std::max(i, j) * n + std::min(i, j)])
-              p.entries.push_back({i, j, static_cast<int>(ka), static_cast<int>(kb)});
-          }
-        if (!p.entries.empty()) shape->hes_pairs.push_back(std::move(p));
-      }
+    shape->nonlinear = nonlinear;
+    shape->hes_sweeps = hessian_sweeps(nonlinear, hes_nz, n);
     inst.shape = shape.get();
     by_block.emplace(inst.block.get(), shape.get());
     shapes_.push_back(std::move(shape));
@@ -203,8 +264,8 @@ void BlockNlp::finalize(unsigned seed) {
         inst.jac_index.push_back(it->second);
         inst.grad_index.push_back(-1);
       }
-    for (const auto& p : s.hes_pairs)
-      for (const auto& e : p.entries) {
+    for (const auto& sw : s.hes_sweeps)
+      for (const auto& e : sw.entries) {
         const int vi = inst.inputs[e.i], vj = inst.inputs[e.j];
         const int r = std::max(vi, vj), c = std::min(vi, vj);
         auto [it, fresh] = hmap.emplace(key(r, c), static_cast<int>(hes_.rows.size()));
@@ -258,14 +319,18 @@ std::vector<double> BlockNlp::to_scaled(std::span<const double> x) const {
   return y;
 }
 
-bool BlockNlp::guarded(const char* what, const std::function<void()>& f) {
+bool BlockNlp::guarded(const char* what, EvaluationTiming::Entry& entry, const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  bool ok = true;
   try {
     f();
-    return true;
   } catch (const std::exception& e) {
     last_error = std::string(what) + ": " + e.what();
-    return false;
+    ok = false;
   }
+  entry.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++entry.calls;
+  return ok;
 }
 
 void BlockNlp::bounds(std::span<double> xl, std::span<double> xu, std::span<double> gl, std::span<double> gu) const {
@@ -318,7 +383,7 @@ void BlockNlp::autoscale_rows(std::span<const double> x) {
 }
 
 bool BlockNlp::objective(std::span<const double> y, double& f) {
-  return guarded("objective", [&] {
+  return guarded("objective", timing_.objective, [&] {
     const auto x = to_si(y);
     f = 0;
     std::vector<double> local, out;
@@ -335,7 +400,7 @@ bool BlockNlp::objective(std::span<const double> y, double& f) {
 }
 
 bool BlockNlp::constraints(std::span<const double> y, std::span<double> g) {
-  return guarded("constraints", [&] {
+  return guarded("constraints", timing_.constraints, [&] {
     const auto x = to_si(y);
     std::vector<double> gs;
     evaluate_si(x, gs);
@@ -382,7 +447,7 @@ void BlockNlp::dual1_passes(const Instance& inst, std::span<const double> x, Sin
 }
 
 bool BlockNlp::jacobian(std::span<const double> y, std::span<double> values) {
-  return guarded("jacobian", [&] {
+  return guarded("jacobian", timing_.jacobian, [&] {
     const auto x = to_si(y);
     parallel_over_instances([&](std::size_t n) {
       const Instance& inst = instances_[n];
@@ -400,7 +465,7 @@ bool BlockNlp::jacobian(std::span<const double> y, std::span<double> values) {
 }
 
 bool BlockNlp::gradient(std::span<const double> y, std::span<double> grad) {
-  return guarded("gradient", [&] {
+  return guarded("gradient", timing_.gradient, [&] {
     const auto x = to_si(y);
     std::fill(grad.begin(), grad.end(), 0.0);
     for (const auto& inst : instances_) {
@@ -417,14 +482,17 @@ bool BlockNlp::gradient(std::span<const double> y, std::span<double> grad) {
 
 bool BlockNlp::hessian(std::span<const double> y, double sigma, std::span<const double> lambda,
                        std::span<double> values) {
-  return guarded("hessian", [&] {
+  return guarded("hessian", timing_.hessian, [&] {
     const auto x = to_si(y);
     parallel_over_instances([&](std::size_t n) {
       thread_local std::vector<double> local, w;
-      thread_local std::vector<Dual2> in, out;
+      thread_local std::vector<Adjoint1> in, out;
+      thread_local std::vector<Dual1> adjoint;
+      thread_local std::vector<char> live;
+      thread_local AdjointTape<Dual1> tape;
       const Instance& inst = instances_[n];
       const BlockShape& s = *inst.shape;
-      if (s.hes_pairs.empty()) return;
+      if (s.hes_sweeps.empty()) return;
       double* slot = hes_sum_.contrib.data() + hes_sum_.offset[n];
       w.resize(s.n_out);
       bool any = false;
@@ -440,18 +508,24 @@ bool BlockNlp::hessian(std::span<const double> y, double sigma, std::span<const 
       gather(inst, x, local);
       in.resize(s.n_in), out.resize(s.n_out);
       int e = 0;
-      for (const auto& p : s.hes_pairs) {
-        const auto& A = s.hes_chunks[p.a];
-        const auto& B = s.hes_chunks[p.b];
-        for (int i = 0; i < s.n_in; ++i) in[i] = Dual2(Dual1(local[i]));
-        for (std::size_t k = 0; k < A.size(); ++k) in[A[k]].v.d[k] = 1.0;
-        for (std::size_t k = 0; k < B.size(); ++k) in[B[k]].d[k] = Dual1(1.0);
-        inst.block->evaluate(std::span<const Dual2>(in), std::span<Dual2>(out));
-        for (const auto& he : p.entries) {
-          double h = 0;
-          for (int o = 0; o < s.n_out; ++o) h += w[o] * out[o].d[he.sb].d[he.sa];
-          const int vi = inst.inputs[he.i], vj = inst.inputs[he.j];
-          slot[e++] = h * vars_[vi].scale * vars_[vj].scale;
+      for (const auto& sw : s.hes_sweeps) {
+        // Linear inputs enter as constants: nothing to record for them.
+        tape.clear();
+        for (int i = 0; i < s.n_in; ++i) in[i] = Adjoint1(local[i]);
+        for (int i : s.nonlinear) in[i] = Adjoint1(Dual1(local[i]), &tape, tape.variable());
+        for (std::size_t k = 0; k < sw.seeds.size(); ++k)
+          for (int i : sw.seeds[k]) in[i].v.d[k] = 1.0;
+        inst.block->evaluate(std::span<const Adjoint1>(in), std::span<Adjoint1>(out));
+        // One reverse sweep from the weighted sum of the outputs (an output
+        // that is a constant has no node and no second derivatives).
+        adjoint.assign(tape.size(), Dual1(0.0));
+        live.assign(tape.size(), 0);
+        for (int o = 0; o < s.n_out; ++o)
+          if (out[o].recorded() && out[o].tape == &tape) adjoint[out[o].id] += Dual1(w[o]), live[out[o].id] = 1;
+        tape.reverse(adjoint, live);
+        for (const auto& he : sw.entries) {
+          const double h = adjoint[in[he.i].id].d[he.k];
+          slot[e++] = h * vars_[inst.inputs[he.i]].scale * vars_[inst.inputs[he.j]].scale;
         }
       }
     });

@@ -104,11 +104,16 @@ class PowerBlock final : public NlpBlockT<PowerBlock> {
   std::shared_ptr<const double> ref_;
 };
 
-// Tracking of the initial guess at one node (the first homotopy step).
+// Squared scaled distance of some variables to fixed values, times one of
+// the homotopy weights: tracking of the initial guess at one node (the first
+// homotopy step), and the design parameters' regularization towards their
+// guess (AWEbox's theta_regularisation, which decides the design parameters
+// the objective leaves free).
 class TrackingBlock final : public NlpBlockT<TrackingBlock> {
  public:
-  TrackingBlock(std::vector<double> track, std::vector<double> scale, double weight, std::shared_ptr<const OcpWeights> w)
-      : track_(std::move(track)), scale_(std::move(scale)), weight_(weight), w_(std::move(w)) {}
+  TrackingBlock(std::vector<double> track, std::vector<double> scale, double weight, std::shared_ptr<const OcpWeights> w,
+                double OcpWeights::*which = &OcpWeights::tracking)
+      : track_(std::move(track)), scale_(std::move(scale)), weight_(weight), w_(std::move(w)), which_(which) {}
   int num_inputs() const override { return static_cast<int>(track_.size()); }
   int num_outputs() const override { return 1; }
   template <class S>
@@ -118,13 +123,14 @@ class TrackingBlock final : public NlpBlockT<TrackingBlock> {
       const S e = (in[k] - track_[k]) / scale_[k];
       t += e * e;
     }
-    out[0] = t * (w_->tracking * weight_ / static_cast<double>(track_.size()));
+    out[0] = t * ((*w_).*which_ * weight_ / static_cast<double>(track_.size()));
   }
 
  private:
   std::vector<double> track_, scale_;
   double weight_;
   std::shared_ptr<const OcpWeights> w_;
+  double OcpWeights::*which_;
 };
 
 // Control regularization and the fictitious-force penalty of one interval.

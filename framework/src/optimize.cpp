@@ -51,6 +51,11 @@ ParameterSpec optimize_spec() {
             "in a last step. At the no-induction optimum T sits at its lower bound, where the wake is "
             "strongest; adding the wake there is a large jump, at the guess's long period a small one.");
   s.real("regularization", 1e-6, "1", "Weight on the squared scaled controls (smooths the controls).").at_least(0);
+  s.real("design_regularization", 0.0, "1",
+         "Weight on the squared scaled deviation of the design parameters theta from their guess (AWEbox's "
+         "theta_regularisation, 1e-9 in paper B's code): decides the parameters the objective leaves free, e.g. "
+         "the main tether's diameter above its stress bound.")
+      .at_least(0);
   s.real("fictitious_penalty", 1000.0, "1", "Weight on the squared scaled fictitious forces in the power step.")
       .at_least(0);
   s.string("warm_start", "", "A solution.json of the same problem to start from (skips the homotopy).");
@@ -68,7 +73,27 @@ struct StepReport {
   NlpResult result;
   double wall_s = 0;
   bool final_nlp = false;  // solved on the NLP of the result (the wake NLP with induction)
+  EvaluationTiming timing;  // the solver's calls into the NLP during the step
 };
+
+// Where a step's wall time went: the NLP's evaluations (timed by BlockNlp),
+// the solver's linear algebra (as the backend reports it) and the rest
+// (the solver's own work: line search, updates, scaling, callbacks).
+nlohmann::json time_breakdown(const StepReport& s) {
+  const EvaluationTiming& t = s.timing;
+  const double linear = std::max(0.0, s.result.linear_solver_seconds);
+  const double known = t.total() + linear;
+  nlohmann::json j = {{"hessian_s", t.hessian.seconds},
+                      {"jacobian_s", t.jacobian.seconds},
+                      {"constraints_s", t.constraints.seconds},
+                      {"objective_and_gradient_s", t.objective.seconds + t.gradient.seconds},
+                      {"hessian_evaluations", t.hessian.calls},
+                      {"jacobian_evaluations", t.jacobian.calls},
+                      {"constraint_evaluations", t.constraints.calls}};
+  if (s.result.linear_solver_seconds >= 0) j["linear_solver_s"] = linear;
+  j["other_s"] = std::max(0.0, s.wall_s - known);
+  return j;
+}
 
 void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
                    const std::vector<StepReport>& steps, double wall_s, const std::string& status,
@@ -126,7 +151,8 @@ void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vecto
                   {"wall_s", s.wall_s},
                   {"final_nlp", s.final_nlp},
                   {"cpu_per_iter_s", s.result.iterations > 0 ? s.result.cpu_seconds / s.result.iterations : 0.0},
-                  {"objective", s.result.objective}});
+                  {"objective", s.result.objective},
+                  {"time_breakdown", time_breakdown(s)}});
   }
   summary["steps"] = js;
   if (!warm_start.empty()) summary["warm_start"] = warm_start;
@@ -388,6 +414,10 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
     return false;
   }();
   const double reg = p.get_real("regularization");
+  const double design_reg = p.get_real("design_regularization");
+  auto weights = [&](double power, double tracking, double fictitious, double induction) {
+    return OcpWeights{power, tracking, fictitious, reg, induction, design_reg};
+  };
   std::vector<double> x = ni->initial();
   std::vector<StepReport> steps;
   nlohmann::json warm_report = nlohmann::json::object();  // summary.json's warm_start
@@ -398,6 +428,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
   auto solve = [&](PeriodicOcp& ocp, const std::string& name) {
     ocp.set_initial(x);
     fmt::print("---- homotopy step: {} ----\n", name);
+    ocp.nlp().reset_timing();
     const auto w0 = std::chrono::steady_clock::now();
     NlpResult r = solver->solve(ocp.nlp(), have_warm ? &warm : nullptr);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
@@ -407,8 +438,15 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
     have_warm = !r.lambda.empty();
     fmt::print("step {}: {} ({}), {} iterations, {:.2f} s CPU, {:.2f} s wall\n", name, to_string(r.status),
                r.solver_status, r.iterations, r.cpu_seconds, wall);
+    steps.push_back({name, r, wall, &ocp == final_ocp, ocp.nlp().timing()});
+    const auto& t = steps.back().timing;
+    fmt::print("  wall: Hessian {:.2f} s ({} evaluations), Jacobian {:.2f} s, constraints and objective {:.2f} s, "
+               "linear solver {}, other {:.2f} s\n",
+               t.hessian.seconds, t.hessian.calls, t.jacobian.seconds,
+               t.constraints.seconds + t.objective.seconds + t.gradient.seconds,
+               r.linear_solver_seconds >= 0 ? fmt::format("{:.2f} s", r.linear_solver_seconds) : std::string("?"),
+               std::max(0.0, wall - t.total() - std::max(0.0, r.linear_solver_seconds)));
     std::fflush(stdout);
-    steps.push_back({name, r, wall, &ocp == final_ocp});
     if (!converged(r.status)) {
       const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       write_outputs(out, ocp, x, steps, total, to_string(r.status), warm_report);
@@ -473,7 +511,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
       x = std::move(w.x);
       o.set_homotopy_controls_free(false);
       o.fix_period(false, 0);
-      o.weights() = OcpWeights{1, 0, 0, reg, 1};
+      o.weights() = weights(1, 0, 0, 1);
       if (!w.has_multipliers) o.lift_wake(x);
       if (w.objective_reference > 0) o.set_objective_reference_value(w.objective_reference);
       else o.set_objective_reference(x);
@@ -504,18 +542,18 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
         // Follow the guess orbit at its period; fictitious forces make it feasible.
         ni->set_homotopy_controls_free(has_fictitious);
         ni->fix_period(true, ni->nlp().variables()[ni->period_index()].initial);
-        ni->weights() = OcpWeights{0, 1, has_fictitious ? 1e-3 : 0.0, reg, 0};
+        ni->weights() = weights(0, 1, has_fictitious ? 1e-3 : 0.0, 0);
         solve(*ni, "tracking");
       } else if (h == "power") {
         if (hold_period) ni->fix_period(true, ni->nlp().variables()[ni->period_index()].initial);
         else ni->fix_period(false, 0);
         ni->set_objective_reference(x);
         if (has_fictitious) {
-          ni->weights() = OcpWeights{1, 0, p.get_real("fictitious_penalty"), reg, 0};
+          ni->weights() = weights(1, 0, p.get_real("fictitious_penalty"), 0);
           solve(*ni, "power (fictitious forces penalized)");
           ni->set_homotopy_controls_free(false);
         }
-        ni->weights() = OcpWeights{1, 0, 0, reg, 0};
+        ni->weights() = weights(1, 0, 0, 0);
         solve(*ni, "power");
       } else if (h == "induction" && full) {
         if (!on_full) {
@@ -525,7 +563,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
           on_full = true;
         }
         for (double f : ind_steps) {
-          full->weights() = OcpWeights{1, 0, 0, reg, f};
+          full->weights() = weights(1, 0, 0, f);
           full->lift_wake(x);
           fmt::print("induction factor {:g}: largest induced velocity at a wing {:.3g} m/s\n", f,
                      full->max_induced_velocity(x));
@@ -535,7 +573,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
     }
     if (full && !on_full) {
       to_full();
-      full->weights() = OcpWeights{1, 0, 0, reg, 1};
+      full->weights() = weights(1, 0, 0, 1);
       full->lift_wake(x);
     }
     if (full && hold_period && on_full) {

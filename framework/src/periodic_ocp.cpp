@@ -182,6 +182,13 @@ PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_
                      X_[k][j], {BlockNlp::kObjective});
     }
   {
+    std::vector<double> th0, ths;
+    for (int c : TH_) th0.push_back(V[c].initial), ths.push_back(V[c].scale);
+    if (!TH_.empty())
+      nlp_.add_block(std::make_shared<TrackingBlock>(th0, ths, 1.0, weights_, &OcpWeights::design), TH_,
+                     {BlockNlp::kObjective});
+  }
+  {
     std::vector<double> us(nu_);
     std::vector<char> hom(nu_);
     for (int c = 0; c < nu_; ++c) us[c] = L.controls[c].scale, hom[c] = L.controls[c].homotopy;
@@ -206,7 +213,7 @@ PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_
   if (s_.induction) build_wake();
 
   // Probe the sparsity with every weight on, then start from the NI tracking step.
-  *weights_ = OcpWeights{1, 1, 1, 1, 1};
+  *weights_ = OcpWeights{1, 1, 1, 1, 1, 1};
   auto x0 = initial();
   if (s_.induction) lift_wake(x0);
   set_initial(x0);

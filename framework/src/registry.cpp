@@ -54,6 +54,7 @@ std::vector<std::string> handshake_mismatches(const kitewake_abi_handshake& p,
   cmp("AD directions", p.dual_directions, h.dual_directions);
   cmp("sizeof(Dual1)", p.sizeof_dual1, h.sizeof_dual1);
   cmp("sizeof(Dual2)", p.sizeof_dual2, h.sizeof_dual2);
+  cmp("sizeof(Adjoint1)", p.sizeof_adjoint1, h.sizeof_adjoint1);
   cmp("sizeof(std::string)", p.sizeof_std_string, h.sizeof_std_string);
   cmp("sizeof(kitewake::Parameters)", p.sizeof_parameters, h.sizeof_parameters);
   return out;

@@ -112,6 +112,10 @@ std::shared_ptr<Component> create_example(const PluginRegistry& registry, const 
 
 void expect_ok(const DerivativeReport& report, const std::string& where) {
   for (const auto& f : report.failures) ADD_FAILURE() << where << ": " << f;
+  // One note per distinct reason, not per sample.
+  static thread_local std::string last_note;
+  for (const auto& n : report.notes)
+    if (n != last_note) std::printf("[ note ] %s: %s\n", where.c_str(), n.c_str()), last_note = n;
 }
 
 std::mt19937_64 rng_for(const std::string& plugin, const std::string& check) {

@@ -1,5 +1,8 @@
 #include "ipopt_backend.hpp"
 
+#include <coin/IpIpoptData.hpp>
+#include <coin/IpTimingStatistics.hpp>
+
 #include <fmt/format.h>
 
 #include <dlfcn.h>
@@ -7,7 +10,9 @@
 #include <algorithm>
 #include <ctime>
 
+#include <coin/IpIpoptData.hpp>
 #include <coin/IpSolveStatistics.hpp>
+#include <coin/IpTimingStatistics.hpp>
 
 #include "kitewake/core/error.hpp"
 #include "tnlp_adapter.hpp"
@@ -94,6 +99,11 @@ ParameterSpec IpoptBackend::parameters() {
   s.enumeration("hessian", {"exact", "limited_memory"}, "exact",
                 "Exact Lagrangian Hessian, or Ipopt's L-BFGS approximation. Problems that provide "
                 "no Hessian always use L-BFGS.");
+  s.enumeration("mu_strategy", {"adaptive", "monotone"}, "adaptive",
+                "Barrier update (Ipopt 'mu_strategy'). `adaptive` (Nocedal, Waechter and Waltz) chooses mu each "
+                "iteration from the complementarity; on paper B's OCPs it needs about half the iterations of "
+                "`monotone` (Fiacco-McCormick, Ipopt's own default): NI 98 against 217, the hybrid reference 321 "
+                "against 554 (docs/performance.md).");
   s.string("linear_solver", "mumps", "Sparse linear solver (Debian's Ipopt has MUMPS only).");
   s.integer("blas_threads", 1,
             "Threads of the (Open)BLAS under MUMPS. 1 makes results independent of the machine's core count: a "
@@ -111,6 +121,7 @@ IpoptBackend::IpoptBackend(const Parameters& p)
               {"max_iter", p.get_int("max_iter")},
               {"print_level", p.get_int("print_level")},
               {"linear_solver", p.get_string("linear_solver")},
+              {"mu_strategy", p.get_string("mu_strategy")},
               {"sb", std::string("yes")}};  // no banner
   for (const auto& [name, value] : p.get_options("options")) {
     const bool named = std::any_of(options_.begin(), options_.end(), [&](auto& o) { return o.first == name; });
@@ -164,6 +175,10 @@ NlpResult IpoptBackend::solve(NlpProblem& problem, const NlpWarmStart* warm) con
     r.iterations = st->IterationCount();
     r.cpu_seconds = st->TotalCPUTime();
   }
+  // The primal-dual system solver's timer covers MUMPS' factorizations
+  // (which Ipopt does not time separately for MUMPS) and back-solves.
+  if (Ipopt::SmartPtr<Ipopt::IpoptData> data = app->IpoptDataObject(); IsValid(data))
+    r.linear_solver_seconds = data->TimingStats().PDSystemSolverTotal().TotalWallclockTime();
   if (!tnlp->finalized()) {
     double f = 0;
     if (problem.objective(r.x, f)) r.objective = f;

@@ -3,7 +3,10 @@
 dynamics:
   type: dual_kite
   fictitious_forces: true
-solver: {type: ipopt, print_level: 0}
+# Ipopt's monotone barrier update here: with the adaptive one (the plugin's
+# default) Ipopt finds a nearby, slightly better local optimum (3501088.8 N)
+# than SLSQP (3500986.3 N), and the comparison would be between two optima.
+solver: {type: ipopt, print_level: 0, mu_strategy: monotone}
 optimize:
   intervals: 2
   degree: 2

@@ -73,6 +73,7 @@ struct NlpResult {
   int iterations = 0;
   double objective = 0;
   double cpu_seconds = 0;
+  double linear_solver_seconds = -1;  // wall time in the linear algebra (factorizations, solves); -1: unknown
   std::vector<double> x;             // the last iterate (the solution if converged)
   std::vector<double> lambda;        // constraint multipliers
   std::vector<double> z_lower, z_upper;  // bound multipliers

@@ -58,6 +58,19 @@ struct NlpConstraint {
   double scale = 1;
 };
 
+// Wall time the solver spent in each kind of evaluation, and how often it
+// asked (a profile of a solve without a profiler).
+struct EvaluationTiming {
+  struct Entry {
+    double seconds = 0;
+    int calls = 0;
+  };
+  Entry objective, gradient, constraints, jacobian, hessian;
+  double total() const {
+    return objective.seconds + gradient.seconds + constraints.seconds + jacobian.seconds + hessian.seconds;
+  }
+};
+
 class KITEWAKE_API BlockNlp final : public NlpProblem {
  public:
   static constexpr int kObjective = -1;
@@ -110,6 +123,9 @@ class KITEWAKE_API BlockNlp final : public NlpProblem {
                std::span<double> values) override;
   bool on_iteration(const IterationInfo& info) override;
 
+  const EvaluationTiming& timing() const { return timing_; }
+  void reset_timing() { timing_ = {}; }
+
   // Per-iteration observer (e.g. a progress line); return false to stop.
   std::function<bool(const IterationInfo&)> iteration_callback;
   std::string last_error;  // the message of a failed evaluation
@@ -143,7 +159,8 @@ class KITEWAKE_API BlockNlp final : public NlpProblem {
   SlotSum jac_sum_, hes_sum_;
   template <class Body>
   void parallel_over_instances(Body&& body);
-  bool guarded(const char* what, const std::function<void()>& f);
+  // Runs f, timed into `entry`; an exception becomes last_error and false.
+  bool guarded(const char* what, EvaluationTiming::Entry& entry, const std::function<void()>& f);
   void gather(const Instance& in, std::span<const double> x, std::vector<double>& local) const;
 
   std::vector<NlpVariable> vars_;
@@ -153,6 +170,7 @@ class KITEWAKE_API BlockNlp final : public NlpProblem {
   SparsityPattern jac_, hes_;
   bool use_hessian_ = true;
   bool finalized_ = false;
+  EvaluationTiming timing_;
 };
 
 }  // namespace kitewake

@@ -60,6 +60,7 @@ struct OcpWeights {
   double fictitious = 0;      // on the squared (scaled) homotopy controls
   double regularization = 1e-6;  // on the squared (scaled) other controls
   double induction = 1;       // factor on the wake's induced velocity
+  double design = 0;          // on the squared (scaled) deviation of theta from its guess
 };
 
 struct OcpTrajectory {

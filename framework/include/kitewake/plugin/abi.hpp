@@ -17,7 +17,7 @@
 
 namespace kitewake {
 
-inline constexpr std::uint32_t kAbiVersion = 4;  // 2: KiteDynamics::invariants; 3: periodic_guess, homotopy, position_index; 4: DaeLayout::control_symmetry
+inline constexpr std::uint32_t kAbiVersion = 5;  // 2: KiteDynamics::invariants; 3: periodic_guess, homotopy, position_index; 4: DaeLayout::control_symmetry; 5: NlpResult::linear_solver_seconds, the Adjoint1 scalar
 inline constexpr std::uint32_t kHandshakeMagic = 0x4b57504cu;  // "KWPL"
 // The single exported symbol of a plugin library.
 inline constexpr const char* kEntrySymbol = "kitewake_plugin_entry_v1";
@@ -36,6 +36,7 @@ struct kitewake_abi_handshake {
   std::uint32_t dual_directions;
   std::uint32_t sizeof_dual1;
   std::uint32_t sizeof_dual2;
+  std::uint32_t sizeof_adjoint1;
   std::uint32_t sizeof_std_string;
   std::uint32_t sizeof_parameters;
   const char* kitewake_version;      // the framework version the plugin was built against
@@ -57,6 +58,7 @@ inline kitewake_abi_handshake local_handshake(const char* version) {
       static_cast<std::uint32_t>(kDualDirections),
       static_cast<std::uint32_t>(sizeof(Dual1)),
       static_cast<std::uint32_t>(sizeof(Dual2)),
+      static_cast<std::uint32_t>(sizeof(Adjoint1)),
       static_cast<std::uint32_t>(sizeof(std::string)),
       static_cast<std::uint32_t>(sizeof(Parameters)),
       version,

@@ -1,9 +1,11 @@
 #pragma once
 // Checks that a function templated on the scalar type agrees across the
-// closed scalar set: values of double, Dual1 and Dual2 agree to round-off,
-// first derivatives (Dual1) match central finite differences of the double
-// version, second derivatives (Dual2) match central finite differences of the
-// Dual1 gradients and are symmetric. Inputs wider than the dual's directions
+// closed scalar set: values of double, Dual1, Dual2 and Adjoint1 agree to
+// round-off, first derivatives (Dual1) match central finite differences of
+// the double version, second derivatives (Dual2) match central finite
+// differences of the Dual1 gradients and are symmetric, and the
+// forward-over-reverse Hessian of a weighted sum of outputs (Adjoint1)
+// matches the Dual2 Hessians. Inputs wider than the dual's directions
 // are taken in chunks. Used by the conformance kit, available to plugin tests.
 //
 // F must provide  template <class S> std::vector<S> operator()(std::span<const S> x) const.
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,14 +28,18 @@ struct DerivativeCheckOptions {
   double hessian_rtol = 1e-4;
   double fd_step = 1e-6;          // relative step, times max(1, |x_j|)
   double symmetry_rtol = 1e-8;    // AD Hessian against its transpose (round-off of iterated solves)
+  double reverse_rtol = 1e-8;     // forward-over-reverse Hessian against Dual2
+  std::size_t reverse_tape_limit = 200000;  // operations (about 50 MB of tape); longer evaluations are noted, not checked
   bool check_hessian = true;      // every chunk pair of inputs, however wide
 };
 
 struct DerivativeReport {
   std::vector<std::string> failures;  // empty: all agree
+  std::vector<std::string> notes;     // what was not checked, and why
   double max_jacobian_error = 0;      // relative, worst entry
   double max_hessian_error = 0;
   double max_asymmetry = 0;           // relative, worst |H_ij - H_ji|
+  double max_reverse_error = 0;       // relative, forward-over-reverse against Dual2
   bool ok() const { return failures.empty(); }
 };
 
@@ -188,6 +195,64 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
           }
         }
       }
+    }
+  }
+  // Forward-over-reverse (Adjoint1, what the optimizer's Hessian uses): one
+  // reverse sweep per chunk of 16 columns of the Hessian of a weighted sum of
+  // the outputs; its values and Dual1 parts against double and Dual1, its
+  // Hessian against the weighted sum of the Dual2 Hessians.
+  {
+    std::vector<double> weight(m);
+    for (std::size_t r = 0; r < m; ++r) weight[r] = 1.0 + 0.5 * std::sin(1.0 + 2.0 * static_cast<double>(r));
+    double lagrangian_scale = 0;
+    for (std::size_t r = 0; r < m; ++r) lagrangian_scale += std::abs(weight[r]) * hessian_scale[r];
+    AdjointTape<Dual1> tape;
+    tape.set_limit(opt.reverse_tape_limit);
+    std::vector<Dual1> adjoint;
+    std::vector<char> live;
+    for (int c0 = 0; c0 < n; c0 += kDualDirections) {
+      tape.clear();
+      std::vector<Adjoint1> xa(n);
+      for (int i = 0; i < n; ++i) {
+        Dual1 v(x[i]);
+        if (i >= c0 && i < c0 + kDualDirections) v.d[i - c0] = 1.0;
+        xa[i] = Adjoint1(v, &tape, tape.variable());
+      }
+      std::vector<Adjoint1> ya;
+      try {
+        ya = f.template operator()<Adjoint1>(std::span<const Adjoint1>(xa));
+      } catch (const std::length_error&) {
+        rep.notes.push_back("forward-over-reverse not checked: one evaluation records more than " +
+                            std::to_string(opt.reverse_tape_limit) + " operations");
+        break;
+      }
+      if (ya.size() != m) {
+        fail("Adjoint1 evaluation returns a different number of outputs than double");
+        break;
+      }
+      adjoint.assign(tape.size(), Dual1(0.0));
+      live.assign(tape.size(), 0);
+      for (std::size_t r = 0; r < m; ++r) {
+        if (detail::rel_err(ya[r].v.v, y[r], std::max(1.0, std::abs(y[r]))) > opt.value_rtol)
+          fail("output " + std::to_string(r) + ": Adjoint1 value differs from double");
+        for (int j = c0; j < std::min(n, c0 + kDualDirections); ++j)
+          if (detail::rel_err(ya[r].v.d[j - c0], J[r][j], row_scale[r]) > 1e-10)
+            fail("output " + std::to_string(r) + ": Adjoint1 first derivative differs from Dual1");
+        if (ya[r].recorded() && ya[r].tape == &tape)
+          adjoint[static_cast<std::size_t>(ya[r].id)] += Dual1(weight[r]), live[static_cast<std::size_t>(ya[r].id)] = 1;
+      }
+      tape.reverse(adjoint, live);
+      for (int i = 0; i < n; ++i)
+        for (int j = c0; j < std::min(n, c0 + kDualDirections); ++j) {
+          double expected = 0;
+          for (std::size_t r = 0; r < m; ++r) expected += weight[r] * H[r][static_cast<std::size_t>(i) * n + j];
+          const double got = adjoint[static_cast<std::size_t>(xa[i].id)].d[j - c0];
+          const double e = detail::rel_err(got, expected, std::max(lagrangian_scale, 1e-300));
+          rep.max_reverse_error = std::max(rep.max_reverse_error, e);
+          if (!std::isfinite(got) || e > opt.reverse_rtol)
+            fail("d2 (weighted sum) / d input " + std::to_string(i) + " d input " + std::to_string(j) +
+                 ": forward-over-reverse " + detail::num(got) + ", Dual2 " + detail::num(expected));
+        }
     }
   }
   // Symmetry: the outer and inner seeds of Dual2 are different code paths

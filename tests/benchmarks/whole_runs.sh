@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# whole_runs.sh BUILD_DIR [OUT_DIR] [CASES...]: the headline optimizations as
+# whole runs of `kitewake optimize` from the circular guess, one after the
+# other on an otherwise idle machine, each under /usr/bin/time. Prints per
+# case: Ipopt iterations, wall time of the whole run, wall per iteration, and
+# where it went per iteration (from summary.json: Hessian, Jacobian, linear
+# solver, the rest), and the peak memory. CASES: ni, reference, case_a
+# (default all three). OpenBLAS's AVX2 kernels are pinned as in the test
+# suite, so that the runs take the path the documented figures take.
+set -euo pipefail
+build=${1:?usage: whole_runs.sh BUILD_DIR [OUT_DIR] [CASES...]}
+out=${2:-$build/whole_runs}
+shift $(( $# >= 2 ? 2 : 1 ))
+cases=("$@")
+[ ${#cases[@]} -gt 0 ] || cases=(ni reference case_a)
+src=$(cd "$(dirname "$0")/../.." && pwd)
+kw=$build/bin/kitewake
+[ -x "$kw" ] || { echo "whole_runs.sh: $kw not built" >&2; exit 1; }
+export OPENBLAS_CORETYPE=${OPENBLAS_CORETYPE:-Haswell}
+mkdir -p "$out"
+printf '%-10s %6s %9s %10s %10s %10s %10s %10s %8s\n' case iters "whole s" "s/iter" "Hess/it" "Jac/it" "linsol/it" "other/it" "peak MB"
+for c in "${cases[@]}"; do
+  case $c in
+    ni) file=$src/models/dual_kite_paper_ni.yaml ;;
+    reference) file=$src/models/dual_kite_paper_ref.yaml ;;
+    case_a) file=$src/models/dual_kite_paper_a.yaml ;;
+    *) echo "whole_runs.sh: unknown case '$c' (ni, reference, case_a)" >&2; exit 2 ;;
+  esac
+  /usr/bin/time -f '%e %M' -o "$out/$c.time" "$kw" optimize "$file" --out "$out/$c" > "$out/$c.log" 2>&1 || true
+  python3 - "$out/$c/summary.json" "$out/$c.time" "$c" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+wall, rss_kb = open(sys.argv[2]).read().split()[-2:]
+it = max(1, s["iterations"])
+tot = {"hessian_s": 0.0, "jacobian_s": 0.0, "linear_solver_s": 0.0, "other_s": 0.0, "constraints_s": 0.0,
+       "objective_and_gradient_s": 0.0}
+for st in s["steps"]:
+    for k in tot:
+        tot[k] += st["time_breakdown"].get(k, 0.0)
+other = tot["other_s"] + tot["constraints_s"] + tot["objective_and_gradient_s"]
+print(f"{sys.argv[3]:<10} {s['iterations']:6d} {float(wall):9.1f} {float(wall) / it:10.4f} {tot['hessian_s'] / it:10.4f} "
+      f"{tot['jacobian_s'] / it:10.4f} {tot['linear_solver_s'] / it:10.4f} {other / it:10.4f} {int(rss_kb) / 1024:8.0f}"
+      f"   ({s['status']}, {s['avg_tether_force_N'] / 1e3:.1f} kN)")
+PY
+done
