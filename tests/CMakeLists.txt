@@ -145,7 +145,7 @@ cli_test(simulate_zero_airspeed 2 "simulate.initial_state: no consistent start: 
 
 # ---- kitewake optimize end to end ----
 # Paper B Table 4, no-induction column: each quantity and E (Eq. 61) within
-# the bounds of check_summary.py (we get E = 0.17 %).
+# the bounds of check_summary.py (we get E = 0.22 %).
 add_test(NAME cli.optimize_ni_reproduces_table4
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" && for f in solution.json orbit.png; do test -s \"$3/$f\" || exit 1; done && python3 ${_it}/check_finite.py \"$3/trajectory.csv\" \"$3/orbit.csv\" \"$3/controls.csv\" && python3 \"$4\" \"$3/summary.json\" ni" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_ni.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_ni
@@ -164,8 +164,8 @@ add_test(NAME cli.simulate_optimized_orbit
 set_tests_properties(cli.simulate_optimized_orbit PROPERTIES FIXTURES_REQUIRED optimized_ni)
 
 # Paper B Table 4, hybrid column, reference discretization (Table 3): each
-# quantity and E of Eq. 61 within the bounds of check_summary.py (we get
-# E = 5.5 %); about 4 minutes on 2 cores.
+# quantity and E of Eq. 61 without the undetermined d_t within the bounds of
+# check_summary.py (we get 5.45 %); about 1.5 minutes on 2 cores.
 add_test(NAME cli.optimize_hybrid_reference_reproduces_table4
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" && for f in solution.json orbit.png induced_velocity.png; do test -s \"$3/$f\" || exit 1; done && python3 ${_it}/check_finite.py \"$3/trajectory.csv\" \"$3/orbit.csv\" && python3 \"$4\" \"$3/summary.json\" hybrid" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_ref.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_ref
@@ -201,8 +201,8 @@ add_test(NAME cli.sweep_serial_parallel_mpi_and_resume_agree
 set_tests_properties(cli.sweep_serial_parallel_mpi_and_resume_agree PROPERTIES TIMEOUT 600)
 # One at a time: the base at the default wind (11.98 m/s), then 10 and 9 m/s;
 # 10 starts from the base and 9 from 10 (we get 41 iterations against the
-# base's 222, and 15 against 41). In the cartesian sweep above, 12 m/s starts
-# from 10 m/s in 12 iterations against 137 (N = 2) and 25 against 142 (N = 3).
+# base's 185, and 15 against 41). In the cartesian sweep above, 12 m/s starts
+# from 10 m/s in 12 iterations against 139 (N = 2) and 25 against 142 (N = 3).
 add_test(NAME cli.sweep_warm_start_chain
   COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3\" --workers 2 && python3 \"$4\" --expect-warm 1:0:0.4,2:1:0.75 \"$3/results.csv\"" _
     ${_kw} ${_cfg}/sweep_chain.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_chain ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_sweeps.py)
@@ -228,7 +228,7 @@ add_test(NAME cli.optimize_result_does_not_depend_on_the_thread_count
 # An independent integration of the DAE (Radau IIA, rtol 1e-8) under the
 # optimal controls follows the collocation solution over a whole loop: the
 # dual kite with role reversal (the second half's controls swapped; we get
-# 0.28 mm) and the single kite with plain periodicity (we get 3.9 cm).
+# 0.41 mm) and the single kite with plain periodicity (we get 3.9 cm).
 add_test(NAME cli.replay_ni_dual_kite_follows_the_optimal_loop
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_replay.py ${_kw} ${CMAKE_CURRENT_BINARY_DIR}/optimize_ni follow 0.001)
 set_tests_properties(cli.replay_ni_dual_kite_follows_the_optimal_loop PROPERTIES FIXTURES_REQUIRED optimized_ni)
