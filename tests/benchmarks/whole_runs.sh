@@ -34,12 +34,14 @@ wall, rss_kb = open(sys.argv[2]).read().split()[-2:]
 it = max(1, s["iterations"])
 tot = {"hessian_s": 0.0, "jacobian_s": 0.0, "linear_solver_s": 0.0, "other_s": 0.0, "constraints_s": 0.0,
        "objective_and_gradient_s": 0.0}
-for st in s["steps"]:
+have = all("time_breakdown" in st for st in s["steps"])  # older builds write no breakdown
+for st in s["steps"] if have else []:
     for k in tot:
         tot[k] += st["time_breakdown"].get(k, 0.0)
 other = tot["other_s"] + tot["constraints_s"] + tot["objective_and_gradient_s"]
-print(f"{sys.argv[3]:<10} {s['iterations']:6d} {float(wall):9.1f} {float(wall) / it:10.4f} {tot['hessian_s'] / it:10.4f} "
-      f"{tot['jacobian_s'] / it:10.4f} {tot['linear_solver_s'] / it:10.4f} {other / it:10.4f} {int(rss_kb) / 1024:8.0f}"
+f = (lambda v: f"{v / it:10.4f}") if have else (lambda v: f"{'-':>10}")
+print(f"{sys.argv[3]:<10} {s['iterations']:6d} {float(wall):9.1f} {float(wall) / it:10.4f} {f(tot['hessian_s'])} "
+      f"{f(tot['jacobian_s'])} {f(tot['linear_solver_s'])} {f(other)} {int(rss_kb) / 1024:8.0f}"
       f"   ({s['status']}, {s['avg_tether_force_N'] / 1e3:.1f} kN)")
 PY
 done
