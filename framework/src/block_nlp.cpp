@@ -361,14 +361,21 @@ double BlockNlp::evaluate_si(std::span<const double> x, std::vector<double>& g) 
   return f;
 }
 
-double BlockNlp::max_violation(std::span<const double> x) const {
+BlockNlp::Violation BlockNlp::max_violation(std::span<const double> x) const {
   std::vector<double> g;
   evaluate_si(x, g);
-  double v = 0;
-  for (std::size_t r = 0; r < g.size(); ++r)
-    v = std::max({v, (cons_[r].lower - g[r]) / cons_[r].scale, (g[r] - cons_[r].upper) / cons_[r].scale});
-  for (std::size_t i = 0; i < vars_.size(); ++i)
-    v = std::max({v, (vars_[i].lower - x[i]) / vars_[i].scale, (x[i] - vars_[i].upper) / vars_[i].scale});
+  Violation v;
+  auto consider = [&](double si, double scale, const std::string& name) {
+    if (si / scale > v.scaled) v = {si / scale, si, name};
+  };
+  for (std::size_t r = 0; r < g.size(); ++r) {
+    consider(cons_[r].lower - g[r], cons_[r].scale, cons_[r].name);
+    consider(g[r] - cons_[r].upper, cons_[r].scale, cons_[r].name);
+  }
+  for (std::size_t i = 0; i < vars_.size(); ++i) {
+    consider(vars_[i].lower - x[i], vars_[i].scale, vars_[i].name + " (bound)");
+    consider(x[i] - vars_[i].upper, vars_[i].scale, vars_[i].name + " (bound)");
+  }
   return v;
 }
 

@@ -166,7 +166,12 @@ void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vecto
   summary["jacobian_nonzeros"] = ocp.nlp().jacobian_pattern().nnz();
   summary["hessian_nonzeros"] = ocp.nlp().hessian_pattern().nnz();
   summary["wake_blocks"] = ocp.wake_blocks();
-  summary["max_violation"] = ocp.nlp().max_violation(x);
+  // The largest violation in the solver's scaled units (what its tolerance
+  // bounds), where it is, and its size in the row's own SI unit.
+  const BlockNlp::Violation v = ocp.nlp().max_violation(x);
+  summary["max_violation"] = v.scaled;
+  summary["max_violation_at"] = v.where;
+  summary["max_violation_si"] = v.si;
   nlohmann::json avg;
   double airspeed = 0;
   int nair = 0;

@@ -104,8 +104,15 @@ class KITEWAKE_API BlockNlp final : public NlpProblem {
   // largest entry is 1 there (Ipopt's gradient-based scaling, done once, also
   // for rows it would leave alone). Rows without entries keep their scale.
   void autoscale_rows(std::span<const double> x);
-  // Largest violation of the constraint and variable bounds at SI point x.
-  double max_violation(std::span<const double> x) const;
+  // Largest violation of the constraint and variable bounds at SI point x,
+  // in the solver's scaled units (the row's or variable's value over its
+  // scale), and the row or variable it is in.
+  struct Violation {
+    double scaled = 0;  // the largest violation over all rows and bounds
+    double si = 0;      // the same, in the row's or variable's SI unit
+    std::string where;  // its name ("" if nothing is violated)
+  };
+  Violation max_violation(std::span<const double> x) const;
 
   // NlpProblem (scaled space)
   int num_variables() const override { return static_cast<int>(vars_.size()); }
