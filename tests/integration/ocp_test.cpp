@@ -67,7 +67,10 @@ void check_derivatives(PeriodicOcp& ocp, double& jac_err, double& hes_err) {
   ocp.lift_wake(x);
   nlp.autoscale_rows(x);  // rows O(1), so differences are not lost to cancellation
   std::vector<double> y = nlp.to_scaled(x);
-  const double spread = std::getenv("KW_SPREAD") ? std::atof(std::getenv("KW_SPREAD")) : 0.01;
+  // By hand: KITEWAKE_FD_SPREAD (relative distance from the guess, default
+  // 0.01), KITEWAKE_FD_ALL_COLUMNS (every column instead of about 150) and
+  // KITEWAKE_FD_STEP (the difference step) for a wider check.
+  const double spread = std::getenv("KITEWAKE_FD_SPREAD") ? std::atof(std::getenv("KITEWAKE_FD_SPREAD")) : 0.01;
   for (auto& v : y) v *= 1 + spread * u(rng);
   const int n = nlp.num_variables(), m = nlp.num_constraints();
   std::vector<double> lambda(m);
@@ -89,7 +92,7 @@ void check_derivatives(PeriodicOcp& ocp, double& jac_err, double& hes_err) {
   };
   jac_err = hes_err = 0;
   const double h = std::getenv("KITEWAKE_FD_STEP") ? std::atof(std::getenv("KITEWAKE_FD_STEP")) : 1e-4;
-  for (int col = 0; col < n; col += std::getenv("KW_ALLCOLS") ? 1 : std::max(1, n / 150)) {
+  for (int col = 0; col < n; col += std::getenv("KITEWAKE_FD_ALL_COLUMNS") ? 1 : std::max(1, n / 150)) {
     std::vector<double> yp = y, ym = y, gp(m), gm(m);
     yp[col] += h, ym[col] -= h;
     ASSERT_TRUE(nlp.constraints(yp, gp));
