@@ -65,6 +65,14 @@ cli_test(check_ipopt_rejects_option 2 "option 'mu_inti' = 0.01 is rejected by Ip
 cli_test(conformance_kit_fails_on_wrong_derivatives 1 "FAILED.*wake/wrong_derivative.element_velocity_scalar_types_and_derivatives"
   $<TARGET_FILE:kitewake-conformance> --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/wrong_derivative
   --only-plugin-path --gtest_brief=1)
+# A core factor whose derivative is lost only near the element (values right
+# everywhere): caught by the kit's samples near the element and its
+# filaments, under either of the two names the library gives it (the samples
+# do not depend on the plugin's name).
+cli_test(conformance_kit_fails_on_a_dropped_core_derivative 1
+  "FAILED.*wake/dropped_core_derivative.element_velocity_scalar_types_and_derivatives.*FAILED.*wake/renamed_copy.element_velocity_scalar_types_and_derivatives"
+  $<TARGET_FILE:kitewake-conformance> --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/dropped_core_derivative
+  --only-plugin-path --gtest_brief=1)
 
 # ---- docs/plugins/*.md are what the generator writes ----
 add_test(NAME docs.plugin_pages_are_current

@@ -45,8 +45,9 @@ void for_each_variant(const PluginRegistry& registry, const PluginRecord& record
 // Fails the current test with the report's failures, if any.
 void expect_ok(const DerivativeReport& report, const std::string& where);
 
-// A fixed seed per plugin and check, so failures reproduce.
-std::mt19937_64 rng_for(const std::string& plugin, const std::string& check);
+// A fixed seed per check, the same for every plugin: a failure reproduces,
+// and a plugin passes or fails whatever its name.
+std::mt19937_64 rng_for(const std::string& check);
 
 void register_wake_checks(const PluginRegistry& registry, const PluginRecord& record, const std::string& suite);
 void register_convection_checks(const PluginRegistry& registry, const PluginRecord& record, const std::string& suite);

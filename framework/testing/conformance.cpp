@@ -59,6 +59,14 @@ std::vector<ParameterVariant> parameter_variants(const PluginRecord& record) {
       if (d.type == ParamType::real && d.unit == "s")
         staggered.overrides.push_back({d.name, std::to_string(0.5 * (staggered.overrides.size() + 1))});
     if (!staggered.overrides.empty()) v.push_back(std::move(staggered));
+    // Lengths (unit m: core radii, smoothing lengths) at 3 m, so that a core
+    // that is off by default (0) is checked, near and inside it (the samples
+    // go to fractions and multiples of each length).
+    ParameterVariant lengths{"length parameters at 3 m", {}};
+    for (const auto& d : spec.entries())
+      if (d.type == ParamType::real && d.unit == "m" && d.min <= 3.0 && d.max >= 3.0)
+        lengths.overrides.push_back({d.name, "3.0"});
+    if (!lengths.overrides.empty()) v.push_back(std::move(lengths));
   }
   return v;
 }
@@ -118,8 +126,11 @@ void expect_ok(const DerivativeReport& report, const std::string& where) {
     if (n != last_note) std::printf("[ note ] %s: %s\n", where.c_str(), n.c_str()), last_note = n;
 }
 
-std::mt19937_64 rng_for(const std::string& plugin, const std::string& check) {
-  return std::mt19937_64(std::hash<std::string>{}(plugin + "/" + check) & 0xffffffffu);
+std::mt19937_64 rng_for(const std::string& check) {
+  // FNV-1a of the check's name: fixed across compilers and runs.
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char ch : check) h = (h ^ ch) * 1099511628211ull;
+  return std::mt19937_64(h);
 }
 
 }  // namespace detail

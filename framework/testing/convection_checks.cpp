@@ -31,7 +31,7 @@ void register_convection_checks(const PluginRegistry& registry, const PluginReco
     auto c = create_example(*reg, *r);
     auto* law = dynamic_cast<const ConvectionLaw*>(c.get());
     ASSERT_TRUE(law);
-    auto g = rng_for(r->descriptor.name, "velocity");
+    auto g = rng_for("velocity");
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (int k = 0; k < 8; ++k) {
       const std::vector<double> x{12 + 4 * u(g), 2 * u(g), 1 * u(g), -3 + 2 * u(g), u(g), u(g),

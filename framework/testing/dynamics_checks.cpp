@@ -116,7 +116,7 @@ void register_dynamics_checks(const PluginRegistry& registry, const PluginRecord
     ASSERT_TRUE(m);
     const DaeLayout& l = m->layout();
     const Sizes s = sizes_of(l);
-    auto g = rng_for(r->descriptor.name, "dae");
+    auto g = rng_for("dae");
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (int k = 0; k < 3; ++k) {
       std::vector<double> v;

@@ -1,6 +1,7 @@
 // Conformance checks for wake plugins (both faces of kitewake/interfaces/wake_model.hpp).
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <optional>
 #include <set>
@@ -18,17 +19,58 @@ Vec3<double> random_unit(std::mt19937_64& g) {
   return v / norm(v);
 }
 
-// One element and a field point at a few widths from it: the domain where
-// every wake kernel is smooth (away from its filaments).
-std::vector<double> element_sample(std::mt19937_64& g) {
+// One element and a field point. Samples cycle through three places, since
+// kernels differ from their far field near the element: a few widths away
+// (where every kernel is smooth), near the element's centre and near one of
+// its trailing filaments (the lines through the tips at -+w/2 along e_n x
+// e_c, along e_c), at distances from `near` (the plugin's length
+// parameters, e.g. a core radius, and fractions of the width) so that a core
+// or smoothing is sampled inside, at its edge and outside.
+std::vector<double> element_sample(std::mt19937_64& g, int k, const std::vector<double>& near) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Vec3<double> pos{50 * u(g), 50 * u(g), 100 + 50 * u(g)};
   const Vec3<double> n = random_unit(g);
   Vec3<double> c = cross(n, random_unit(g));
   c = c / norm(c);
   const double gamma = 20 + 15 * u(g), width = 20 + 10 * u(g);
-  const Vec3<double> at = pos + random_unit(g) * (width * (3.5 + 1.5 * u(g)));
+  std::vector<double> d{0.1 * width, 0.3 * width};
+  d.insert(d.end(), near.begin(), near.end());
+  const double dist = d[static_cast<std::size_t>(k / 3) % d.size()] * (1 + 0.2 * u(g));
+  Vec3<double> at;
+  switch (k % 3) {
+    case 0: at = pos + random_unit(g) * (width * (3.5 + 1.5 * u(g))); break;
+    case 1: at = pos + random_unit(g) * dist; break;
+    default: {
+      // Off a trailing filament: perpendicular to it (along e_c) at `dist`,
+      // somewhere along its length near the element.
+      const Vec3<double> eb = cross(n, c);
+      Vec3<double> side = cross(c, random_unit(g));
+      side = side / norm(side);
+      at = pos + eb * (0.5 * width * (u(g) < 0 ? -1.0 : 1.0)) + c * (0.5 * width * u(g)) + side * dist;
+    }
+  }
   return {at.x, at.y, at.z, pos.x, pos.y, pos.z, gamma, n.x, n.y, n.z, c.x, c.y, c.z, width};
+}
+
+// The positive lengths (unit m) among a plugin's parameters at a variant:
+// core radii, smoothing lengths.
+std::vector<double> length_scales(const PluginRecord& record, const ParameterVariant& v) {
+  std::vector<double> out;
+  for (const auto& d : record.descriptor.spec.entries()) {
+    if (d.type != ParamType::real || d.unit != "m") continue;
+    double value = d.default_value ? std::get<double>(*d.default_value) : 0.0;
+    for (const auto& [key, text] : v.overrides)
+      if (key == d.name) value = std::atof(text.c_str());
+    if (value > 0 && std::isfinite(value)) out.insert(out.end(), {0.5 * value, value, 2.0 * value});
+  }
+  return out;
+}
+
+// The input of a failed sample, for the message.
+std::string input_text(const std::vector<double>& x) {
+  std::string t = "input (";
+  for (std::size_t i = 0; i < x.size(); ++i) t += (i ? ", " : "") + detail::num(x[i]);
+  return t + ")";
 }
 
 struct ElementVelocity {
@@ -119,7 +161,7 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
         const std::string& variant = v.label;
         auto* m = dynamic_cast<const SteadyWakeModel*>(&c);
         ASSERT_TRUE(m);
-        auto g = rng_for(name, "steady");
+        auto g = rng_for("steady");
         std::uniform_real_distribution<double> u(0.0, 1.0);
         for (int k = 0; k < 6; ++k) {
           const std::vector<double> x{0.5 + u(g), 0.05 + 0.25 * u(g)};
@@ -136,15 +178,17 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
         const std::string& variant = v.label;
       auto* m = dynamic_cast<const ElementWakeModel*>(&c);
       ASSERT_TRUE(m);
-      auto g = rng_for(name, "element_velocity");
+      auto g = rng_for("element_velocity");
+      const auto near = length_scales(*r, v);
       for (const auto& tag : sample_tags()) {
         const ElementForm form = m->element_form(tag);
         if (form == ElementForm::ignored) continue;
         forms.insert(form);
-        for (int k = 0; k < 6; ++k) {
-          const auto x = element_sample(g);
-          expect_ok(check_derivatives(ElementVelocity{m, tag}, x),
-                    variant + ", " + tag_text(tag) + " (" + form_name(form) + "), sample " + std::to_string(k));
+        for (int k = 0; k < 9; ++k) {
+          const auto x = element_sample(g, k, near);
+          expect_ok(check_derivatives(ElementVelocity{m, tag}, x), variant + ", " + tag_text(tag) + " (" +
+                                                                      form_name(form) + "), sample " +
+                                                                      std::to_string(k) + ", " + input_text(x));
         }
       }
     });
@@ -160,11 +204,12 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
         const std::string& variant = v.label;
       auto* m = dynamic_cast<const ElementWakeModel*>(&c);
       ASSERT_TRUE(m);
-      auto g = rng_for(r->descriptor.name, "ignored");
+      auto g = rng_for("ignored");
+      const auto near = length_scales(*r, v);
       for (const auto& tag : sample_tags()) {
         if (m->element_form(tag) != ElementForm::ignored) continue;
         for (int k = 0; k < 3; ++k) {
-          const auto x = element_sample(g);
+          const auto x = element_sample(g, k, near);
           const auto u = ElementVelocity{m, tag}.operator()<double>(std::span<const double>(x));
           EXPECT_EQ(u, (std::vector<double>{0, 0, 0})) << variant << ", " << tag_text(tag);
           // ... and in the AD types: an ignored element has no derivatives either.
@@ -182,7 +227,7 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
         const std::string& variant = v.label;
       auto* m = dynamic_cast<const ElementWakeModel*>(&c);
       ASSERT_TRUE(m);
-      auto g = rng_for(name, "shedding");
+      auto g = rng_for("shedding");
       std::uniform_real_distribution<double> u(-1.0, 1.0);
       for (int k = 0; k < 6; ++k) {
         const Vec3<double> ua{60 + 20 * u(g), 10 * u(g), 10 * u(g)};
