@@ -81,7 +81,7 @@ install(EXPORT kitewakeTargets NAMESPACE kitewake:: DESTINATION ${KITEWAKE_CMAKE
 configure_package_config_file(cmake/kitewakeConfig.cmake.in
   ${PROJECT_BINARY_DIR}/kitewakeConfig.cmake
   INSTALL_DESTINATION ${KITEWAKE_CMAKE_DIR}
-  PATH_VARS CMAKE_INSTALL_BINDIR)
+  PATH_VARS CMAKE_INSTALL_BINDIR KITEWAKE_PLUGIN_SUBDIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/kitewakeConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES

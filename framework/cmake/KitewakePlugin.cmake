@@ -3,7 +3,12 @@
 #
 # Builds a kitewake plugin: a MODULE library named kitewake_<target>.so that
 # links the framework, hides every symbol but its entry point and is installed
-# into <libdir>/kitewake/plugins (the directory the installed CLI searches).
+# into the plugin directory of the kitewake it was built against
+# (<kitewake prefix>/lib/kitewake/plugins, which the installed CLI searches;
+# set KITEWAKE_PLUGIN_INSTALL_DIR before the call to install elsewhere).
+# Without a build type (single-configuration generators) the plugin is
+# compiled optimized anyway (-O3 -DNDEBUG): a plugin built unoptimized makes
+# `optimize` an order of magnitude slower.
 # Used in-tree and, through find_package(kitewake), by out-of-tree plugins.
 function(kitewake_add_plugin target)
   cmake_parse_arguments(KWP "NO_INSTALL" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
@@ -16,6 +21,14 @@ function(kitewake_add_plugin target)
     target_link_libraries(${target} PRIVATE kitewake_warnings)
   endif()
   target_compile_features(${target} PRIVATE cxx_std_20)
+  get_property(_multi GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+  if(NOT _multi AND NOT CMAKE_BUILD_TYPE)
+    target_compile_options(${target} PRIVATE -O3 -DNDEBUG)
+    if(NOT KITEWAKE_SAID_OPTIMIZED)
+      message(STATUS "kitewake: no CMAKE_BUILD_TYPE; plugins are built optimized (-O3 -DNDEBUG)")
+      set(KITEWAKE_SAID_OPTIMIZED ON PARENT_SCOPE)
+    endif()
+  endif()
   set_target_properties(${target} PROPERTIES
     PREFIX ""
     OUTPUT_NAME "kitewake_${target}"
