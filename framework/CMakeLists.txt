@@ -16,6 +16,7 @@ add_library(kitewake_framework SHARED
   src/radau.cpp
   src/periodic_spline.cpp
   src/plot.cpp
+  src/plugin_failure.cpp
   src/describe.cpp
   src/parameter_spec.cpp
   src/periodic_wake.cpp

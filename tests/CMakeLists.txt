@@ -58,8 +58,14 @@ cli_test(check_library_not_found 2 "plugin library 'kitewake_nothing.so' not fou
 cli_test(check_throwing_constructor 2
   "throwing.yaml:1:13: convection: plugin 'throwing' \\(.*kitewake_bad_throwing_constructor.so\\) failed to construct: deliberate failure in the constructor"
   ${_kw} --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/throwing_constructor check ${_cfg}/throwing.yaml)
-cli_test(check_abi_mismatch 2 "ABI mismatch: plugin built for kitewake ABI 999"
+# A library the loader cannot use is reported and skipped by `plugins` (the
+# other plugins are listed), and a scenario that needs a plugin from it fails
+# with exit 2 naming the library and the reason.
+cli_test(plugins_skips_an_abi_mismatch 0 "skipped: plugin library .*kitewake_bad_abi_mismatch.so: ABI mismatch: plugin built for kitewake ABI 999.*solver +ipopt"
   ${_kw} --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/abi_mismatch plugins)
+cli_test(check_names_the_library_a_plugin_failed_in 2
+  "needs_bad_plugin.yaml:3:13: convection: no convection plugin named 'other_string_abi'.*plugin libraries that could not be loaded: plugin library .*kitewake_bad_string_abi_mismatch.so: ABI mismatch: the plugin was built with the other libstdc\\+\\+ string ABI"
+  ${_kw} --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/string_abi_mismatch check ${_cfg}/needs_bad_plugin.yaml)
 cli_test(check_ipopt_rejects_option 2 "option 'mu_inti' = 0.01 is rejected by Ipopt"
   ${_kw} check ${_cfg}/ipopt_bad_option.yaml)
 cli_test(conformance_kit_fails_on_wrong_derivatives 1 "FAILED.*wake/wrong_derivative.element_velocity_scalar_types_and_derivatives"

@@ -20,10 +20,14 @@ namespace kitewake::cli {
 
 namespace {
 
+// The plugins on the search path; libraries that could not be used and
+// shadowed file names are reported on stderr, one line each, and skipped.
 std::unique_ptr<PluginRegistry> load_registry(const GlobalOptions& g) {
   auto reg = std::make_unique<PluginRegistry>();
   std::vector<fs::path> dirs(g.plugin_path.begin(), g.plugin_path.end());
   reg->discover(plugin_search_path(dirs));
+  for (const auto& f : reg->failures()) fmt::print(stderr, "kitewake: skipped: {}\n", f.message);
+  for (const auto& w : reg->warnings()) fmt::print(stderr, "kitewake: warning: {}\n", w);
   return reg;
 }
 

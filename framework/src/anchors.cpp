@@ -11,6 +11,7 @@ namespace kitewake {
 InputError::~InputError() = default;
 PluginError::~PluginError() = default;
 RunError::~RunError() = default;
+TapeBudgetExceeded::~TapeBudgetExceeded() = default;
 Component::~Component() = default;
 NlpProblem::~NlpProblem() = default;
 

@@ -7,6 +7,7 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
+#include <map>
 #include <set>
 
 #include "kitewake/core/text.hpp"
@@ -23,7 +24,10 @@ bool is_plugin_file_name(const fs::path& p) {
   return name.rfind("kitewake_", 0) == 0 && p.extension() == ".so";
 }
 
-// The reason dlopen gives for a library that Boost.DLL could not open.
+// The reason dlopen gives for a library that Boost.DLL could not open. A
+// plugin compiled with the other libstdc++ string ABI does not get as far as
+// its handshake: it needs the framework's std::string functions under the
+// other ABI's names (old: std::string is "Ss"; new: "__cxx11"), so say that.
 std::string dlopen_reason(const fs::path& file) {
   void* h = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (h) {
@@ -31,7 +35,19 @@ std::string dlopen_reason(const fs::path& file) {
     return "cannot be loaded";
   }
   const char* e = ::dlerror();
-  return e ? e : "cannot be loaded";
+  const std::string reason = e ? e : "cannot be loaded";
+  const auto at = reason.find("undefined symbol: ");
+  if (at != std::string::npos) {
+    const std::string symbol = reason.substr(at + 18);
+    const bool ours_new = _GLIBCXX_USE_CXX11_ABI != 0;
+    const bool other = ours_new ? symbol.find("Ss") != std::string::npos : symbol.find("__cxx11") != std::string::npos;
+    if (other && symbol.rfind("_ZN", 0) == 0 && symbol.find("kitewake") != std::string::npos)
+      return fmt::format("ABI mismatch: the plugin was built with the other libstdc++ string ABI "
+                         "(_GLIBCXX_USE_CXX11_ABI={}, this kitewake uses {}): undefined symbol {}; rebuild it "
+                         "without changing _GLIBCXX_USE_CXX11_ABI",
+                         ours_new ? 0 : 1, ours_new ? 1 : 0, symbol);
+  }
+  return reason;
 }
 
 std::string eigen_text(std::uint32_t v) {
@@ -89,7 +105,7 @@ PluginRegistry::PluginRegistry() = default;
 PluginRegistry::~PluginRegistry() = default;
 
 void PluginRegistry::discover(const std::vector<fs::path>& dirs) {
-  std::set<std::string> seen_names;  // file names: earlier directories shadow later ones
+  std::map<std::string, fs::path> seen;  // file names: earlier directories shadow later ones
   for (const auto& dir : dirs) {
     searched_.push_back(dir);
     std::error_code ec;
@@ -98,8 +114,20 @@ void PluginRegistry::discover(const std::vector<fs::path>& dirs) {
     for (const auto& entry : fs::directory_iterator(dir, ec))
       if (is_plugin_file_name(entry.path())) files.push_back(entry.path());
     std::sort(files.begin(), files.end());
-    for (const auto& f : files)
-      if (seen_names.insert(f.filename().string()).second) add_library(f);
+    for (const auto& f : files) {
+      const auto [it, fresh] = seen.emplace(f.filename().string(), f);
+      if (!fresh) {
+        if (fs::weakly_canonical(it->second) != fs::weakly_canonical(f))
+          warnings_.push_back(fmt::format("plugin library {} shadows {} (same file name; the first is used)",
+                                          it->second.string(), f.string()));
+        continue;
+      }
+      try {
+        add_library(f);
+      } catch (const PluginError& e) {
+        failures_.push_back({f, e.what()});
+      }
+    }
   }
 }
 
@@ -192,8 +220,9 @@ std::shared_ptr<Component> PluginRegistry::create(const ComponentConfig& config,
   const PluginRecord* r = find(config.type);
   if (!r) {
     const std::string s = suggest(config.type, expected);
-    throw InputError(fmt::format("{}: no {} plugin named '{}'{}", where, to_string(expected),
-                                 config.type, s.empty() ? "" : "; did you mean '" + s + "'?"));
+    throw InputError(fmt::format("{}: no {} plugin named '{}'{}{}", where, to_string(expected),
+                                 config.type, s.empty() ? "" : "; did you mean '" + s + "'?",
+                                 failures_text()));
   }
   if (r->descriptor.kind != expected)
     throw InputError(fmt::format("{}: '{}' is a {} plugin ({}), but this slot needs a {} plugin",
@@ -218,6 +247,13 @@ std::shared_ptr<Component> PluginRegistry::create(const ComponentConfig& config,
   // The deleter keeps the library loaded for as long as the object lives.
   auto lib = r->library;
   return std::shared_ptr<Component>(object.release(), [lib](Component* c) { delete c; });
+}
+
+std::string PluginRegistry::failures_text() const {
+  if (failures_.empty()) return "";
+  std::vector<std::string> f;
+  for (const auto& x : failures_) f.push_back(x.message);
+  return " (plugin libraries that could not be loaded: " + join(f, "; ") + ")";
 }
 
 void PluginRegistry::wrong_interface(const ComponentConfig& config,

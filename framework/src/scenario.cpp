@@ -1,5 +1,7 @@
 #include "kitewake/config/scenario.hpp"
 
+#include <fmt/format.h>
+
 #include "kitewake/commands/optimize.hpp"
 #include "kitewake/commands/probe.hpp"
 #include "kitewake/commands/simulate.hpp"
@@ -77,6 +79,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<fs::path>& extra_
     sc.registry->load_library(p.has_parent_path() && !p.is_absolute() ? base / p : p, search);
   }
   sc.registry->discover(search);
+  for (const auto& w : sc.registry->warnings()) fmt::print(stderr, "kitewake: warning: {}\n", w);
   sc.root = load_yaml_text(text, file.string(), scenario_spec(), *sc.registry);
   return sc;
 }

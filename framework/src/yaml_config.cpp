@@ -116,7 +116,8 @@ class Validator {
         hint = names.empty() ? "; no " + std::string(to_string(*d.kind)) + " plugins were found"
                              : "; available: " + join(names);
       }
-      error(where(at), path, fmt::format("no {} plugin named '{}'{}", to_string(*d.kind), type, hint));
+      error(where(at), path,
+            fmt::format("no {} plugin named '{}'{}{}", to_string(*d.kind), type, hint, registry_.failures_text()));
       return nullptr;
     }
     if (r->descriptor.kind != *d.kind) {

@@ -4,11 +4,12 @@ set(KITEWAKE_BAD_PLUGIN_DIR ${PROJECT_BINARY_DIR}/tests/bad_plugins PARENT_SCOPE
 set(_dir ${PROJECT_BINARY_DIR}/tests/bad_plugins)
 
 foreach(bad abi_mismatch bad_magic eigen_align_mismatch duplicate_name throwing_constructor wrong_derivative
-    dropped_core_derivative)
+    dropped_core_derivative string_abi_mismatch)
   kitewake_add_plugin(bad_${bad} SOURCES ${bad}.cpp OUTPUT_DIRECTORY ${_dir}/${bad} NO_INSTALL)
   list(APPEND KITEWAKE_BAD_PLUGINS bad_${bad})
 endforeach()
 target_compile_definitions(bad_eigen_align_mismatch PRIVATE EIGEN_MAX_ALIGN_BYTES=0)
+target_compile_definitions(bad_string_abi_mismatch PRIVATE _GLIBCXX_USE_CXX11_ABI=0)
 
 # Not a plugin: a shared library without the entry symbol, but with the name.
 add_library(bad_not_a_plugin MODULE not_a_plugin.cpp)

@@ -17,14 +17,12 @@ namespace fs = std::filesystem;
 namespace {
 fs::path bad(const std::string& name) { return fs::path(test_paths::bad_plugins) / name; }
 
+// The loader skips a library it cannot use and records why (one bad file
+// must not stop the others); the first such reason.
 std::string discover_error(const std::vector<fs::path>& dirs) {
   PluginRegistry r;
-  try {
-    r.discover(dirs);
-  } catch (const PluginError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  r.discover(dirs);
+  return r.failures().empty() ? "(no error)" : r.failures().front().message;
 }
 
 fs::path builtin_dir() { return plugin_search_path().back(); }
@@ -64,6 +62,37 @@ TEST(PluginLoader, EntryWithoutHandshakeIsNotAPlugin) {
   EXPECT_THAT(discover_error({bad("bad_magic")}),
               HasSubstr("kitewake_bad_bad_magic.so: not a kitewake plugin (entry symbol "
                         "'kitewake_plugin_entry_v1' has no valid handshake)"));
+}
+
+TEST(PluginLoader, StringAbiMismatchIsReportedAsAnAbiMismatch) {
+  // Built with _GLIBCXX_USE_CXX11_ABI=0: dlopen fails on an undefined symbol
+  // before the handshake can be read; the message says why.
+  EXPECT_THAT(discover_error({bad("string_abi_mismatch")}),
+              MatchesRegex(".*kitewake_bad_string_abi_mismatch.so: ABI mismatch: the plugin was built with the other "
+                           "libstdc\\+\\+ string ABI \\(_GLIBCXX_USE_CXX11_ABI=0, this kitewake uses 1\\): undefined "
+                           "symbol _ZNK8kitewake10Parameters8get_realERKSs; rebuild.*"));
+}
+
+TEST(PluginLoader, ABadLibraryIsSkippedAndTheOthersLoad) {
+  // One unusable file on the path does not stop the built-in plugins; a
+  // config asking for a plugin that is not there names the failed library.
+  PluginRegistry r;
+  r.discover({bad("abi_mismatch"), builtin_dir()});
+  ASSERT_EQ(r.failures().size(), 1u);
+  EXPECT_FALSE(r.of_kind(ComponentKind::convection).empty());
+  ComponentConfig c;
+  c.type = "abi_plugin";
+  c.slot = "convection";
+  c.location = {"case.yaml", 3, 13};
+  try {
+    r.create(c, ComponentKind::convection);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("case.yaml:3:13: convection: no convection plugin named 'abi_plugin'"));
+    EXPECT_THAT(e.what(), HasSubstr("(plugin libraries that could not be loaded: plugin library " +
+                                    (bad("abi_mismatch") / "kitewake_bad_abi_mismatch.so").string() +
+                                    ": ABI mismatch"));
+  }
 }
 
 TEST(PluginLoader, EigenAlignmentMismatchIsCaughtByTheHandshake) {
@@ -153,6 +182,11 @@ TEST(PluginLoader, EarlierDirectoryShadowsALibraryOfTheSameFileName) {
   const auto conv = r.of_kind(ComponentKind::convection);
   ASSERT_EQ(conv.size(), 3u);
   for (const auto* rec : conv) EXPECT_EQ(fs::canonical(rec->file.parent_path()), fs::canonical(other)) << rec->descriptor.name;
+  // ... and the shadowing is a warning naming both files.
+  ASSERT_EQ(r.warnings().size(), 1u);
+  EXPECT_EQ(r.warnings()[0], "plugin library " + (other / "kitewake_convection.so").string() + " shadows " +
+                                 (builtin_dir() / "kitewake_convection.so").string() +
+                                 " (same file name; the first is used)");
   // The other kinds still come from the built-in directory.
   EXPECT_FALSE(r.of_kind(ComponentKind::wake).empty());
   fs::remove_all(other);

@@ -118,7 +118,15 @@ TEST(NearConvection, DeficitAlongTheWindWhenTheWindIsNotAlongX) {
     EXPECT_NEAR(ux[c], in.wind[c] - (c == 0 ? deficit : 0.0), 1e-13);
   }
   in.wind = {0, 0, 0};
-  EXPECT_THROW(lw->convection_velocity(in), RunError);  // no direction to take
+  // No direction to take: a RunError that names the plugin, its file and the function.
+  try {
+    lw->convection_velocity(in);
+    ADD_FAILURE() << "no error";
+  } catch (const RunError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("plugin 'near' (" + lw->identity().library + "), convection_velocity: near convection: ", 0), 0u)
+        << m;
+  }
 }
 
 TEST(SmoothedDipole, SmoothingLengthRegularizesTheDipoleAsItsClosedForm) {

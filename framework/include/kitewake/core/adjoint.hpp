@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "kitewake/core/dual.hpp"
+#include "kitewake/core/error.hpp"
 
 namespace kitewake {
 
@@ -39,7 +40,7 @@ class AdjointTape {
     partials_.clear();
   }
   std::size_t size() const { return nodes_.size(); }
-  // Recording more nodes than this throws std::length_error (a budget for
+  // Recording more nodes than this throws TapeBudgetExceeded (a budget for
   // callers that cannot afford the memory of a long evaluation).
   void set_limit(std::size_t nodes) { limit_ = nodes; }
 
@@ -73,8 +74,8 @@ class AdjointTape {
 
  private:
   int push(const Node& n) {
-    if (nodes_.size() >= limit_) throw std::length_error("the reverse-mode tape exceeds its budget of " +
-                                                         std::to_string(limit_) + " operations");
+    if (nodes_.size() >= limit_)
+      throw TapeBudgetExceeded("the reverse-mode tape exceeds its budget of " + std::to_string(limit_) + " operations");
     nodes_.push_back(n);
     return static_cast<int>(nodes_.size()) - 1;
   }

@@ -41,4 +41,13 @@ class KITEWAKE_API RunError : public std::runtime_error {
   ~RunError() override;
 };
 
+// A reverse-mode tape that reached the budget its owner set
+// (AdjointTape::set_limit): not a failure of the plugin's computation, so
+// it passes through the plugin boundary unchanged.
+class KITEWAKE_API TapeBudgetExceeded : public std::length_error {
+ public:
+  using std::length_error::length_error;
+  ~TapeBudgetExceeded() override;
+};
+
 }  // namespace kitewake

@@ -28,4 +28,23 @@ class KITEWAKE_API Component {
   ComponentIdentity identity_;
 };
 
+// "plugin 'NAME' (FILE), FUNCTION: WHAT", unless WHAT already names a plugin.
+KITEWAKE_API std::string plugin_failure_text(const Component& c, const char* function, const char* what);
+// Rethrows the exception being handled with the plugin, its file and the
+// function in its message: an InputError stays an InputError (exit 2),
+// anything else becomes a RunError (exit 1).
+[[noreturn]] KITEWAKE_API void rethrow_naming_plugin(const Component& c, const char* function);
+
+// Runs a plugin's function f() so that an exception leaving it names the
+// plugin (the interfaces' CRTP helpers wrap every call into the plugin's
+// templates with it; no cost unless something throws).
+template <class F>
+decltype(auto) call_plugin(const Component& c, const char* function, F&& f) {
+  try {
+    return f();
+  } catch (...) {
+    rethrow_naming_plugin(c, function);
+  }
+}
+
 }  // namespace kitewake

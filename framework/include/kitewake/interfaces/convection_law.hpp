@@ -35,9 +35,10 @@ class KITEWAKE_API ConvectionLaw : public Component {
 template <class Derived>
 class ConvectionLawT : public ConvectionLaw {
  public:
-#define KITEWAKE_CONVECTION_OVERRIDE(S)                                        \
-  Vec3<S> convection_velocity(const ConvectionInput<S>& in) const override { \
-    return static_cast<const Derived&>(*this).template velocity<S>(in);        \
+#define KITEWAKE_CONVECTION_OVERRIDE(S)                                                       \
+  Vec3<S> convection_velocity(const ConvectionInput<S>& in) const override {                \
+    return call_plugin(*this, "convection_velocity",                                          \
+                       [&] { return static_cast<const Derived&>(*this).template velocity<S>(in); }); \
   }
   KITEWAKE_FOR_EACH_SCALAR(KITEWAKE_CONVECTION_OVERRIDE)
 #undef KITEWAKE_CONVECTION_OVERRIDE

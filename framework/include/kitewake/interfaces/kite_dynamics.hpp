@@ -119,18 +119,20 @@ class KITEWAKE_API KiteDynamics : public Component {
 template <class Derived>
 class KiteDynamicsT : public KiteDynamics {
  public:
-#define KITEWAKE_DYNAMICS_OVERRIDES(S)                                                       \
-  void residual(const DaeArguments<S>& a, std::span<S> out) const override {               \
-    static_cast<const Derived&>(*this).template dae_residual<S>(a, out);                   \
-  }                                                                                        \
-  void path_constraints(const DaeArguments<S>& a, std::span<S> out) const override {       \
-    static_cast<const Derived&>(*this).template dae_path_constraints<S>(a, out);           \
-  }                                                                                        \
-  void outputs(const DaeArguments<S>& a, std::span<S> out) const override {                \
-    static_cast<const Derived&>(*this).template dae_outputs<S>(a, out);                    \
-  }                                                                                        \
-  void wing_states(const DaeArguments<S>& a, std::span<WingState<S>> out) const override { \
-    static_cast<const Derived&>(*this).template dae_wing_states<S>(a, out);                \
+#define KITEWAKE_DYNAMICS_OVERRIDES(S)                                                                        \
+  void residual(const DaeArguments<S>& a, std::span<S> out) const override {                                \
+    call_plugin(*this, "residual", [&] { static_cast<const Derived&>(*this).template dae_residual<S>(a, out); }); \
+  }                                                                                                         \
+  void path_constraints(const DaeArguments<S>& a, std::span<S> out) const override {                        \
+    call_plugin(*this, "path_constraints",                                                                  \
+                [&] { static_cast<const Derived&>(*this).template dae_path_constraints<S>(a, out); });      \
+  }                                                                                                         \
+  void outputs(const DaeArguments<S>& a, std::span<S> out) const override {                                 \
+    call_plugin(*this, "outputs", [&] { static_cast<const Derived&>(*this).template dae_outputs<S>(a, out); });   \
+  }                                                                                                         \
+  void wing_states(const DaeArguments<S>& a, std::span<WingState<S>> out) const override {                  \
+    call_plugin(*this, "wing_states",                                                                       \
+                [&] { static_cast<const Derived&>(*this).template dae_wing_states<S>(a, out); });           \
   }
   KITEWAKE_FOR_EACH_SCALAR(KITEWAKE_DYNAMICS_OVERRIDES)
 #undef KITEWAKE_DYNAMICS_OVERRIDES

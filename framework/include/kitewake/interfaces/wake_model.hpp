@@ -87,15 +87,17 @@ class KITEWAKE_API ElementWakeModel : public WakeModel {
 template <class Derived>
 class ElementWakeModelT : public ElementWakeModel {
  public:
-#define KITEWAKE_ELEMENT_WAKE_OVERRIDES(S)                                                 \
-  Vec3<S> element_velocity(const Vec3<S>& at, const WakeElement<S>& e,                   \
-                           const ElementTag& tag) const override {                       \
-    const ElementForm form = this->element_form(tag);                                    \
-    if (form == ElementForm::ignored) return Vec3<S>{};                                  \
-    return static_cast<const Derived&>(*this).template velocity<S>(at, e, form);          \
-  }                                                                                      \
-  WakeElement<S> shed(const SheddingInput<S>& in) const override {                       \
-    return static_cast<const Derived&>(*this).template shed_element<S>(in);              \
+#define KITEWAKE_ELEMENT_WAKE_OVERRIDES(S)                                                              \
+  Vec3<S> element_velocity(const Vec3<S>& at, const WakeElement<S>& e,                                \
+                           const ElementTag& tag) const override {                                    \
+    const ElementForm form = this->element_form(tag);                                                 \
+    if (form == ElementForm::ignored) return Vec3<S>{};                                               \
+    return call_plugin(*this, "element_velocity",                                                     \
+                       [&] { return static_cast<const Derived&>(*this).template velocity<S>(at, e, form); }); \
+  }                                                                                                   \
+  WakeElement<S> shed(const SheddingInput<S>& in) const override {                                    \
+    return call_plugin(*this, "shed",                                                                 \
+                       [&] { return static_cast<const Derived&>(*this).template shed_element<S>(in); }); \
   }
   KITEWAKE_FOR_EACH_SCALAR(KITEWAKE_ELEMENT_WAKE_OVERRIDES)
 #undef KITEWAKE_ELEMENT_WAKE_OVERRIDES
@@ -131,9 +133,10 @@ class KITEWAKE_API SteadyWakeModel : public WakeModel {
 template <class Derived>
 class SteadyWakeModelT : public SteadyWakeModel {
  public:
-#define KITEWAKE_STEADY_WAKE_OVERRIDE(S)                                              \
-  SteadyInduction<S> steady_induction(const SteadyOperatingPoint<S>& op) const override { \
-    return static_cast<const Derived&>(*this).template induction<S>(op);              \
+#define KITEWAKE_STEADY_WAKE_OVERRIDE(S)                                                        \
+  SteadyInduction<S> steady_induction(const SteadyOperatingPoint<S>& op) const override {          \
+    return call_plugin(*this, "steady_induction",                                               \
+                       [&] { return static_cast<const Derived&>(*this).template induction<S>(op); }); \
   }
   KITEWAKE_FOR_EACH_SCALAR(KITEWAKE_STEADY_WAKE_OVERRIDE)
 #undef KITEWAKE_STEADY_WAKE_OVERRIDE

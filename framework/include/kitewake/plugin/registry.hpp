@@ -45,8 +45,19 @@ class KITEWAKE_API PluginRegistry {
   PluginRegistry& operator=(const PluginRegistry&) = delete;
 
   // Loads every kitewake_*.so in the directories (see plugin_search_path).
-  // Missing directories are skipped; a library that fails is a PluginError.
+  // Missing directories are skipped. A library that cannot be used (not a
+  // plugin, ABI mismatch, duplicate name, ...) is skipped and recorded in
+  // failures(): one bad file does not stop the others, and a command that
+  // asks for a plugin it cannot find names the failed libraries. A file
+  // name that an earlier directory already had is not loaded (shadowed) and
+  // recorded in warnings(), naming both files.
   void discover(const std::vector<std::filesystem::path>& dirs);
+  struct LoadFailure {
+    std::filesystem::path file;
+    std::string message;  // the one-line reason, naming the file
+  };
+  const std::vector<LoadFailure>& failures() const { return failures_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
   // Loads one library. A relative or bare name is looked for in `dirs`;
   // not found: a PluginError listing the paths tried.
   void load_library(const std::filesystem::path& file,
@@ -75,6 +86,10 @@ class KITEWAKE_API PluginRegistry {
     return typed;
   }
 
+  // " (plugin libraries that could not be loaded: ...)" or empty: appended
+  // to a "no plugin named" error, since the plugin may be in one of them.
+  std::string failures_text() const;
+
  private:
   [[noreturn]] void wrong_interface(const ComponentConfig& config,
                                     std::string_view interface_name) const;
@@ -83,6 +98,8 @@ class KITEWAKE_API PluginRegistry {
   std::vector<PluginRecord> records_;
   std::vector<std::filesystem::path> loaded_files_;
   std::vector<std::filesystem::path> searched_;
+  std::vector<LoadFailure> failures_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace kitewake

@@ -221,7 +221,7 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
       std::vector<Adjoint1> ya;
       try {
         ya = f.template operator()<Adjoint1>(std::span<const Adjoint1>(xa));
-      } catch (const std::length_error&) {
+      } catch (const TapeBudgetExceeded&) {
         rep.notes.push_back("forward-over-reverse not checked: one evaluation records more than " +
                             std::to_string(opt.reverse_tape_limit) + " operations");
         break;
