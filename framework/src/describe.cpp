@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "kitewake/core/text.hpp"
 #include "kitewake/plugin/registration.hpp"
 
@@ -47,6 +49,10 @@ std::string spec_markdown(const ParameterSpec& spec, const std::string& prefix) 
                        d.unit.empty() ? "" : cell(d.unit), cell(default_text(d)),
                        range.empty() ? "" : "`" + range + "`", cell(d.doc));
   }
+  if (std::any_of(spec.entries().begin(), spec.entries().end(), [](const ParamDecl& d) { return d.element_age; }))
+    out += fmt::format("\nUnit `{}`: an element age, read on the clock of the command: seconds in `simulate` "
+                       "and `probe`, periods T in `optimize` (where T is a decision variable).\n",
+                       kElementAgeUnit);
   for (const auto& d : spec.entries()) {
     if (d.type != ParamType::section) continue;
     out += fmt::format("\n### `{}{}`\n\n{}\n\n", prefix, d.name, d.doc);

@@ -287,7 +287,7 @@ class InducedVelocityBlock final : public NlpBlockT<InducedVelocityBlock> {
     auto e = in.subspan(3);
     Vec3<S> u{};
     for (const auto& c : copies_)
-      u += wake_->element_velocity(q, element_at(e, c.age, width_), ElementTag{c.age, c.own});
+      u += wake_->element_velocity(q, element_at(e, c.age, width_), ElementTag{c.age, c.own, AgeUnit::periods});
     for (int k = 0; k < 3; ++k) out[k] = u[k] * (-w_->induction);
   }
   const std::vector<ElementCopy>& copies() const { return copies_; }

@@ -64,13 +64,15 @@ bool write_replay(const fs::path& out, const Scenario& sc, const PeriodicOcp& oc
   for (std::size_t k = 0; k < L.parameters.size(); ++k) init[L.parameters[k].name] = t.theta[k];
   sim["initial_state"] = init;
   if (with_wake && sc.has("wake") && sc.has("convection")) {
-    // Times of the wake model (parameters in s) are in units of T in the OCP.
+    // The OCP reads element ages in periods (AgeUnit::periods), simulate in
+    // seconds: every age parameter of the wake (ParameterSpec::age) is
+    // converted.
     const ComponentConfig& wc = sc.root.get_component("wake");
     YAML::Node wake = component_map(src["wake"]);
     double near_wake = 0;
     if (const PluginRecord* rec = sc.registry->find(wc.type))
       for (const auto& d : rec->descriptor.spec.entries()) {
-        if (d.unit != "s" || !wc.parameters || !wc.parameters->contains(d.name)) continue;
+        if (!d.element_age || !wc.parameters || !wc.parameters->contains(d.name)) continue;
         const double v = wc.parameters->get_real(d.name);
         if (!std::isfinite(v)) continue;
         wake[d.name] = v * T;

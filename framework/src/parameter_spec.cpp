@@ -68,6 +68,11 @@ ParamDecl& ParameterSpec::required_real(std::string name, std::string unit, std:
                                         double example) {
   return add(decl(std::move(name), ParamType::real, std::move(doc))).with_unit(std::move(unit)).with_example(example);
 }
+ParamDecl& ParameterSpec::age(std::string name, double fallback, std::string doc) {
+  ParamDecl& d = real(std::move(name), fallback, kElementAgeUnit, std::move(doc));
+  d.element_age = true;
+  return d;
+}
 ParamDecl& ParameterSpec::string(std::string name, std::string fallback, std::string doc) {
   return add(decl(std::move(name), ParamType::string, std::move(doc))).with_default(std::move(fallback));
 }

@@ -345,7 +345,7 @@ void PeriodicOcp::build_wake() {
             for (int m = m0; m <= m0 + s_.duplicates; ++m) {
               const int shedder = s_.role_reversal ? (i + m) % 2 : i;
               ElementCopy cp{tn - sigma + m, shedder == l};
-              if (wake_->element_form(ElementTag{cp.age, cp.own}) == ElementForm::ignored) continue;
+              if (wake_->element_form(ElementTag{cp.age, cp.own, AgeUnit::periods}) == ElementForm::ignored) continue;
               copies.push_back(cp);
             }
             if (copies.empty()) continue;

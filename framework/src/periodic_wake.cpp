@@ -124,15 +124,15 @@ std::vector<double> PeriodicWake::split_ages(bool own) const {
   std::vector<double> cuts{start};
   const int n = 4096;
   double prev_age = start;
-  ElementForm prev = wake_->element_form({prev_age, own});
+  ElementForm prev = wake_->element_form({prev_age, own, AgeUnit::seconds});
   for (int i = 1; i <= n; ++i) {
     const double age = start + (s_.history - start) * i / n;
-    const ElementForm f = wake_->element_form({age, own});
+    const ElementForm f = wake_->element_form({age, own, AgeUnit::seconds});
     if (f != prev) {
       double lo = prev_age, hi = age;
       for (int it = 0; it < 60; ++it) {
         const double mid = 0.5 * (lo + hi);
-        (wake_->element_form({mid, own}) == prev ? lo : hi) = mid;
+        (wake_->element_form({mid, own, AgeUnit::seconds}) == prev ? lo : hi) = mid;
       }
       cuts.push_back(hi);
       prev = f;
@@ -153,7 +153,7 @@ Vec3<double> PeriodicWake::wake_velocity(int i, const Vec3<double>& point, doubl
           [&](double tau) {
             const WakeElement<double> e = element(i, t, tau);
             const double ds_dtau = norm(apparent_wind(i, t - tau));  // ds = |u_a| dtau (Eq. 23)
-            return wake_->element_velocity(point, e, ElementTag{tau, own}) * ds_dtau;
+            return wake_->element_velocity(point, e, ElementTag{tau, own, AgeUnit::seconds}) * ds_dtau;
           },
           cuts[k], cuts[k + 1], s_.quadrature);
     } catch (const RunError& e) {

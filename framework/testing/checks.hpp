@@ -31,7 +31,7 @@ struct ParameterVariant {
 
 // The sets that reach every form of a plugin: the defaults; each other choice
 // of every enumeration and the other value of every boolean, one at a time;
-// for wakes, the time parameters at staggered finite values.
+// for wakes, the element-age parameters at staggered finite values.
 std::vector<ParameterVariant> parameter_variants(const PluginRecord& record);
 
 std::shared_ptr<Component> create_variant(const PluginRegistry& registry, const PluginRecord& record,

@@ -50,13 +50,13 @@ std::vector<ParameterVariant> parameter_variants(const PluginRecord& record) {
       v.push_back({d.name + " = " + (flipped ? "true" : "false"), {{d.name, flipped ? "true" : "false"}}});
     }
   }
-  // Wakes: every time parameter (unit s: near-wake cut-offs, hybrid's T_A and
-  // T_B) at 0.5 s, 1 s, 1.5 s, ... in declaration order, so that the element
+  // Wakes: every element-age parameter (near-wake cut-offs, hybrid's T_A and
+  // T_B) at 0.5, 1, 1.5, ... in declaration order, so that the element
   // ages the checks sample fall on both sides of each switch between forms.
   if (record.descriptor.kind == ComponentKind::wake) {
-    ParameterVariant staggered{"time parameters at 0.5 s, 1 s, ...", {}};
+    ParameterVariant staggered{"age parameters at 0.5, 1, ...", {}};
     for (const auto& d : spec.entries())
-      if (d.type == ParamType::real && d.unit == "s")
+      if (d.element_age)
         staggered.overrides.push_back({d.name, std::to_string(0.5 * (staggered.overrides.size() + 1))});
     if (!staggered.overrides.empty()) v.push_back(std::move(staggered));
     // Lengths (unit m: core radii, smoothing lengths) at 3 m, so that a core

@@ -117,17 +117,21 @@ struct SteadyFn {
   }
 };
 
-// Ages on both sides of the staggered time parameters (0.5 s, 1 s, 1.5 s) of
-// parameter_variants, and far beyond; own and other wake.
+// Ages on both sides of the staggered age parameters (0.5, 1, 1.5) of
+// parameter_variants, and far beyond; own and other wake; on both clocks
+// (seconds as in simulate, periods as in optimize), alternating.
 const std::vector<ElementTag>& sample_tags() {
-  static const std::vector<ElementTag> tags{{0.05, true},  {0.05, false}, {0.75, true}, {0.75, false},
-                                            {1.25, true},  {1.25, false}, {20.0, true}, {20.0, false},
-                                            {1e3, false}};
+  constexpr auto s = AgeUnit::seconds, T = AgeUnit::periods;
+  static const std::vector<ElementTag> tags{{0.05, true, s},  {0.05, false, T}, {0.75, true, T},
+                                            {0.75, false, s}, {1.25, true, s},  {1.25, false, T},
+                                            {20.0, true, T},  {20.0, false, s}, {1e3, false, s},
+                                            {1e3, false, T}};
   return tags;
 }
 
 std::string tag_text(const ElementTag& t) {
-  return std::string(t.own_wake ? "own" : "other") + " wake, age " + std::to_string(t.age) + " s";
+  return std::string(t.own_wake ? "own" : "other") + " wake, age " + std::to_string(t.age) + " " +
+         std::string(to_string(t.unit));
 }
 
 const char* form_name(ElementForm f) {

@@ -37,8 +37,8 @@ class SmoothedDipole final : public ElementWakeModelT<SmoothedDipole> {
            "Distance between the trailing filaments as a fraction of the span.")
         .above(0)
         .at_most(1);
-    s.real("near_wake_cutoff", 0.0, "s",
-           "Own-wake elements younger than this are ignored (the near wake T of paper B Eq. 19).")
+    s.age("near_wake_cutoff", 0.0,
+          "Own-wake elements younger than this are ignored (the near wake T of paper B Eq. 19).")
         .at_least(0);
     return s;
   }

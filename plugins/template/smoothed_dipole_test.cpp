@@ -36,7 +36,7 @@ TEST(SmoothedDipole, SmoothingLengthGivesTheRegularizedDipoleAtItsCentreAndOnIts
   const kitewake::Vec3<double> n{0, 0.6, 0.8}, c{1, 0, 0}, q0{5, 5, 100};
   const kitewake::WakeElement<double> e{q0, gamma, n, c, width};
   const kitewake::Vec3<double> m = n * (-gamma * width);
-  const kitewake::ElementTag other{3.0, false};
+  const kitewake::ElementTag other{3.0, false, kitewake::AgeUnit::seconds};
   const auto centre = wake->element_velocity(q0, e, other);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(centre[k], -m[k] / (4 * std::numbers::pi * delta * delta * delta), 1e-12);
   for (double z : {1.0, 2.0, 8.0}) {
@@ -46,8 +46,8 @@ TEST(SmoothedDipole, SmoothingLengthGivesTheRegularizedDipoleAtItsCentreAndOnIts
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(u[k], f * m[k], 1e-12) << "z = " << z;
   }
   // The near-wake cut-off of 0.5 s: the wing's own wake younger than that is ignored.
-  EXPECT_EQ(wake->element_form({0.2, true}), kitewake::ElementForm::ignored);
-  EXPECT_EQ(wake->element_form({0.2, false}), kitewake::ElementForm::dipole);
+  EXPECT_EQ(wake->element_form({0.2, true, kitewake::AgeUnit::seconds}), kitewake::ElementForm::ignored);
+  EXPECT_EQ(wake->element_form({0.2, false, kitewake::AgeUnit::periods}), kitewake::ElementForm::dipole);
 }
 
 int main(int argc, char** argv) {

@@ -26,11 +26,11 @@ class HybridWake final : public ElementWakeModelT<HybridWake> {
     constexpr double inf = std::numeric_limits<double>::infinity();
     ParameterSpec s("Vortex loops for the first part of each wake, dipoles for the rest (paper B Eq. 28).");
     VortexWakeParameters::declare(s);
-    s.real("own_loop_time", inf, "s",
+    s.age("own_loop_time", inf,
            "T_A of Eq. 28: the wing's own wake is loops for T <= tau < T_A, dipoles beyond "
            "(.inf: loops throughout).")
         .at_least(0);
-    s.real("other_loop_time", inf, "s",
+    s.age("other_loop_time", inf,
            "T_B of Eq. 28: the other wing's wake is loops for tau < T_B, dipoles beyond.")
         .at_least(0);
     return s;

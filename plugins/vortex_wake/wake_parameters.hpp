@@ -29,7 +29,7 @@ struct VortexWakeParameters {
            "Optional core radius of the filaments (algebraic cut-off); 0 leaves the kernels "
            "singular as in paper B.")
         .at_least(0);
-    s.real("near_wake_time", 0.0, "s",
+    s.age("near_wake_time", 0.0,
            "T of paper B Eq. 19: the wing ignores its own wake younger than T (that near wake "
            "is the induced-drag term of Eq. 14).")
         .at_least(0);

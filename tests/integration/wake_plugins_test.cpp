@@ -37,7 +37,7 @@ void expect_identical(const ElementWakeModel& a, const ElementWakeModel& b) {
     c = c / norm(c);
     const WakeElement<double> e{{10 * u(g), 10 * u(g), 100 + 10 * u(g)}, 20 + 5 * u(g), n, c, 30};
     const Vec3<double> q{60 * u(g), 60 * u(g), 100 + 60 * u(g)};
-    const ElementTag tag{2.0 + 2.0 * u(g), k % 2 == 0};
+    const ElementTag tag{2.0 + 2.0 * u(g), k % 2 == 0, k % 3 == 0 ? AgeUnit::periods : AgeUnit::seconds};
     ASSERT_EQ(a.element_form(tag), b.element_form(tag)) << "age " << tag.age << " own " << tag.own_wake;
     const auto ua = a.element_velocity(q, e, tag), ub = b.element_velocity(q, e, tag);
     EXPECT_EQ(ua.x, ub.x);
@@ -64,11 +64,15 @@ TEST(HybridWake, EqualsTheDipoleWakeForTaEqualToTAndTbZero) {
 TEST(HybridWake, SwitchesFormByAgeAndOrigin) {
   Wakes w;
   auto h = w.make("wake: {type: hybrid, near_wake_time: 1, own_loop_time: 3, other_loop_time: 2}");
-  EXPECT_EQ(h->element_form({0.5, true}), ElementForm::ignored);
-  EXPECT_EQ(h->element_form({2.0, true}), ElementForm::loop);
-  EXPECT_EQ(h->element_form({3.0, true}), ElementForm::dipole);
-  EXPECT_EQ(h->element_form({0.5, false}), ElementForm::loop);
-  EXPECT_EQ(h->element_form({2.5, false}), ElementForm::dipole);
+  // Eq. 28's thresholds are read on the consumer's clock: the same forms in
+  // seconds (simulate) and in periods (optimize).
+  for (const AgeUnit clock : {AgeUnit::seconds, AgeUnit::periods}) {
+    EXPECT_EQ(h->element_form({0.5, true, clock}), ElementForm::ignored);
+    EXPECT_EQ(h->element_form({2.0, true, clock}), ElementForm::loop);
+    EXPECT_EQ(h->element_form({3.0, true, clock}), ElementForm::dipole);
+    EXPECT_EQ(h->element_form({0.5, false, clock}), ElementForm::loop);
+    EXPECT_EQ(h->element_form({2.5, false, clock}), ElementForm::dipole);
+  }
   EXPECT_THROW(w.make("wake: {type: hybrid, near_wake_time: 2, own_loop_time: 1}"), InputError);
 }
 
@@ -150,7 +154,7 @@ TEST(SmoothedDipole, SmoothingLengthRegularizesTheDipoleAsItsClosedForm) {
   const Vec3<double> n{0, 0.6, 0.8}, c{1, 0, 0}, q0{5, 5, 100};
   const WakeElement<double> e{q0, gamma, n, c, w};
   const Vec3<double> m = n * (-gamma * w);
-  const ElementTag tag{5.0, false};
+  const ElementTag tag{5.0, false, AgeUnit::seconds};
   const Vec3<double> centre = smooth->element_velocity(q0, e, tag);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(centre[k], -m[k] / (4 * std::numbers::pi * delta * delta * delta), 1e-12);
   for (double z : {1.0, 3.0, 10.0}) {

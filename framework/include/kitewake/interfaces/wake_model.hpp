@@ -15,6 +15,8 @@
 // Consumers ask for the face they need (registry.create<ElementWakeModel>);
 // a model of the other face is a clear configuration error.
 
+#include <string_view>
+
 #include "kitewake/core/scalar.hpp"
 #include "kitewake/core/vec3.hpp"
 #include "kitewake/interfaces/component.hpp"
@@ -38,11 +40,24 @@ enum class ElementForm {
   dipole,   // a continuous vortex dipole (Eq. 26)
 };
 
+// The clock element ages are read on, chosen by the consumer. `simulate` and
+// `probe` count in seconds. `optimize` counts in periods T: there T is a
+// decision variable and paper B's forms switch at multiples of it (Eq. 19,
+// 28), so an age in periods keeps the discrete structure fixed while T moves.
+enum class AgeUnit { seconds, periods };
+inline std::string_view to_string(AgeUnit u) { return u == AgeUnit::seconds ? "s" : "T"; }
+
 // Age and origin of an element relative to the observing wing. Discrete
-// choices (which formula) depend on these doubles, never on AD values.
+// choices (which formula) depend on these doubles, never on AD values. A
+// plugin's age thresholds are declared with ParameterSpec::age: their values
+// are in the consumer's unit, the same as `age`, so they compare directly.
 struct ElementTag {
-  double age = 0;         // tau: time since the element was shed
-  bool own_wake = false;  // shed by the wing at which the velocity is wanted
+  double age = 0;                   // tau: time since the element was shed, in `unit`
+  bool own_wake = false;            // shed by the wing at which the velocity is wanted
+  AgeUnit unit = AgeUnit::seconds;  // the consumer's clock
+  ElementTag() = default;
+  // Every consumer names its clock: there is no two-argument form.
+  ElementTag(double age_in_unit, bool own, AgeUnit clock) : age(age_in_unit), own_wake(own), unit(clock) {}
 };
 
 // What the shedding law (paper B Eq. 22, 30) needs from the wing.

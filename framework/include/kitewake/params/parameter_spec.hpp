@@ -34,6 +34,9 @@ enum class ParamType {
 
 KITEWAKE_API std::string_view to_string(ParamType t);
 
+// The unit shown for element-age parameters: seconds, or periods T in optimize.
+inline constexpr const char* kElementAgeUnit = "s or T";
+
 class ParameterSpec;
 
 struct KITEWAKE_API ParamDecl {
@@ -52,6 +55,9 @@ struct KITEWAKE_API ParamDecl {
   std::vector<std::string> choices;         // enumeration
   std::optional<ComponentKind> kind;        // component
   std::shared_ptr<const ParameterSpec> section_spec;  // section
+  // A wake element's age threshold (ParameterSpec::age): read on the
+  // consumer's clock, seconds in simulate and probe, periods T in optimize.
+  bool element_age = false;
 
   bool required() const { return !default_value.has_value(); }
   // A human-readable range, e.g. "(0, inf)" or "[1, 10]"; empty if unbounded.
@@ -79,6 +85,10 @@ class KITEWAKE_API ParameterSpec {
   ParamDecl& integer(std::string name, std::int64_t fallback, std::string doc);
   ParamDecl& real(std::string name, double fallback, std::string unit, std::string doc);
   ParamDecl& required_real(std::string name, std::string unit, std::string doc, double example);
+  // A real that is compared with element ages (interfaces/wake_model.hpp,
+  // ElementTag): its unit is the consumer's clock, shown as kElementAgeUnit;
+  // an optimum's replay in `simulate` converts it from periods to seconds.
+  ParamDecl& age(std::string name, double fallback, std::string doc);
   ParamDecl& string(std::string name, std::string fallback, std::string doc);
   ParamDecl& real_vector(std::string name, std::vector<double> fallback, std::string unit,
                          std::string doc);
