@@ -79,6 +79,21 @@ cli_test(conformance_kit_fails_on_a_dropped_core_derivative 1
   "FAILED.*wake/dropped_core_derivative.element_velocity_scalar_types_and_derivatives.*FAILED.*wake/renamed_copy.element_velocity_scalar_types_and_derivatives"
   $<TARGET_FILE:kitewake-conformance> --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/dropped_core_derivative
   --only-plugin-path --gtest_brief=1)
+# The parameter sets the kit checks: each real at the closed ends of its range
+# (hybrid's separation of one span, the dual kite without wind) and the
+# author's own sets; a set of the author's that the plugin rejects fails the
+# kit (a set the kit made up is only noted); a malformed set is bad input.
+cli_test(conformance_kit_lists_range_ends_and_the_authors_sets 0
+  "dual_kite: wind_speed = 0 \\(lower end of its range\\).*hybrid: separation_factor = 1 \\(upper end of its range\\).*hybrid: --parameters 'hybrid core_radius=2'"
+  $<TARGET_FILE:kitewake-conformance> --plugin dual_kite --plugin hybrid --parameters "hybrid core_radius=2"
+  --list-parameter-sets)
+cli_test(conformance_kit_fails_an_authors_set_the_plugin_rejects 1
+  "hybrid at --parameters 'hybrid near_wake_time=1 own_loop_time=0.5': .*own_loop_time \\(T_A\\) must be at least near_wake_time"
+  $<TARGET_FILE:kitewake-conformance> --plugin hybrid --parameters "hybrid near_wake_time=1 own_loop_time=0.5"
+  --gtest_brief=1 --gtest_filter=wake/hybrid.shedding*)
+cli_test(conformance_kit_refuses_a_malformed_parameter_set 2
+  "--parameters 'hybrid core_radius': 'core_radius' is not KEY=VALUE"
+  $<TARGET_FILE:kitewake-conformance> --plugin hybrid --parameters "hybrid core_radius")
 
 # ---- docs/plugins/*.md are what the generator writes ----
 add_test(NAME docs.plugin_pages_are_current

@@ -27,6 +27,7 @@ std::shared_ptr<Component> create_example(const PluginRegistry& registry, const 
 struct ParameterVariant {
   std::string label;
   std::vector<std::pair<std::string, std::string>> overrides;
+  bool authors = false;  // passed by the plugin's author: must construct
 };
 
 // The sets that reach every form of a plugin: the defaults; each other choice

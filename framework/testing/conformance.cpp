@@ -1,11 +1,14 @@
 #include "kitewake/testing/conformance.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
+#include <tuple>
 
 #include "checks.hpp"
 #include "kitewake/config/yaml_config.hpp"
+#include "kitewake/core/error.hpp"
 
 namespace kitewake::testing {
 
@@ -35,6 +38,36 @@ Parameters example_parameters(const ParameterSpec& spec, const PluginRegistry& r
   return parameters_with(spec, registry, {});
 }
 
+namespace {
+std::string exact_text(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+// The authors' sets, handed to register_conformance_tests (the checks run
+// after it returns, from the test bodies).
+std::vector<ParameterSet>& extra_sets() {
+  static std::vector<ParameterSet> sets;
+  return sets;
+}
+
+// A closed, finite end of a real parameter's range that the default does not
+// already sit at: the model's edge case, e.g. zero drag, no wind, a filament
+// separation of one span. (Integers are left alone: they are counts and
+// iteration limits, where an end such as one iteration is a legitimate
+// failure, not an edge of the physics.)
+void add_range_ends(const ParamDecl& d, std::vector<detail::ParameterVariant>& v) {
+  if (d.type != ParamType::real || !d.default_value) return;
+  const double fallback = std::get<double>(*d.default_value);
+  for (const auto& [end, open, which] : {std::tuple{d.min, d.min_exclusive, "lower"}, std::tuple{d.max, d.max_exclusive, "upper"}}) {
+    if (open || !std::isfinite(end) || end == fallback) continue;
+    const std::string text = exact_text(end);
+    v.push_back({d.name + " = " + text + " (" + which + " end of its range)", {{d.name, text}}});
+  }
+}
+}  // namespace
+
 namespace detail {
 
 std::vector<ParameterVariant> parameter_variants(const PluginRecord& record) {
@@ -48,6 +81,8 @@ std::vector<ParameterVariant> parameter_variants(const PluginRecord& record) {
     } else if (d.type == ParamType::boolean && d.default_value) {
       const bool flipped = !std::get<bool>(*d.default_value);
       v.push_back({d.name + " = " + (flipped ? "true" : "false"), {{d.name, flipped ? "true" : "false"}}});
+    } else if (record.descriptor.kind != ComponentKind::solver) {
+      add_range_ends(d, v);  // solvers: their checks assert optima, which an option's end need not reach
     }
   }
   // Wakes: every element-age parameter (near-wake cut-offs, hybrid's T_A and
@@ -68,6 +103,8 @@ std::vector<ParameterVariant> parameter_variants(const PluginRecord& record) {
         lengths.overrides.push_back({d.name, "3.0"});
     if (!lengths.overrides.empty()) v.push_back(std::move(lengths));
   }
+  for (const auto& set : extra_sets())
+    if (set.plugin == record.descriptor.name) v.push_back({set.label, set.values, true});
   return v;
 }
 
@@ -87,9 +124,13 @@ void for_each_variant(const PluginRegistry& registry, const PluginRecord& record
     try {
       c = create_variant(registry, record, variant);
     } catch (const std::exception& e) {
-      // A combination the plugin rejects (e.g. T_A below T) is not a failure
-      // of the plugin; the defaults must construct (constructs_from_defaults).
-      if (variant.overrides.empty()) throw;
+      // A combination the kit made up that the plugin rejects (e.g. T_A below
+      // T) is not a failure of the plugin; the defaults and the author's own
+      // sets must construct.
+      if (variant.overrides.empty() || variant.authors) {
+        ADD_FAILURE() << record.descriptor.name << " at " << variant.label << ": " << e.what();
+        continue;
+      }
       std::printf("[ note ] %s: not checked at %s: %s\n", record.descriptor.name.c_str(), variant.label.c_str(), e.what());
       continue;
     }
@@ -135,8 +176,20 @@ std::mt19937_64 rng_for(const std::string& check) {
 
 }  // namespace detail
 
-void register_conformance_tests(const PluginRegistry& registry, const std::vector<std::string>& only) {
+std::vector<std::string> parameter_set_labels(const PluginRecord& record) {
+  std::vector<std::string> labels;
+  for (const auto& v : detail::parameter_variants(record)) labels.push_back(v.label);
+  return labels;
+}
+
+void register_conformance_tests(const PluginRegistry& registry, const std::vector<std::string>& only,
+                                const std::vector<ParameterSet>& extra) {
   using namespace detail;
+  for (const auto& set : extra) {
+    if (!registry.find(set.plugin))
+      throw InputError("conformance parameter set '" + set.label + "': no plugin named '" + set.plugin + "'");
+    extra_sets().push_back(set);
+  }
   for (const auto& rec : registry.records()) {
     const auto& d = rec.descriptor;
     if (!only.empty() && std::find(only.begin(), only.end(), d.name) == only.end()) continue;

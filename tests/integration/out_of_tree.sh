@@ -35,6 +35,13 @@ YAML
 
 step "5. its own tests: physics and the conformance kit"
 ctest --test-dir build-plugin --output-on-failure
+sets=$("$prefix/bin/kitewake-conformance" --plugin-path build-plugin --plugin smoothed_dipole \
+    --parameters "smoothed_dipole smoothing_length=20 near_wake_cutoff=2" --list-parameter-sets)
+echo "$sets"
+echo "$sets" | grep -q "^smoothed_dipole: --parameters 'smoothed_dipole smoothing_length=20 near_wake_cutoff=2'$" \
+  || { step "the author's parameter set is not among the kit's"; exit 1; }
+"$prefix/bin/kitewake-conformance" --plugin-path build-plugin --plugin smoothed_dipole \
+    --parameters "smoothed_dipole smoothing_length=20 near_wake_cutoff=2" --gtest_brief=1
 
 step "6. install it into the kitewake prefix, where the CLI finds it by itself"
 cmake --install build-plugin > install-plugin.log

@@ -5,10 +5,11 @@
 // Every plugin: a well-formed parameter spec; constructs from its defaults
 // (and the examples of required keys). Models are checked at several
 // parameter sets: the defaults, each other choice of every enumeration and
-// boolean (one at a time), and for wakes the time parameters (unit s) at
-// staggered finite values, so that every form (near-wake cut-off, loops,
-// dipoles) is evaluated; a derivative check covers every pair of input
-// chunks of the Hessian and its symmetry.
+// boolean, each real of a model at the closed ends of its range (one at a
+// time), for wakes the element-age parameters at staggered finite values (so
+// that every form, near-wake cut-off, loops, dipoles, is evaluated) and the
+// lengths at 3 m, and the sets the author passes; a derivative check covers
+// every pair of input chunks of the Hessian and its symmetry.
 // Wake (element face), convection, dynamics, steady wake: finite outputs,
 // determinism, agreement of double / Dual1 / Dual2 values, first derivatives
 // against finite differences, second derivatives against finite differences
@@ -22,6 +23,7 @@
 
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kitewake/core/export.hpp"
@@ -38,9 +40,23 @@ KITEWAKE_API Parameters example_parameters(const ParameterSpec& spec, const Plug
 // what a plugin's own test can assert to know each of its branches is checked.
 std::set<ElementForm> element_forms_sampled(const PluginRegistry& registry, const PluginRecord& record);
 
+// A parameter set of one plugin for the kit to check besides its own: keys
+// with YAML values, the rest from the defaults. E.g.
+//   {"smoothed_dipole", "a thick core", {{"smoothing_length", "5.0"}}}
+struct ParameterSet {
+  std::string plugin;
+  std::string label;
+  std::vector<std::pair<std::string, std::string>> values;
+};
+
+// The labels of the parameter sets the kit checks this plugin at (after
+// register_conformance_tests, including the author's sets), in order.
+std::vector<std::string> parameter_set_labels(const PluginRecord& record);
+
 // Registers GoogleTest cases "<kind>/<plugin>.<check>" for every plugin in
-// `registry` whose name is in `only` (all if empty). The registry must outlive
-// the test run.
-void register_conformance_tests(const PluginRegistry& registry, const std::vector<std::string>& only = {});
+// `registry` whose name is in `only` (all if empty), checked also at the
+// `extra` parameter sets of each. The registry must outlive the test run.
+void register_conformance_tests(const PluginRegistry& registry, const std::vector<std::string>& only = {},
+                                const std::vector<ParameterSet>& extra = {});
 
 }  // namespace kitewake::testing
