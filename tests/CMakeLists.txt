@@ -20,9 +20,12 @@ endfunction()
 
 kitewake_test(unit_tests unit/dual_test.cpp unit/parameter_spec_test.cpp unit/yaml_config_test.cpp
   unit/vortex_kernels_test.cpp unit/numerics_test.cpp unit/trevisi_test.cpp unit/radau_iia_tableau_test.cpp)
-kitewake_test(plugin_loader_tests integration/plugin_loader_test.cpp integration/wake_plugins_test.cpp
-  integration/probe_test.cpp integration/dynamics_test.cpp integration/simulate_test.cpp
-  integration/ocp_test.cpp)
+# One binary per subject: the loader's refusals, the shipped plugins' physics,
+# the simulation commands' engines, the optimal-control transcription.
+kitewake_test(plugin_loader_tests integration/plugin_loader_test.cpp)
+kitewake_test(plugin_physics_tests integration/wake_plugins_test.cpp integration/dynamics_test.cpp)
+kitewake_test(simulation_tests integration/probe_test.cpp integration/simulate_test.cpp)
+kitewake_test(ocp_tests integration/ocp_test.cpp)
 
 add_executable(conformance_tests conformance/conformance_tests.cpp)
 target_link_libraries(conformance_tests PRIVATE kitewake::conformance kitewake_warnings)

@@ -7,7 +7,7 @@
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/io/csv.hpp"
 #include "kitewake/plugin/registry.hpp"
-#include "scenario_yaml.hpp"
+#include "../config/scenario_yaml.hpp"
 
 namespace fs = std::filesystem;
 

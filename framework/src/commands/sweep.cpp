@@ -23,7 +23,7 @@
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/core/error.hpp"
 #include "kitewake/io/plot.hpp"
-#include "scenario_yaml.hpp"
+#include "../config/scenario_yaml.hpp"
 
 namespace fs = std::filesystem;
 
