@@ -5,6 +5,7 @@ configure_file(include/kitewake/version.hpp.in
                ${PROJECT_BINARY_DIR}/generated/include/kitewake/version.hpp @ONLY)
 
 add_library(kitewake_framework SHARED
+  src/commands/command_table.cpp
   src/commands/optimize.cpp
   src/commands/optimize_replay.cpp
   src/commands/probe.cpp
@@ -20,6 +21,7 @@ add_library(kitewake_framework SHARED
   src/core/text.cpp
   src/interfaces/plugin_failure.cpp
   src/io/csv.cpp
+  src/io/input_file.cpp
   src/io/plot.cpp
   src/io/vtk.cpp
   src/kernels/trevisi_lifting_line.cpp
@@ -58,11 +60,7 @@ target_link_libraries(kitewake_framework
 add_executable(kitewake
   cli/main.cpp
   cli/plugin_commands.cpp
-  cli/optimize_command.cpp
-  cli/probe_command.cpp
-  cli/simulate_command.cpp
-  cli/steady_command.cpp
-  cli/sweep_command.cpp)
+  cli/run_commands.cpp)
 target_link_libraries(kitewake PRIVATE kitewake::framework CLI11::CLI11 fmt::fmt kitewake_warnings)
 
 add_subdirectory(testing)

@@ -183,8 +183,28 @@ add_test(NAME cli.optimize_ni_reproduces_table4
     ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_ni.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_ni
     ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_summary.py)
 set_tests_properties(cli.optimize_ni_reproduces_table4 PROPERTIES TIMEOUT 600)
-cli_test(optimize_window_too_wide 2 "optimize.window_neighbours .N_f = 8.: the window 2 N_f . 1 = 17 is wider than the 16"
+cli_test(optimize_window_too_wide 2 "optimize_bad_window.yaml:8:22: optimize.window_neighbours: N_f = 8: the window 2 N_f . 1 = 17 is wider than the 16"
   ${_kw} optimize ${_cfg}/optimize_bad_window.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/optimize_bad)
+# `check` runs what the command checks before it computes: the same error,
+# at the same place, without solving.
+cli_test(check_catches_what_optimize_rejects 2 "optimize_bad_window.yaml:8:22: optimize.window_neighbours: N_f = 8: the window 2 N_f . 1 = 17 is wider than the 16"
+  ${_kw} check ${_cfg}/optimize_bad_window.yaml)
+cli_test(check_catches_what_simulate_rejects 2 "simulate_bad.yaml.*convection: required"
+  ${_kw} check ${_cfg}/simulate_bad.yaml)
+
+# ---- inputs that are not regular files of bounded size, outputs that cannot be ----
+cli_test(check_refuses_an_empty_file 2 "empty.yaml: the file is empty"
+  ${_kw} check ${_cfg}/empty.yaml)
+cli_test(probe_refuses_a_fifo 2 "points.fifo: is a FIFO. an input must be a regular file"
+  sh -c "rm -f \"$3/points.fifo\" && mkdir -p \"$3\" && mkfifo \"$3/points.fifo\" && exec timeout 60 \"$1\" probe \"$2\" --points \"$3/points.fifo\" --out \"$3/u.csv\"" _
+  ${_kw} ${PROJECT_SOURCE_DIR}/models/examples/probe_circle.yaml ${CMAKE_CURRENT_BINARY_DIR}/probe_fifo)
+cli_test(probe_refuses_a_device 2 "/dev/zero: is a character device. an input must be a regular file"
+  timeout 60 ${_kw} probe ${PROJECT_SOURCE_DIR}/models/examples/probe_circle.yaml --points /dev/zero --out ${CMAKE_CURRENT_BINARY_DIR}/probe_device.csv)
+cli_test(probe_refuses_an_unbounded_line 2 "long_line.csv:2: a line of 2097160 bytes, more than the 1024 KiB a line may have"
+  sh -c "mkdir -p \"$3\" && printf 'x,y,z\\n' > \"$3/long_line.csv\" && head -c 2097156 /dev/zero | tr '\\000' 1 >> \"$3/long_line.csv\" && printf ',0,0\\n' >> \"$3/long_line.csv\" && exec \"$1\" probe \"$2\" --points \"$3/long_line.csv\" --out \"$3/u.csv\"" _
+  ${_kw} ${PROJECT_SOURCE_DIR}/models/examples/probe_circle.yaml ${CMAKE_CURRENT_BINARY_DIR}/probe_long_line)
+cli_test(optimize_refuses_an_output_path_under_a_file 2 "--out .*good.yaml/out: cannot create the directory: Not a directory"
+  ${_kw} optimize ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_ni.yaml --out ${_cfg}/good.yaml/out)
 add_test(NAME cli.optimize_failed_solve_keeps_last_iterate
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\"; rc=$?; test $rc -eq 1 && grep -q '\"status\": \"iteration_limit\"' \"$3/summary.json\" && test -s \"$3/solution.json\"" _
     ${_kw} ${_cfg}/optimize_iteration_limit.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_limit)
@@ -238,6 +258,10 @@ set_tests_properties(cli.sweep_serial_parallel_mpi_and_resume_agree PROPERTIES T
 add_test(NAME cli.sweep_warm_start_chain
   COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3\" --workers 2 && python3 \"$4\" --expect-warm 1:0:0.4,2:1:0.75 \"$3/results.csv\"" _
     ${_kw} ${_cfg}/sweep_chain.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_chain ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_sweeps.py)
+# A sweep killed with SIGKILL takes its running cases with it.
+add_test(NAME cli.sweep_killed_takes_its_cases_along
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_killed.sh ${_kw} ${_cfg}/sweep_long.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/sweep_killed)
 cli_test(sweep_unknown_key 2 "2 case.s. are not valid scenarios.*case 1 .dynamics.wind_sped=10.: .*unknown key 'wind_sped'. did you mean 'wind_speed'"
   ${_kw} sweep ${_cfg}/sweep_bad_key.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
 # The single-kite case with its own hybrid wake solves, and the wake costs

@@ -14,15 +14,8 @@ struct GlobalOptions {
 
 // plugins, describe, docs, check
 void add_plugin_commands(CLI::App& app, const GlobalOptions& global, int& exit_code);
-// probe
-void add_probe_command(CLI::App& app, const GlobalOptions& global);
-// steady
-void add_steady_command(CLI::App& app, const GlobalOptions& global);
-// simulate
-void add_simulate_command(CLI::App& app, const GlobalOptions& global);
-// kitewake optimize FILE.yaml --out DIR
-void add_optimize_command(CLI::App& app, const GlobalOptions& global);
-// kitewake sweep FILE.yaml --out DIR
-void add_sweep_command(CLI::App& app, const GlobalOptions& global);
+// probe, steady, simulate, optimize, sweep: one subcommand per entry of the
+// command table (commands/command_table.hpp)
+void add_run_commands(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace kitewake::cli

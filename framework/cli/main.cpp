@@ -20,11 +20,7 @@ int main(int argc, char** argv) {
       ->type_name("DIR");
   int exit_code = 0;
   kitewake::cli::add_plugin_commands(app, global, exit_code);
-  kitewake::cli::add_probe_command(app, global);
-  kitewake::cli::add_steady_command(app, global);
-  kitewake::cli::add_simulate_command(app, global);
-  kitewake::cli::add_optimize_command(app, global);
-  kitewake::cli::add_sweep_command(app, global);
+  kitewake::cli::add_run_commands(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -8,7 +8,7 @@
 
 #include "commands.hpp"
 #include "kitewake/commands/sweep.hpp"
-#include "kitewake/config/scenario.hpp"
+#include "kitewake/commands/command_table.hpp"
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/core/text.hpp"
 #include "kitewake/plugin/describe.hpp"
@@ -122,7 +122,7 @@ void add_plugin_commands(CLI::App& app, const GlobalOptions& global, int& exit_c
       return;
     }
     const Scenario sc = load_scenario(*file, {global.plugin_path.begin(), global.plugin_path.end()});
-    const std::vector<std::string> parts = construct_components(sc);
+    const std::vector<std::string> parts = check_scenario(sc);
     fmt::print("{}: ok{}\n", *file, parts.empty() ? "" : " (" + join(parts) + ")");
     exit_code = 0;
   });

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "kitewake/config/scenario.hpp"
+#include "kitewake/commands/command_table.hpp"
 #include "kitewake/interfaces/convection_law.hpp"
 #include "kitewake/plugin/registry.hpp"
 #include "test_paths.hpp"
@@ -93,6 +93,13 @@ TEST(PluginLoader, ABadLibraryIsSkippedAndTheOthersLoad) {
                                     (bad("abi_mismatch") / "kitewake_bad_abi_mismatch.so").string() +
                                     ": ABI mismatch"));
   }
+}
+
+TEST(PluginLoader, StructLayoutMismatchIsCaughtByTheHandshake) {
+  // Every other field agrees; the sizes of the structs passed to plugins do not.
+  EXPECT_THAT(discover_error({bad("layout_mismatch")}),
+              MatchesRegex(".*kitewake_bad_layout_mismatch.so: ABI mismatch \\(the layout of the structs passed to "
+                           "plugins \\(signature: plugin [0-9a-f]{16}, kitewake [0-9a-f]{16}.*"));
 }
 
 TEST(PluginLoader, EigenAlignmentMismatchIsCaughtByTheHandshake) {

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "kitewake/commands/command_table.hpp"
 #include "kitewake/commands/probe.hpp"
 #include "kitewake/core/error.hpp"
 #include "kitewake/kernels/vortex_loop.hpp"

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "kitewake/commands/command_table.hpp"
 #include "kitewake/commands/probe.hpp"
 #include "kitewake/commands/simulate.hpp"
 #include "kitewake/io/csv.hpp"

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -14,57 +15,109 @@
 #include "kitewake/io/csv.hpp"
 #include "kitewake/io/plot.hpp"
 #include "kitewake/ocp/periodic_ocp.hpp"
+#include "kitewake/params/bound_spec.hpp"
+#include "kitewake/io/input_file.hpp"
 #include "optimize_replay.hpp"
 
 namespace fs = std::filesystem;
 
 namespace kitewake {
 
-ParameterSpec optimize_spec() {
-  ParameterSpec s("Periodic optimal control with or without the wake (paper B Sect. 5-6).");
-  s.integer("intervals", 8, "Collocation intervals N.").at_least(1).at_most(200);
-  s.integer("degree", 4, "Radau IIA collocation degree d.").at_least(1).at_most(9);
-  s.enumeration("periodicity", {"role_reversal", "periodic"}, "role_reversal",
-                "role_reversal: optimize half a loop and match each wing's end state to the other's start "
-                "(paper B Eq. 60; needs a model with a symmetry map); periodic: x(T) = x(0).");
-  s.string("objective_output", "tether_force", "The model output whose average is maximized (Eq. 35).");
-  s.real("period_min", 1.0, "s", "Lower bound on T (the half period with role reversal; Table 2).").above(0);
-  s.real("period_max", 10.0, "s", "Upper bound on T.").above(0);
-  s.real("period_initial", 0.0, "s", "Initial T; 0 takes it from the model's guess orbit.").at_least(0);
-  s.string("phase_fix", "", "A state fixed at 0 at t = 0 to remove the time shift (e.g. dq0.y).");
-  s.boolean("induction", false,
-            "Include the wake (the `wake:` and `convection:` components); false is the no-induction (NI) case.");
-  s.integer("wake_elements", 24, "M: wake elements per wing per period T (a multiple of intervals).").at_least(1);
-  s.integer("duplicates", 3, "N_d: copies of each element convected one more period each (Eq. 48).").at_least(0);
-  s.integer("window_intervals", 8, "N_w: intervals of the window grid per period T (divides intervals).").at_least(1);
-  s.integer("window_neighbours", 4, "N_f: neighbouring window intervals on each side in the window (Eq. 54-55).")
-      .at_least(0);
-  s.boolean("induction_in_shedding", false,
-            "Shed elements with the apparent wind including the induced velocity (default: kinematic, as AWEbox).");
-  s.string_vector("homotopy", {"tracking", "power", "induction"},
-                  "Steps, each warm-started from the last: tracking (follow the model's guess orbit, fictitious "
-                  "forces free), power (the objective on, fictitious forces penalized, then removed), induction "
-                  "(the wake factor raised through induction_steps).");
-  s.real_vector("induction_steps", {1.0}, "1", "The wake factors of the induction step, ending at 1.");
-  s.boolean("hold_period_for_wake", true,
-            "With induction: keep T at its initial value through the power and induction steps and free it "
-            "in a last step. At the no-induction optimum T sits at its lower bound, where the wake is "
-            "strongest; adding the wake there is a large jump, at the guess's long period a small one.");
-  s.real("regularization", 1e-6, "1", "Weight on the squared scaled controls (smooths the controls).").at_least(0);
-  s.real("design_regularization", 0.0, "1",
-         "Weight on the squared scaled deviation of the design parameters theta from their guess (AWEbox's "
-         "theta_regularisation, 1e-9 in paper B's code): decides the parameters the objective leaves free, e.g. "
-         "the main tether's diameter above its stress bound.")
-      .at_least(0);
-  s.real("fictitious_penalty", 1000.0, "1", "Weight on the squared scaled fictitious forces in the power step.")
-      .at_least(0);
-  s.string("warm_start", "", "A solution.json of the same problem to start from (skips the homotopy).");
-  s.boolean("warm_start_fallback", false,
-            "If the warm start does not cover every variable with its multipliers (a different discretization), "
-            "or its solve fails, run the homotopy instead (what `kitewake sweep` asks for when it starts a case "
-            "from its neighbour).");
-  return s;
+namespace {
+// Each setting of `optimize:` declared once, bound to the field it fills
+// (params/bound_spec.hpp); the defaults are those of OptimizeSettings and
+// OcpSettings. Static: its rules refer to it for the whole run.
+const BoundSpec<OptimizeSettings>& binding() {
+  static const BoundSpec<OptimizeSettings> b = [] {
+    using S = OptimizeSettings;
+    auto ocp = [](auto member) { return [member](S& s) -> auto& { return s.ocp.*member; }; };
+    BoundSpec<S> b("Periodic optimal control with or without the wake (paper B Sect. 5-6).");
+    b.integer("intervals", ocp(&OcpSettings::intervals), "Collocation intervals N.").at_least(1).at_most(200);
+    b.integer("degree", ocp(&OcpSettings::degree), "Radau IIA collocation degree d.").at_least(1).at_most(9);
+    b.choice("periodicity", ocp(&OcpSettings::role_reversal), "role_reversal", "periodic",
+             "role_reversal: optimize half a loop and match each wing's end state to the other's start "
+             "(paper B Eq. 60; needs a model with a symmetry map); periodic: x(T) = x(0).");
+    b.string("objective_output", ocp(&OcpSettings::objective_output),
+             "The model output whose average is maximized (Eq. 35).");
+    b.real("period_min", ocp(&OcpSettings::period_min), "s",
+           "Lower bound on T (the half period with role reversal; Table 2).")
+        .above(0);
+    b.real("period_max", ocp(&OcpSettings::period_max), "s", "Upper bound on T.").above(0);
+    b.real("period_initial", ocp(&OcpSettings::period_initial), "s",
+           "Initial T; 0 takes it from the model's guess orbit.")
+        .at_least(0);
+    b.string("phase_fix", ocp(&OcpSettings::phase_fix), "A state fixed at 0 at t = 0 to remove the time shift (e.g. dq0.y).");
+    b.boolean("induction", ocp(&OcpSettings::induction),
+              "Include the wake (the `wake:` and `convection:` components); false is the no-induction (NI) case.");
+    b.integer("wake_elements", ocp(&OcpSettings::wake_elements),
+              "M: wake elements per wing per period T (a multiple of intervals).")
+        .at_least(1);
+    b.integer("duplicates", ocp(&OcpSettings::duplicates),
+              "N_d: copies of each element convected one more period each (Eq. 48).")
+        .at_least(0);
+    b.integer("window_intervals", ocp(&OcpSettings::window_intervals),
+              "N_w: intervals of the window grid per period T (divides intervals).")
+        .at_least(1);
+    b.integer("window_neighbours", ocp(&OcpSettings::window_neighbours),
+              "N_f: neighbouring window intervals on each side in the window (Eq. 54-55).")
+        .at_least(0);
+    b.boolean("induction_in_shedding", ocp(&OcpSettings::induction_in_shedding),
+              "Shed elements with the apparent wind including the induced velocity (default: kinematic, as AWEbox).");
+    b.string_vector("homotopy", &S::homotopy,
+                    "Steps, each warm-started from the last: tracking (follow the model's guess orbit, fictitious "
+                    "forces free), power (the objective on, fictitious forces penalized, then removed), induction "
+                    "(the wake factor raised through induction_steps).");
+    b.real_vector("induction_steps", &S::induction_steps, "1", "The wake factors of the induction step, ending at 1.");
+    b.boolean("hold_period_for_wake", &S::hold_period_for_wake,
+              "With induction: keep T at its initial value through the power and induction steps and free it "
+              "in a last step. At the no-induction optimum T sits at its lower bound, where the wake is "
+              "strongest; adding the wake there is a large jump, at the guess's long period a small one.");
+    b.real("regularization", &S::regularization, "1", "Weight on the squared scaled controls (smooths the controls).")
+        .at_least(0);
+    b.real("design_regularization", &S::design_regularization, "1",
+           "Weight on the squared scaled deviation of the design parameters theta from their guess (AWEbox's "
+           "theta_regularisation, 1e-9 in paper B's code): decides the parameters the objective leaves free, e.g. "
+           "the main tether's diameter above its stress bound.")
+        .at_least(0);
+    b.real("wake_barrier", &S::wake_barrier, "1",
+           "The barrier parameter a warm-started wake step starts from (Ipopt's mu_init there): small, since the "
+           "iterate is already near the wake optimum; a larger value moves it further from the carried-over point.")
+        .above(0);
+    b.real("fictitious_penalty", &S::fictitious_penalty, "1",
+           "Weight on the squared scaled fictitious forces in the power step.")
+        .at_least(0);
+    b.string("warm_start", &S::warm_start, "A solution.json of the same problem to start from (skips the homotopy).");
+    b.boolean("warm_start_fallback", &S::warm_start_fallback,
+              "If the warm start does not cover every variable with its multipliers (a different discretization), "
+              "or its solve fails, run the homotopy instead (what `kitewake sweep` asks for when it starts a case "
+              "from its neighbour).");
+    // Rules across settings, each placed at its own key.
+    for (const char* key : {"intervals", "degree", "period_max", "period_initial", "wake_elements", "window_intervals",
+                            "window_neighbours", "duplicates"})
+      b.rule({key}, [key = std::string(key)](const S& s) -> std::optional<std::string> {
+        for (const auto& problem : settings_problems(s.ocp))
+          if (problem.key == key) return problem.message;
+        return std::nullopt;
+      });
+    b.rule({"homotopy"}, [](const S& s) -> std::optional<std::string> {
+      for (const auto& h : s.homotopy)
+        if (h != "tracking" && h != "power" && h != "induction")
+          return "unknown step '" + h + "' (steps: tracking, power, induction)";
+      return std::nullopt;
+    });
+    b.rule({"induction_steps"}, [](const S& s) -> std::optional<std::string> {
+      if (s.induction_steps.empty() || s.induction_steps.back() != 1.0) return "must end at 1";
+      return std::nullopt;
+    });
+    return b;
+  }();
+  return b;
 }
+}  // namespace
+
+ParameterSpec optimize_spec() { return binding().spec(); }
+
+OptimizeSettings read_optimize_settings(const Parameters& section) { return binding().read(section); }
 
 namespace {
 
@@ -303,11 +356,11 @@ struct WarmStartFile {
 };
 
 WarmStartFile read_warm_start(const fs::path& file, const BlockNlp& nlp) {
-  std::ifstream in(file);
-  if (!in) throw InputError("optimize.warm_start: cannot open " + file.string());
+  // A solution is one compact JSON line: no line limit.
+  const std::string text = read_input_file(file, "optimize.warm_start", {kMaxInputFileBytes, 0});
   nlohmann::json j;
   try {
-    in >> j;
+    j = nlohmann::json::parse(text);
   } catch (const std::exception& e) {
     throw InputError("optimize.warm_start: " + file.string() + " is not JSON: " + e.what());
   }
@@ -353,56 +406,58 @@ WarmStartFile read_warm_start(const fs::path& file, const BlockNlp& nlp) {
 
 }  // namespace
 
-void run_optimize(const Scenario& sc, const fs::path& out) {
+namespace {
+// The transcription names a bad setting as "optimize.KEY: ..."; the key's
+// place in the file goes in front (the section's, for a default).
+std::string located(const Scenario& sc, const ComponentConfig& section, const std::string& what) {
+  const std::string prefix = "optimize.";
+  if (what.rfind(prefix, 0) != 0) return sc.file.string() + ": " + what;
+  std::size_t end = prefix.size();
+  while (end < what.size() && (std::islower(static_cast<unsigned char>(what[end])) || what[end] == '_')) ++end;
+  const std::string key = what.substr(prefix.size(), end - prefix.size());
+  const Parameters& p = *section.parameters;
+  const SourceLocation& at = p.contains(key) && p.given(key) ? p.location(key) : section.location;
+  return (at.file.empty() ? sc.file.string() : at.to_string()) + ": " + what;
+}
+}  // namespace
+
+void run_optimize(const Scenario& sc, const fs::path& out, Stage stage) {
   const auto& section = sc.root.get_component("optimize");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'optimize:' section");
   const Parameters& p = *section.parameters;
-  if (!sc.has("dynamics")) throw InputError(sc.file.string() + ": optimize needs a `dynamics:` component");
-  if (!sc.has("solver")) throw InputError(sc.file.string() + ": optimize needs a `solver:` component (ipopt or nlopt)");
+  if (!sc.has("dynamics")) throw InputError(located(sc, section, "optimize needs a `dynamics:` component"));
+  if (!sc.has("solver")) throw InputError(located(sc, section, "optimize needs a `solver:` component (ipopt or nlopt)"));
   auto model = sc.registry->create_as<KiteDynamics>(sc.root.get_component("dynamics"), ComponentKind::dynamics,
                                                     "kite dynamics");
   auto solver = sc.registry->create_as<NlpBackend>(sc.root.get_component("solver"), ComponentKind::solver, "NLP backend");
-  OcpSettings s;
-  s.intervals = static_cast<int>(p.get_int("intervals"));
-  s.degree = static_cast<int>(p.get_int("degree"));
-  s.role_reversal = p.get_string("periodicity") == "role_reversal";
-  s.objective_output = p.get_string("objective_output");
-  s.period_min = p.get_real("period_min"), s.period_max = p.get_real("period_max");
-  s.period_initial = p.get_real("period_initial");
-  s.phase_fix = p.get_string("phase_fix");
-  s.induction = p.get_bool("induction");
-  s.wake_elements = static_cast<int>(p.get_int("wake_elements"));
-  s.duplicates = static_cast<int>(p.get_int("duplicates"));
-  s.window_intervals = static_cast<int>(p.get_int("window_intervals"));
-  s.window_neighbours = static_cast<int>(p.get_int("window_neighbours"));
-  s.induction_in_shedding = p.get_bool("induction_in_shedding");
+  const OptimizeSettings settings = read_optimize_settings(p);
+  const OcpSettings& s = settings.ocp;
   std::shared_ptr<const ElementWakeModel> wake;
   std::shared_ptr<const ConvectionLaw> conv;
   if (s.induction) {
-    if (!sc.has("wake")) throw InputError(sc.file.string() + ": optimize.induction: true needs a `wake:` component");
+    if (!sc.has("wake")) throw InputError(located(sc, section, "optimize.induction: true needs a `wake:` component"));
     if (!sc.has("convection"))
-      throw InputError(sc.file.string() + ": optimize.induction: true needs a `convection:` component");
+      throw InputError(located(sc, section, "optimize.induction: true needs a `convection:` component"));
     wake = sc.registry->create_as<ElementWakeModel>(sc.root.get_component("wake"), ComponentKind::wake,
                                                      "element wake (vortex loops or dipoles)");
     conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
                                                  "convection law");
   }
-  for (const auto& h : p.get_string_vector("homotopy"))
-    if (h != "tracking" && h != "power" && h != "induction")
-      throw InputError(fmt::format("{}: optimize.homotopy: unknown step '{}' (steps: tracking, power, induction)",
-                                   sc.file.string(), h));
-  const auto& ind_steps = p.get_real_vector("induction_steps");
-  if (ind_steps.empty() || ind_steps.back() != 1.0)
-    throw InputError(sc.file.string() + ": optimize.induction_steps must end at 1");
 
   const auto t0 = std::chrono::steady_clock::now();
   auto build = [&](bool induction) {
     OcpSettings si = s;
     si.induction = induction;
     const auto b0 = std::chrono::steady_clock::now();
-    auto o = std::make_unique<PeriodicOcp>(model, induction ? wake : nullptr, induction ? conv : nullptr, si);
+    std::unique_ptr<PeriodicOcp> o;
+    try {
+      o = std::make_unique<PeriodicOcp>(model, induction ? wake : nullptr, induction ? conv : nullptr, si);
+    } catch (const InputError& e) {
+      throw InputError(located(sc, section, e.what()));
+    }
     const double bs = std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();
-    fmt::print("NLP ({}): {} variables, {} constraints, {} Jacobian and {} Hessian nonzeros, {} wake blocks ({:.2f} s)\n",
+    if (stage == Stage::run)
+      fmt::print("NLP ({}): {} variables, {} constraints, {} Jacobian and {} Hessian nonzeros, {} wake blocks ({:.2f} s)\n",
                induction ? "with wake" : "no induction", o->nlp().num_variables(), o->nlp().num_constraints(),
                o->nlp().jacobian_pattern().nnz(), o->nlp().hessian_pattern().nnz(), o->wake_blocks(), bs);
     return o;
@@ -411,6 +466,13 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
   // solution carries over to the wake NLP by variable name.
   std::unique_ptr<PeriodicOcp> ni = build(false);
   std::unique_ptr<PeriodicOcp> full = s.induction ? build(true) : nullptr;
+  const std::string& warm_file = settings.warm_start;
+  const fs::path warm_path = warm_file.empty() || fs::path(warm_file).is_absolute() ? fs::path(warm_file)
+                                                                                    : sc.file.parent_path() / warm_file;
+  if (stage == Stage::check) {
+    if (!warm_file.empty()) read_warm_start(warm_path, full ? full->nlp() : ni->nlp());
+    return;
+  }
   fs::create_directories(out);
 
   const bool has_fictitious = [&] {
@@ -418,8 +480,8 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
       if (u.homotopy) return true;
     return false;
   }();
-  const double reg = p.get_real("regularization");
-  const double design_reg = p.get_real("design_regularization");
+  const double reg = settings.regularization;
+  const double design_reg = settings.design_regularization;
   auto weights = [&](double power, double tracking, double fictitious, double induction) {
     return OcpWeights{power, tracking, fictitious, reg, induction, design_reg};
   };
@@ -428,7 +490,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
   nlohmann::json warm_report = nlohmann::json::object();  // summary.json's warm_start
   NlpWarmStart warm;
   bool have_warm = false;
-  const double wake_barrier = std::getenv("KITEWAKE_WAKE_BARRIER") ? std::atof(std::getenv("KITEWAKE_WAKE_BARRIER")) : 1e-4;
+  const double wake_barrier = settings.wake_barrier;
   PeriodicOcp* final_ocp = full ? full.get() : ni.get();
   auto solve = [&](PeriodicOcp& ocp, const std::string& name) {
     ocp.set_initial(x);
@@ -494,13 +556,12 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
     }
   };
 
-  const bool hold_period = s.induction && p.get_bool("hold_period_for_wake");
+  const bool hold_period = s.induction && settings.hold_period_for_wake;
   if (hold_period && full) full->fix_period(true, full->nlp().variables()[full->period_index()].initial);
-  const std::string warm_file = p.get_string("warm_start");
-  const bool fallback = p.get_bool("warm_start_fallback");
+  const bool fallback = settings.warm_start_fallback;
   bool warm_started = false;
   if (!warm_file.empty()) {
-    const fs::path wf = fs::path(warm_file).is_absolute() ? fs::path(warm_file) : sc.file.parent_path() / warm_file;
+    const fs::path& wf = warm_path;
     warm_report["file"] = wf.string();
     PeriodicOcp& o = *final_ocp;
     if (full) o.nlp().autoscale_rows(read_warm_start(wf, o.nlp()).x);  // the wake rows, as in the homotopy
@@ -542,7 +603,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
   if (!warm_started) {
     ni->set_objective_reference(x);
     bool on_full = false;
-    for (const auto& h : p.get_string_vector("homotopy")) {
+    for (const auto& h : settings.homotopy) {
       if (h == "tracking") {
         // Follow the guess orbit at its period; fictitious forces make it feasible.
         ni->set_homotopy_controls_free(has_fictitious);
@@ -554,7 +615,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
         else ni->fix_period(false, 0);
         ni->set_objective_reference(x);
         if (has_fictitious) {
-          ni->weights() = weights(1, 0, p.get_real("fictitious_penalty"), 0);
+          ni->weights() = weights(1, 0, settings.fictitious_penalty, 0);
           solve(*ni, "power (fictitious forces penalized)");
           ni->set_homotopy_controls_free(false);
         }
@@ -567,7 +628,7 @@ void run_optimize(const Scenario& sc, const fs::path& out) {
           full->set_objective_reference(x);
           on_full = true;
         }
-        for (double f : ind_steps) {
+        for (double f : settings.induction_steps) {
           full->weights() = weights(1, 0, 0, f);
           full->lift_wake(x);
           fmt::print("induction factor {:g}: largest induced velocity at a wing {:.3g} m/s\n", f,

@@ -107,7 +107,8 @@ std::vector<Vec3<double>> from_elements(const Scenario& sc, const Parameters& p,
   return out;
 }
 
-std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const Parameters& p, const std::vector<Vec3<double>>& pts) {
+std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const Parameters& p, const std::vector<Vec3<double>>& pts,
+                                          Stage stage) {
   std::vector<std::string> missing;
   for (const char* k : {"period", "wind", "history"})
     if (!p.given(k)) missing.push_back(key(sc, p, k) + ": required with a trajectory");
@@ -134,6 +135,7 @@ std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const Parameters& 
   PeriodicWing wing{PrescribedTrajectory::from_csv(file, p.get_real("period")),
                     WingInfo{"wing", p.get_real("span"), p.get_real("aspect_ratio"), p.get_real("span_efficiency")}};
   wing.trajectory.set_anchor(vec(p.get_real_vector("tether_anchor")));
+  if (stage == Stage::check) return {};
   const PeriodicWake w({wing}, wake, conv, s);
   const int observer = p.get_string("observer") == "own" ? 0 : -1;
   std::vector<Vec3<double>> out;
@@ -143,7 +145,7 @@ std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const Parameters& 
 
 }  // namespace
 
-std::vector<Vec3<double>> probe_velocities(const Scenario& sc, const std::vector<Vec3<double>>& points) {
+std::vector<Vec3<double>> probe_velocities(const Scenario& sc, const std::vector<Vec3<double>>& points, Stage stage) {
   const auto& section = sc.root.get_component("probe");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'probe:' section");
   const Parameters& p = *section.parameters;
@@ -151,7 +153,8 @@ std::vector<Vec3<double>> probe_velocities(const Scenario& sc, const std::vector
   if (elements == trajectory)
     throw InputError(sc.file.string() + ": probe: give exactly one of 'elements' (explicit elements) and "
                                         "'trajectory' (a prescribed periodic trajectory)");
-  auto out = elements ? from_elements(sc, p, points) : from_trajectory(sc, p, points);
+  auto out = elements ? from_elements(sc, p, stage == Stage::check ? std::vector<Vec3<double>>{} : points)
+                      : from_trajectory(sc, p, points, stage);
   for (std::size_t i = 0; i < out.size(); ++i)
     if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z))
       throw RunError(fmt::format("the induced velocity at point {} ({}, {}, {}) is not finite", i + 1,

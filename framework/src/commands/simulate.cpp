@@ -184,13 +184,13 @@ void write_wake_vtk(const fs::path& file, const PeriodicWake& w, double t) {
 
 }  // namespace
 
-void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& out);  // simulate_marching.cpp
+void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& out, Stage stage);  // simulate_marching.cpp
 
-void run_simulate(const Scenario& sc, const fs::path& out) {
+void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
   const auto& section = sc.root.get_component("simulate");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'simulate:' section");
   const Parameters& p = *section.parameters;
-  if (p.get_string("mode") == "time_marching") return run_time_marching(sc, p, out);
+  if (p.get_string("mode") == "time_marching") return run_time_marching(sc, p, out, stage);
   std::vector<std::string> missing;
   for (const char* k : {"trajectory", "period", "wind", "near_wake_cutoff"})
     if (!p.given(k)) missing.push_back(key(sc, p, k) + ": required");
@@ -219,6 +219,10 @@ void run_simulate(const Scenario& sc, const fs::path& out) {
   s.quadrature.abs_tol = p.get_real("tolerance");
   s.quadrature.rel_tol = 1e-9;
   s.fixed_point_tolerance = 10 * p.get_real("tolerance");
+  if (stage == Stage::check) {
+    read_orbit(sc, p, info);
+    return;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const PeriodicWake w(read_orbit(sc, p, info), wake, conv, s);
   const double wind_speed = norm(s.wind);

@@ -67,7 +67,7 @@ class ControlSeries {
 
 }  // namespace
 
-void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& out) {
+void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& out, Stage stage) {
   auto key = [&](const std::string& name) {
     const auto& loc = p.location(name);
     return (loc.file.empty() ? sc.file.string() : loc.to_string()) + ": simulate." + name;
@@ -143,6 +143,7 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
   } catch (const RunError& e) {
     throw InputError(key("initial_state") + ": no consistent start: " + e.what());
   }
+  if (stage == Stage::check) return;
 
   std::vector<std::string> cols{"t"};
   for (const auto* g : {&L.states, &L.algebraics})

@@ -53,7 +53,7 @@ std::shared_ptr<SteadyWakeModel> model(const Scenario& sc, const std::string& ya
 
 }  // namespace
 
-void run_steady(const Scenario& sc, const std::filesystem::path& out) {
+void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stage) {
   const auto& section = sc.root.get_component("steady");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'steady:' section");
   const Parameters& p = *section.parameters;
@@ -66,6 +66,7 @@ void run_steady(const Scenario& sc, const std::filesystem::path& out) {
   const auto implicit_m = model(sc, "{type: trevisi_steady, closure: implicit}");
   const auto exact_m = model(sc, "{type: trevisi_steady, closure: implicit, far_wake: exact}");
   const auto gaunaa_m = model(sc, "gaunaa");
+  if (stage == Stage::check) return;
 
   const double ar = p.get_real("aspect_ratio"), k0 = p.get_real("inverse_turning_ratio"), cd0 = p.get_real("parasitic_drag");
   auto op = [&](double cl) {

@@ -1,6 +1,7 @@
 #include "kitewake/commands/sweep.hpp"
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -19,9 +20,10 @@
 #include <sstream>
 #include <thread>
 
-#include "kitewake/config/scenario.hpp"
+#include "kitewake/commands/command_table.hpp"
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/core/error.hpp"
+#include "kitewake/io/input_file.hpp"
 #include "kitewake/io/plot.hpp"
 #include "../config/scenario_yaml.hpp"
 
@@ -95,10 +97,9 @@ std::vector<std::string> values_of(const fs::path& f, const std::string& key, co
 
 SweepFile read_sweep(const fs::path& file) {
   YAML::Node root;
+  const std::string text = read_input_file(file);
   try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(file.string() + ": cannot open file");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", file.string(), e.mark.line + 1, e.mark.column + 1, e.msg));
   }
@@ -523,7 +524,7 @@ void validate_cases(const fs::path& file, const SweepFile& s, const std::vector<
     fs::create_directories(d);
     if (!fs::exists(d / "scenario.yaml")) write_file_atomically(d / "scenario.yaml", case_yaml(s.base, c));
     try {
-      construct_components(load_scenario(d / "scenario.yaml"));
+      check_scenario(load_scenario(d / "scenario.yaml"));
     } catch (const InputError& e) {
       errors.push_back(fmt::format("case {} ({}): {}", c.index, c.label, e.what()));
     }
@@ -539,10 +540,10 @@ void validate_cases(const fs::path& file, const SweepFile& s, const std::vector<
 
 bool is_sweep_file(const fs::path& file) {
   try {
-    const YAML::Node root = YAML::LoadFile(file.string());
+    const YAML::Node root = YAML::Load(read_input_file(file));
     return root.IsMap() && root["vary"];
-  } catch (const YAML::Exception&) {
-    return false;  // not readable as YAML: the scenario loader reports why
+  } catch (const std::exception&) {
+    return false;  // not readable: the scenario loader reports why
   }
 }
 
@@ -602,9 +603,16 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
                             case_yaml(s.base, c, fs::absolute(case_dir(out, cases[c.parent]) / "out" / "solution.json")));
     else
       write_file_atomically(d / "scenario.yaml", case_yaml(s.base, c));
+    const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) throw RunError("sweep: fork failed");
     if (pid == 0) {
+      // A case dies with its sweep: if the sweep is killed (even with
+      // SIGKILL, which it cannot catch), the kernel sends SIGTERM to the
+      // child, so no optimize runs on orphaned. The check after it closes the
+      // race with a parent that died before the request was made.
+      ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (::getppid() != parent) ::_exit(128 + SIGTERM);
       const std::string log = (d / "log.txt").string();
       const int fd = ::open(log.c_str(), O_CREAT | O_TRUNC | O_WRONLY, 0644);
       if (fd >= 0) ::dup2(fd, 1), ::dup2(fd, 2), ::close(fd);

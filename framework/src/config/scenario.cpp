@@ -2,10 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "kitewake/commands/optimize.hpp"
-#include "kitewake/commands/probe.hpp"
-#include "kitewake/commands/simulate.hpp"
-#include "kitewake/commands/steady.hpp"
+#include "kitewake/io/input_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,28 +12,6 @@
 namespace fs = std::filesystem;
 
 namespace kitewake {
-
-const ParameterSpec& scenario_spec() {
-  static const ParameterSpec spec = [] {
-    ParameterSpec s("A kitewake scenario: plugins, components and the settings of each command.");
-    s.string_vector("plugin_path", {},
-                    "Extra directories searched for plugin libraries before KITEWAKE_PLUGIN_PATH "
-                    "and the built-in directory; relative to this file.");
-    s.string_vector("plugin_libraries", {},
-                    "Plugin library files to load explicitly (a bare name is looked for in the "
-                    "search path; relative paths are relative to this file).");
-    s.component("dynamics", ComponentKind::dynamics, "", "The kite dynamics model.");
-    s.component("wake", ComponentKind::wake, "", "The wake representation.");
-    s.component("convection", ComponentKind::convection, "", "The wake convection law.");
-    s.component("solver", ComponentKind::solver, "", "The NLP backend.");
-    s.section("probe", probe_spec(), "Settings of `kitewake probe`.");
-    s.section("steady", steady_spec(), "Settings of `kitewake steady`.");
-    s.section("simulate", simulate_spec(), "Settings of `kitewake simulate`.");
-    s.section("optimize", optimize_spec(), "Settings of `kitewake optimize`.");
-    return s;
-  }();
-  return spec;
-}
 
 namespace {
 // The raw string list under `key`, if present and well-formed; validation
@@ -52,16 +27,14 @@ std::vector<std::string> raw_list(const YAML::Node& root, const char* key) {
 }
 }  // namespace
 
-Scenario load_scenario(const fs::path& file, const std::vector<fs::path>& extra_dirs) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+Scenario load_scenario_file(const fs::path& file, const ParameterSpec& spec, const std::vector<fs::path>& extra_dirs) {
+  const std::string text = read_input_file(file);
 
   YAML::Node root;
+  bool parsed = false;
   try {
     root = YAML::Load(text);
+    parsed = true;
   } catch (const YAML::Exception&) {
     // load_yaml_text reports the syntax error with its position.
   }
@@ -80,7 +53,12 @@ Scenario load_scenario(const fs::path& file, const std::vector<fs::path>& extra_
   }
   sc.registry->discover(search);
   for (const auto& w : sc.registry->warnings()) fmt::print(stderr, "kitewake: warning: {}\n", w);
-  sc.root = load_yaml_text(text, file.string(), scenario_spec(), *sc.registry);
+  // An empty file (or one of comments only) configures nothing: every command
+  // would reject it, so the loader does, and `check` with it.
+  if (parsed && (!root || root.IsNull()))
+    throw InputError(file.string() + ": the file is empty; a scenario names its components (dynamics, wake, "
+                                     "convection, solver) and the sections of the commands it runs");
+  sc.root = load_yaml_text(text, file.string(), spec, *sc.registry);
   return sc;
 }
 

@@ -1,11 +1,13 @@
 #include "scenario_yaml.hpp"
 
+#include "kitewake/io/input_file.hpp"
+
 namespace fs = std::filesystem;
 
 namespace kitewake {
 
 YAML::Node load_scenario_yaml(const fs::path& file) {
-  YAML::Node root = YAML::LoadFile(file.string());
+  YAML::Node root = YAML::Load(read_input_file(file));
   const fs::path dir = fs::absolute(file).parent_path();
   auto absolute = [&](YAML::Node n) {
     if (n && n.IsScalar() && !n.Scalar().empty() && fs::path(n.Scalar()).is_relative())

@@ -14,6 +14,7 @@
 #include "kitewake/core/error.hpp"
 #include "kitewake/core/text.hpp"
 #include "kitewake/plugin/registry.hpp"
+#include "kitewake/io/input_file.hpp"
 
 namespace kitewake {
 
@@ -40,6 +41,7 @@ class Validator {
   // `type:` key of a component through.
   void map(const YAML::Node& node, const ParameterSpec& spec, const std::string& path,
            Parameters& out, bool skip_type) {
+    const std::size_t errors_before = errors_.size();
     std::set<std::string> seen;
     if (node && !node.IsNull()) {
       for (auto it = node.begin(); it != node.end(); ++it) {
@@ -100,6 +102,20 @@ class Validator {
         }
       }
       out.set(d.name, std::move(v));
+    }
+    // Rules across keys, once the keys themselves are valid.
+    if (errors_.size() != errors_before) return;
+    for (const auto& r : spec.rules()) {
+      const auto why = r.check(out);
+      if (!why) continue;
+      std::string key = r.keys.front();
+      for (const auto& k : r.keys)
+        if (out.given(k)) {
+          key = k;
+          break;
+        }
+      const SourceLocation at = out.given(key) ? out.location(key) : where(node);
+      error(at, path.empty() ? key : path + "." + key, *why);
     }
   }
 
@@ -292,11 +308,7 @@ Parameters load_yaml_text(const std::string& text, const std::string& file, cons
 
 Parameters load_yaml_file(const std::filesystem::path& file, const ParameterSpec& spec,
                           const PluginRegistry& registry) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load_yaml_text(ss.str(), file.string(), spec, registry);
+  return load_yaml_text(read_input_file(file), file.string(), spec, registry);
 }
 
 }  // namespace kitewake

@@ -30,4 +30,15 @@ void write_file_atomically(const std::filesystem::path& file, std::string_view c
   }
 }
 
+void prepare_output_directory(const std::filesystem::path& dir, const std::string& option) {
+  const std::filesystem::path d = dir.empty() ? "." : dir;
+  std::error_code ec;
+  std::filesystem::create_directories(d, ec);
+  if (ec) throw InputError(option + " " + dir.string() + ": cannot create the directory: " + ec.message());
+  if (!std::filesystem::is_directory(d, ec))
+    throw InputError(option + " " + dir.string() + ": exists and is not a directory");
+  if (::access(d.c_str(), W_OK | X_OK) != 0)
+    throw InputError(option + " " + dir.string() + ": cannot write there: " + std::strerror(errno));
+}
+
 }  // namespace kitewake

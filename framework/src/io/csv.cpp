@@ -6,11 +6,12 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <sstream>
 
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/core/error.hpp"
 #include "kitewake/core/text.hpp"
+#include "kitewake/io/input_file.hpp"
 
 namespace kitewake {
 
@@ -46,8 +47,7 @@ CsvTable CsvTable::read(const std::filesystem::path& path, const std::vector<std
                         const std::vector<std::string>& text_columns) {
   CsvTable t;
   t.file_ = path.string();
-  std::ifstream in(path);
-  if (!in) throw InputError(t.file_ + ": cannot open file");
+  std::istringstream in(read_input_file(path));
   std::string line;
   int lineno = 0;
   std::vector<int> starts;

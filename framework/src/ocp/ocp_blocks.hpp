@@ -10,6 +10,7 @@
 #include "kitewake/interfaces/convection_law.hpp"
 #include "kitewake/interfaces/kite_dynamics.hpp"
 #include "kitewake/interfaces/wake_model.hpp"
+#include "kitewake/kernels/wing_to_wake.hpp"
 #include "kitewake/ocp/block_nlp.hpp"
 #include "kitewake/ocp/periodic_ocp.hpp"
 
@@ -240,11 +241,9 @@ class SheddingBlock final : public NlpBlockT<SheddingBlock> {
     m_->wing_states(na.a, ws);
     const WingInfo& info = m_->layout().wings[wing_];
     const WingState<S>& s = ws[wing_];
-    SheddingInput<S> sh{s.position, s.apparent_wind, s.lift_direction, s.lift_coefficient,
-                        info.span, info.aspect_ratio, info.span_efficiency};
-    const WakeElement<S> g = wake_->shed(sh);
-    const S airspeed = norm(s.apparent_wind);
-    ConvectionInput<S> ci{s.wind, w_wing, s.lift_coefficient, airspeed, info.aspect_ratio, info.span_efficiency};
+    const WakeElement<S> g = wake_->shed(kernels::shedding_input(s, info));
+    const ConvectionInput<S> ci = kernels::convection_input(s, w_wing, info);
+    const S& airspeed = ci.airspeed;
     const Vec3<S> uc = conv_->convection_velocity(ci);
     const S strength = g.circulation * airspeed * T * inv_m_;
     const S target[kElementSize] = {g.position[0], g.position[1], g.position[2], strength,

@@ -31,13 +31,40 @@ void PeriodicOcp::add_variables(std::vector<int>& idx, const std::vector<Variabl
   }
 }
 
+std::vector<OcpSettingsProblem> settings_problems(const OcpSettings& s) {
+  std::vector<OcpSettingsProblem> out;
+  const int N = s.intervals;
+  if (N < 1) out.push_back({"intervals", "must be at least 1"});
+  if (s.degree < 1) out.push_back({"degree", "must be at least 1"});
+  if (s.period_min <= 0 || s.period_max < s.period_min)
+    out.push_back({"period_max", fmt::format("the period bounds [{}, {}] s are empty or not positive", s.period_min,
+                                             s.period_max)});
+  if (s.period_initial > 0 && (s.period_initial < s.period_min || s.period_initial > s.period_max))
+    out.push_back({"period_initial", fmt::format("{} s is outside the bounds [{}, {}] s", s.period_initial,
+                                                 s.period_min, s.period_max)});
+  if (!s.induction || N < 1) return out;
+  if (s.wake_elements < 1 || s.wake_elements % N != 0)
+    out.push_back({"wake_elements", fmt::format("M = {} must be a positive multiple of intervals (N = {})",
+                                                s.wake_elements, N)});
+  if (s.window_intervals < 1 || N % s.window_intervals != 0)
+    out.push_back({"window_intervals", fmt::format("N_w = {} must divide intervals (N = {})", s.window_intervals, N)});
+  const int loop = (s.role_reversal ? 2 : 1) * s.window_intervals;
+  if (s.window_neighbours < 0 || 2 * s.window_neighbours + 1 > loop)
+    out.push_back({"window_neighbours", fmt::format("N_f = {}: the window 2 N_f + 1 = {} is wider than the {} "
+                                                    "window intervals of one loop",
+                                                    s.window_neighbours, 2 * s.window_neighbours + 1, loop)});
+  if (s.duplicates < 0) out.push_back({"duplicates", "must be at least 0"});
+  return out;
+}
+
 PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_ptr<const ElementWakeModel> wake,
                          std::shared_ptr<const ConvectionLaw> convection, OcpSettings settings)
     : model_(std::move(model)), wake_(std::move(wake)), conv_(std::move(convection)), s_(std::move(settings)),
       weights_(std::make_shared<OcpWeights>()), objective_ref_(std::make_shared<double>(1.0)) {
   const DaeLayout& L = model_->layout();
   const int N = s_.intervals, d = s_.degree;
-  if (N < 1) throw InputError("optimize.intervals must be at least 1");
+  if (const auto problems = settings_problems(s_); !problems.empty())
+    throw InputError("optimize." + problems.front().key + ": " + problems.front().message);
   rc_ = radau_collocation(d);
   nx_ = static_cast<int>(L.states.size()), nu_ = static_cast<int>(L.controls.size());
   nz_ = static_cast<int>(L.algebraics.size()), nth_ = static_cast<int>(L.parameters.size());
@@ -48,9 +75,6 @@ PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_
   if (s_.role_reversal && nwings_ != 2)
     throw InputError("optimize.periodicity: role_reversal is for two wings");
   objective_output_ = output_index(s_.objective_output);
-  if (s_.period_min <= 0 || s_.period_max < s_.period_min)
-    throw InputError(fmt::format("optimize: period bounds [{}, {}] s are empty or not positive", s_.period_min,
-                                 s_.period_max));
   if (s_.induction) {
     if (!wake_) throw InputError("optimize.induction: true needs a `wake:` component with element form");
     if (!conv_) throw InputError("optimize.induction: true needs a `convection:` component");
@@ -58,18 +82,6 @@ PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_
       if (w.position_index < 0 || w.position_index + 3 > nx_)
         throw InputError("optimize.induction: the model does not declare where wing " + w.name +
                          "'s position is in the state (WingInfo::position_index)");
-    if (s_.wake_elements < 1 || s_.wake_elements % N != 0)
-      throw InputError(fmt::format("optimize.wake_elements (M = {}) must be a positive multiple of intervals (N = {})",
-                                   s_.wake_elements, N));
-    if (s_.window_intervals < 1 || N % s_.window_intervals != 0)
-      throw InputError(fmt::format("optimize.window_intervals (N_w = {}) must divide intervals (N = {})",
-                                   s_.window_intervals, N));
-    const int loop = (s_.role_reversal ? 2 : 1) * s_.window_intervals;
-    if (s_.window_neighbours < 0 || 2 * s_.window_neighbours + 1 > loop)
-      throw InputError(fmt::format("optimize.window_neighbours (N_f = {}): the window 2 N_f + 1 = {} is wider than "
-                                   "the {} window intervals of one loop",
-                                   s_.window_neighbours, 2 * s_.window_neighbours + 1, loop));
-    if (s_.duplicates < 0) throw InputError("optimize.duplicates must be at least 0");
     nw_ = 3 * nwings_;
   }
 

@@ -195,8 +195,20 @@ std::optional<std::string> check_value(const ParamDecl& d, const Value& v) {
   return "unknown parameter type";
 }
 
+ParameterSpec& ParameterSpec::rule(std::vector<std::string> keys,
+                                   std::function<std::optional<std::string>(const Parameters&)> check) {
+  rules_.push_back({std::move(keys), std::move(check)});
+  return *this;
+}
+
 std::vector<std::string> ParameterSpec::problems() const {
   std::vector<std::string> out;
+  for (std::size_t r = 0; r < rules_.size(); ++r) {
+    if (rules_[r].keys.empty() || !rules_[r].check)
+      out.push_back("rule " + std::to_string(r + 1) + ": needs its keys and a check");
+    for (const auto& k : rules_[r].keys)
+      if (!find(k)) out.push_back("rule " + std::to_string(r + 1) + ": '" + k + "' is not a parameter");
+  }
   std::set<std::string> seen;
   for (const auto& d : entries_) {
     const std::string who = "parameter '" + d.name + "'";

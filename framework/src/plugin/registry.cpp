@@ -73,6 +73,10 @@ std::vector<std::string> handshake_mismatches(const kitewake_abi_handshake& p,
   cmp("sizeof(Adjoint1)", p.sizeof_adjoint1, h.sizeof_adjoint1);
   cmp("sizeof(std::string)", p.sizeof_std_string, h.sizeof_std_string);
   cmp("sizeof(kitewake::Parameters)", p.sizeof_parameters, h.sizeof_parameters);
+  if (out.empty() && p.layout_signature != h.layout_signature)
+    out.push_back(fmt::format("the layout of the structs passed to plugins (signature: plugin {:016x}, kitewake "
+                              "{:016x}; built against other kitewake headers)",
+                              p.layout_signature, h.layout_signature));
   return out;
 }
 
@@ -168,11 +172,16 @@ void PluginRegistry::add_library(const fs::path& file_in) {
     throw PluginError(fmt::format("plugin library {}: not a kitewake plugin (entry symbol '{}' "
                                   "has no valid handshake)", file.string(), kEntrySymbol));
   const auto& theirs = entry->handshake;
-  if (theirs.abi_version != ours.abi_version || theirs.handshake_size != ours.handshake_size)
+  if (theirs.abi_version != ours.abi_version)
     throw PluginError(fmt::format(
         "plugin library {}: ABI mismatch: plugin built for kitewake ABI {}, this kitewake {} has "
         "ABI {}; rebuild the plugin against this kitewake",
         file.string(), theirs.abi_version, KITEWAKE_VERSION_STRING, ours.abi_version));
+  if (theirs.handshake_size != ours.handshake_size)
+    throw PluginError(fmt::format(
+        "plugin library {}: ABI mismatch: its handshake has {} bytes, this kitewake {}'s {} (built against "
+        "other kitewake headers of the same ABI number); rebuild the plugin against this kitewake",
+        file.string(), theirs.handshake_size, KITEWAKE_VERSION_STRING, ours.handshake_size));
   if (auto diffs = handshake_mismatches(theirs, ours); !diffs.empty())
     throw PluginError(fmt::format("plugin library {}: ABI mismatch ({}); rebuild the plugin with "
                                   "the compiler and Eigen this kitewake was built with",

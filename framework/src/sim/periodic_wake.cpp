@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "kitewake/core/error.hpp"
+#include "kitewake/kernels/wing_to_wake.hpp"
 
 namespace kitewake {
 
@@ -75,46 +76,23 @@ Vec3<double> PeriodicWake::induced_at_wing(int i, double t) const {
   return induced_velocity(wings_[i].trajectory.position(t), t, i);
 }
 
-Vec3<double> PeriodicWake::apparent_wind(int i, double ts) const {
-  Vec3<double> ua = s_.wind - wings_[i].trajectory.velocity(ts);
-  if (s_.induction_in_apparent_wind) ua += wing_induction(i, ts);
-  return ua;
+WingState<double> PeriodicWake::wing_state(int i, double ts) const {
+  const Vec3<double> induced = s_.induction_in_apparent_wind ? wing_induction(i, ts) : Vec3<double>{};
+  return prescribed_wing_state(wings_[i].trajectory, ts, s_.wind, induced);
 }
 
-Vec3<double> PeriodicWake::convection_velocity(int i, double ts) const {
-  ConvectionInput<double> in;
-  in.wind = s_.wind;
-  in.induced = wing_induction(i, ts);
-  in.lift_coefficient = wings_[i].trajectory.lift_coefficient(ts);
-  in.airspeed = norm(apparent_wind(i, ts));
-  in.aspect_ratio = wings_[i].wing.aspect_ratio;
-  in.span_efficiency = wings_[i].wing.span_efficiency;
-  return convection_->convection_velocity(in);
+Vec3<double> PeriodicWake::apparent_wind(int i, double ts) const { return wing_state(i, ts).apparent_wind; }
+
+Vec3<double> PeriodicWake::convection_velocity(int i, const WingState<double>& w, double ts) const {
+  return convection_->convection_velocity(kernels::convection_input(w, wing_induction(i, ts), wings_[i].wing));
 }
 
 WakeElement<double> PeriodicWake::element(int i, double t, double tau) const {
   const double ts = t - tau;
-  const auto& tr = wings_[i].trajectory;
-  const Vec3<double> q = tr.position(ts);
-  const Vec3<double> ua = apparent_wind(i, ts);
-  // Lift direction with roll (paper B Eq. 10, 12, 13).
-  const Vec3<double> r = q - tr.anchor(ts);
-  const Vec3<double> er = r / norm(r);
-  Vec3<double> et = cross(ua, er);
-  et = et / norm(et);
-  Vec3<double> el = cross(et, ua);
-  el = el / norm(el);
-  const double psi = tr.roll(ts);
-  SheddingInput<double> in;
-  in.wing_position = q;
-  in.apparent_wind = ua;
-  in.lift_direction = el * std::cos(psi) - et * std::sin(psi);
-  in.lift_coefficient = tr.lift_coefficient(ts);
-  in.span = wings_[i].wing.span;
-  in.aspect_ratio = wings_[i].wing.aspect_ratio;
-  in.span_efficiency = wings_[i].wing.span_efficiency;
-  WakeElement<double> e = wake_->shed(in);
-  e.position += convection_velocity(i, ts) * tau;  // rigid convection (Eq. 18, 21)
+  const WingState<double> w = wing_state(i, ts);
+  WakeElement<double> e = wake_->shed(kernels::shedding_input(w, wings_[i].wing));
+  // Rigid convection (Eq. 18, 21).
+  e.position += convection_velocity(i, w, ts) * tau;
   return e;
 }
 

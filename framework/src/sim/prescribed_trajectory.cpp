@@ -4,6 +4,7 @@
 
 #include "kitewake/core/error.hpp"
 #include "kitewake/io/csv.hpp"
+#include "kitewake/kernels/wing_aerodynamics.hpp"
 
 namespace kitewake {
 
@@ -51,6 +52,19 @@ void PrescribedTrajectory::set_anchor(const std::vector<double>& t, const std::v
   ay_ = PeriodicSpline(t, component(path, 1), period);
   az_ = PeriodicSpline(t, component(path, 2), period);
   anchor_moves_ = true;
+}
+
+WingState<double> prescribed_wing_state(const PrescribedTrajectory& tr, double t, const Vec3<double>& wind,
+                                        const Vec3<double>& induced) {
+  WingState<double> w;
+  w.position = tr.position(t);
+  w.velocity = tr.velocity(t);
+  w.wind = wind;
+  w.apparent_wind = wind - w.velocity + induced;
+  const Vec3<double> r = w.position - tr.anchor(t);
+  w.lift_direction = kernels::rolled_lift_direction(w.apparent_wind, r / norm(r), tr.roll(t));
+  w.lift_coefficient = tr.lift_coefficient(t);
+  return w;
 }
 
 }  // namespace kitewake

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "kitewake/core/error.hpp"
+#include "kitewake/kernels/wing_to_wake.hpp"
 
 namespace kitewake {
 
@@ -43,22 +44,10 @@ void MarchedWake::step(double dt, std::span<const WingState<double>> wings, std:
   std::vector<MarchedElement> born;
   for (std::size_t i = 0; i < wings.size(); ++i) {
     const WingState<double>& w = wings[i];
-    SheddingInput<double> in;
-    in.wing_position = w.position;
-    in.apparent_wind = w.apparent_wind;
-    in.lift_direction = w.lift_direction;
-    in.lift_coefficient = w.lift_coefficient;
-    in.span = info[i].span;
-    in.aspect_ratio = info[i].aspect_ratio;
-    in.span_efficiency = info[i].span_efficiency;
-    ConvectionInput<double> c;
-    c.wind = w.wind;
-    c.induced = induced_velocity(w.position, static_cast<int>(i));
-    c.lift_coefficient = w.lift_coefficient;
-    c.airspeed = norm(w.apparent_wind);
-    c.aspect_ratio = in.aspect_ratio;
-    c.span_efficiency = in.span_efficiency;
-    born.push_back({wake_->shed(in), convection_->convection_velocity(c), c.airspeed * dt, dt, ts, static_cast<int>(i)});
+    const ConvectionInput<double> c =
+        kernels::convection_input(w, induced_velocity(w.position, static_cast<int>(i)), info[i]);
+    born.push_back({wake_->shed(kernels::shedding_input(w, info[i])), convection_->convection_velocity(c),
+                    c.airspeed * dt, dt, ts, static_cast<int>(i)});
   }
   for (auto& el : elements_) el.e.position += el.velocity * dt;
   for (auto& el : born) el.e.position += el.velocity * (0.5 * dt);
@@ -76,25 +65,10 @@ WakeMarcher::WakeMarcher(std::vector<PeriodicWing> wings, std::shared_ptr<const 
 
 void WakeMarcher::step() {
   // The wing's state at the midpoint from its trajectory: kinematic apparent
-  // wind, and the lift direction of Eq. 13-14 rolled by psi.
+  // wind, and the lift direction rolled by psi.
   const double ts = time() + 0.5 * dt_;
   std::vector<WingState<double>> states;
-  for (const auto& wing : wings_) {
-    const auto& tr = wing.trajectory;
-    WingState<double> w;
-    w.position = tr.position(ts);
-    w.velocity = tr.velocity(ts);
-    w.wind = wind_;
-    w.apparent_wind = wind_ - w.velocity;
-    const Vec3<double> r = w.position - tr.anchor(ts);
-    Vec3<double> et = cross(w.apparent_wind, r / norm(r));
-    et = et / norm(et);
-    Vec3<double> el = cross(et, w.apparent_wind);
-    el = el / norm(el);
-    w.lift_direction = el * std::cos(tr.roll(ts)) - et * std::sin(tr.roll(ts));
-    w.lift_coefficient = tr.lift_coefficient(ts);
-    states.push_back(w);
-  }
+  for (const auto& wing : wings_) states.push_back(prescribed_wing_state(wing.trajectory, ts, wind_));
   wake_.step(dt_, states, info_);
 }
 

@@ -16,12 +16,33 @@
 
 #include <filesystem>
 
+#include "kitewake/commands/stage.hpp"
 #include "kitewake/config/scenario.hpp"
+#include "kitewake/ocp/periodic_ocp.hpp"
 
 namespace kitewake {
 
-KITEWAKE_API ParameterSpec optimize_spec();
+// The `optimize:` section: the transcription's settings and the homotopy's.
+struct OptimizeSettings {
+  OcpSettings ocp;
+  std::vector<std::string> homotopy{"tracking", "power", "induction"};
+  std::vector<double> induction_steps{1.0};
+  bool hold_period_for_wake = true;
+  double regularization = 1e-6;
+  double design_regularization = 0;
+  double wake_barrier = 1e-4;
+  double fictitious_penalty = 1000;
+  std::string warm_start;
+  bool warm_start_fallback = false;
+};
 
-KITEWAKE_API void run_optimize(const Scenario& scenario, const std::filesystem::path& out_dir);
+// Its spec, each key bound to its field (defaults from OptimizeSettings).
+KITEWAKE_API ParameterSpec optimize_spec();
+KITEWAKE_API OptimizeSettings read_optimize_settings(const Parameters& section);
+
+// Stage::check returns once the settings are read, the components created,
+// both NLPs built and the warm-start file (if any) matched to them.
+KITEWAKE_API void run_optimize(const Scenario& scenario, const std::filesystem::path& out_dir,
+                               Stage stage = Stage::run);
 
 }  // namespace kitewake

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "kitewake/commands/stage.hpp"
 #include "kitewake/config/scenario.hpp"
 #include "kitewake/core/vec3.hpp"
 
@@ -22,8 +23,11 @@ KITEWAKE_API ParameterSpec probe_spec();
 
 // The induced velocity at each point; paths in the scenario are relative to
 // its file. Throws InputError for bad input, RunError for a failed computation.
+// Stage::check returns nothing, once the mode, the components and the data
+// files (elements or trajectory) are checked.
 KITEWAKE_API std::vector<Vec3<double>> probe_velocities(const Scenario& scenario,
-                                                        const std::vector<Vec3<double>>& points);
+                                                        const std::vector<Vec3<double>>& points,
+                                                        Stage stage = Stage::run);
 
 // Reads P.csv, computes, writes U.csv atomically.
 KITEWAKE_API void run_probe(const Scenario& scenario, const std::filesystem::path& points,

@@ -17,12 +17,16 @@
 
 #include <filesystem>
 
+#include "kitewake/commands/stage.hpp"
 #include "kitewake/config/scenario.hpp"
 
 namespace kitewake {
 
 KITEWAKE_API ParameterSpec simulate_spec();
 
-KITEWAKE_API void run_simulate(const Scenario& scenario, const std::filesystem::path& out_dir);
+// Stage::check returns once the mode's keys are checked, the components
+// created and the orbit (or the initial state and controls) read.
+KITEWAKE_API void run_simulate(const Scenario& scenario, const std::filesystem::path& out_dir,
+                               Stage stage = Stage::run);
 
 }  // namespace kitewake

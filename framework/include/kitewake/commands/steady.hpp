@@ -9,12 +9,15 @@
 
 #include <filesystem>
 
+#include "kitewake/commands/stage.hpp"
 #include "kitewake/config/scenario.hpp"
 
 namespace kitewake {
 
 KITEWAKE_API ParameterSpec steady_spec();
 
-KITEWAKE_API void run_steady(const Scenario& scenario, const std::filesystem::path& out_dir);
+// Stage::check returns once the lift coefficients and the models are built.
+KITEWAKE_API void run_steady(const Scenario& scenario, const std::filesystem::path& out_dir,
+                             Stage stage = Stage::run);
 
 }  // namespace kitewake

@@ -1,9 +1,10 @@
 #pragma once
 // A scenario file: the YAML a user writes to compose components into a job.
-// The root keys are fixed by the framework (scenario_spec()): where to find
-// plugins, the component slots and, as later commands are added, one section
-// per command. Loading a scenario finds the plugins first (the file may name
-// extra plugin directories) and then validates the whole file strictly.
+// Its root keys are given by a spec (the commands' table assembles it:
+// commands/command_table.hpp, scenario_spec()): where to find plugins, the
+// component slots and one section per command. Loading a scenario finds the
+// plugins first (the file may name extra plugin directories) and then
+// validates the whole file strictly.
 
 #include <filesystem>
 #include <memory>
@@ -12,8 +13,6 @@
 #include "kitewake/plugin/registry.hpp"
 
 namespace kitewake {
-
-KITEWAKE_API const ParameterSpec& scenario_spec();
 
 struct Scenario {
   std::filesystem::path file;
@@ -27,10 +26,11 @@ struct Scenario {
   }
 };
 
-// Reads `file`, loads the plugins it can use and validates it. `extra_dirs`
-// (the CLI's --plugin-path) are searched before the file's own plugin_path.
-KITEWAKE_API Scenario load_scenario(const std::filesystem::path& file,
-                                    const std::vector<std::filesystem::path>& extra_dirs = {});
+// Reads `file`, loads the plugins it can use and validates it against
+// `spec`. `extra_dirs` (the CLI's --plugin-path) are searched before the
+// file's own plugin_path. An empty file is an InputError.
+KITEWAKE_API Scenario load_scenario_file(const std::filesystem::path& file, const ParameterSpec& spec,
+                                         const std::vector<std::filesystem::path>& extra_dirs = {});
 
 // Constructs every component the scenario gives (without running anything),
 // which catches what only a plugin can check, e.g. an option its library

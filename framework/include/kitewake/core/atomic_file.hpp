@@ -12,4 +12,11 @@ namespace kitewake {
 // Throws RunError naming the file if it cannot be written.
 KITEWAKE_API void write_file_atomically(const std::filesystem::path& file, std::string_view content);
 
+// Creates a command's output directory (and its parents) and makes sure a
+// file can be written in it, before any work is done: a path that cannot be
+// a writable directory (under an existing file, without permission) is bad
+// input, an InputError naming `option` and the path (exit 2), not a run that
+// fails at its end.
+KITEWAKE_API void prepare_output_directory(const std::filesystem::path& dir, const std::string& option = "--out");
+
 }  // namespace kitewake

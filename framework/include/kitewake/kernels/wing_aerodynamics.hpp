@@ -28,19 +28,26 @@ struct WingAero {
   Vec3<S> apparent_wind, lift_direction, force;  // lift_direction: unit, along F_L
 };
 
+// The unit lift direction of a tethered wing (paper B Eq. 12-13): the lift
+// frame from the apparent wind and the tether direction e_r, rolled by psi.
+template <class S>
+Vec3<S> rolled_lift_direction(const Vec3<S>& apparent_wind, const Vec3<S>& tether_direction, const S& roll) {
+  using std::cos;
+  using std::sin;
+  Vec3<S> et = cross(apparent_wind, tether_direction);
+  et = et / norm(et);
+  Vec3<S> el = cross(et, apparent_wind);
+  el = el / norm(el);  // Eq. 12
+  return el * cos(roll) - et * sin(roll);
+}
+
 template <class S>
 WingAero<S> wing_aerodynamics(const WingProperties& w, double rho, const Vec3<S>& wind, const Vec3<S>& induced,
                               const Vec3<S>& velocity, const Vec3<S>& tether_direction, const S& cl, const S& roll) {
-  using std::cos;
-  using std::sin;
   WingAero<S> a;
   a.apparent_wind = wind + induced - velocity;  // Eq. 10-11
   const Vec3<S>& ua = a.apparent_wind;
-  Vec3<S> et = cross(ua, tether_direction);
-  et = et / norm(et);
-  Vec3<S> el = cross(et, ua);
-  el = el / norm(el);  // Eq. 12
-  a.lift_direction = el * cos(roll) - et * sin(roll);
+  a.lift_direction = rolled_lift_direction(ua, tether_direction, roll);
   const S speed = norm(ua);
   const S cd = w.cd0 + cl * cl / (std::numbers::pi * w.aspect_ratio * w.span_efficiency);  // Eq. 29
   const S q = (0.5 * rho * w.area) * speed;

@@ -53,6 +53,16 @@ struct OcpSettings {
   bool induction_in_shedding = false;  // apparent wind for shedding with or without induction
 };
 
+// The settings' own consistency, which needs no model: each problem with the
+// setting it is about. The optimize spec's rules report them at the key's
+// place in the file (so `kitewake check` finds them); PeriodicOcp refuses
+// them too, for callers that build settings in code.
+struct OcpSettingsProblem {
+  std::string key;      // e.g. "window_neighbours"
+  std::string message;  // e.g. "N_f = 8: the window 2 N_f + 1 = 17 is wider than ..."
+};
+KITEWAKE_API std::vector<OcpSettingsProblem> settings_problems(const OcpSettings& s);
+
 // Homotopy weights, shared by the blocks (one NLP structure for every step).
 struct OcpWeights {
   double power = 1;           // on the objective of Eq. 35

@@ -6,6 +6,7 @@
 // docs/plugins/NAME.md.
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -38,6 +39,15 @@ KITEWAKE_API std::string_view to_string(ParamType t);
 inline constexpr const char* kElementAgeUnit = "s or T";
 
 class ParameterSpec;
+class Parameters;
+
+// A rule across keys (MOOSE's paramError): checked by the YAML loader once
+// every key of the map has a valid value, reported at the first of `keys`
+// the file gives (else at the map), so `kitewake check` finds it.
+struct SpecRule {
+  std::vector<std::string> keys;  // the keys it is about; the message is placed at the first given
+  std::function<std::optional<std::string>(const Parameters&)> check;  // the reason it fails, or nothing
+};
 
 struct KITEWAKE_API ParamDecl {
   std::string name;
@@ -101,6 +111,10 @@ class KITEWAKE_API ParameterSpec {
   ParamDecl& section(std::string name, ParameterSpec spec, std::string doc);
   // A fully spelled-out declaration.
   ParamDecl& add(ParamDecl decl);
+  // A rule across keys of this map (see SpecRule).
+  ParameterSpec& rule(std::vector<std::string> keys,
+                      std::function<std::optional<std::string>(const Parameters&)> check);
+  const std::vector<SpecRule>& rules() const { return rules_; }
 
   const std::string& summary() const { return summary_; }
   const std::vector<ParamDecl>& entries() const { return entries_; }
@@ -114,6 +128,7 @@ class KITEWAKE_API ParameterSpec {
  private:
   std::string summary_;
   std::vector<ParamDecl> entries_;
+  std::vector<SpecRule> rules_;
 };
 
 // Checks one value against its declaration: the reason it is invalid, or

@@ -13,6 +13,11 @@
 #include <string>
 
 #include "kitewake/core/scalar.hpp"
+#include "kitewake/interfaces/convection_law.hpp"
+#include "kitewake/interfaces/kite_dynamics.hpp"
+#include "kitewake/interfaces/nlp_backend.hpp"
+#include "kitewake/interfaces/wake_model.hpp"
+#include "kitewake/params/parameter_spec.hpp"
 #include "kitewake/params/value.hpp"
 
 namespace kitewake {
@@ -40,7 +45,30 @@ struct kitewake_abi_handshake {
   std::uint32_t sizeof_std_string;
   std::uint32_t sizeof_parameters;
   const char* kitewake_version;      // the framework version the plugin was built against
+  std::uint64_t layout_signature;    // layout_signature(): the sizes and alignments of every struct that crosses
 };
+}
+
+// The sizes and alignments of every struct passed through an interface or
+// the registration (FNV-1a over them, in a fixed order): a header changed
+// without an ABI bump, or a different compiler option that moves a member,
+// changes it. (Sizes, not member offsets: a reordering of equal-size members
+// is what kAbiVersion is for.)
+template <class... T>
+constexpr std::uint64_t layout_hash() {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const std::uint64_t v : {static_cast<std::uint64_t>(sizeof(T))..., static_cast<std::uint64_t>(alignof(T))...})
+    h = (h ^ v) * 1099511628211ull;
+  return h;
+}
+constexpr std::uint64_t layout_signature() {
+  return layout_hash<SourceLocation, ComponentConfig, Value, Parameters, ParamDecl, ParameterSpec, SpecRule,
+                     ComponentIdentity, VariableInfo, WingInfo, DaeLayout, DaeArguments<double>,
+                     DaeArguments<Dual2>, WingState<double>, WingState<Dual2>, WakeElement<double>,
+                     WakeElement<Dual2>, WakeElement<Adjoint1>, ElementTag, SheddingInput<double>,
+                     SheddingInput<Dual2>, SteadyOperatingPoint<Dual2>, SteadyInduction<Dual2>,
+                     ConvectionInput<double>, ConvectionInput<Dual2>, SparsityPattern, IterationInfo, NlpResult,
+                     NlpWarmStart>();
 }
 
 // The handshake as compiled into the translation unit that includes this
@@ -62,6 +90,7 @@ inline kitewake_abi_handshake local_handshake(const char* version) {
       static_cast<std::uint32_t>(sizeof(std::string)),
       static_cast<std::uint32_t>(sizeof(Parameters)),
       version,
+      layout_signature(),
   };
 }
 

@@ -71,7 +71,9 @@ class KITEWAKE_API PeriodicWake {
 
  private:
   Vec3<double> wing_induction(int wing, double t) const;  // the table, interpolated
-  Vec3<double> convection_velocity(int wing, double t_shed) const;
+  // The wing's state at shedding (the apparent wind with the induction if the settings say so).
+  WingState<double> wing_state(int wing, double t_shed) const;
+  Vec3<double> convection_velocity(int wing, const WingState<double>& at_shedding, double t_shed) const;
   std::vector<double> split_ages(bool own_wake) const;
 
   std::vector<PeriodicWing> wings_;

@@ -10,6 +10,7 @@
 
 #include "kitewake/core/export.hpp"
 #include "kitewake/core/vec3.hpp"
+#include "kitewake/interfaces/kite_dynamics.hpp"
 #include "kitewake/numerics/periodic_spline.hpp"
 
 namespace kitewake {
@@ -42,5 +43,11 @@ class KITEWAKE_API PrescribedTrajectory {
   bool anchor_moves_ = false;
   PeriodicSpline ax_, ay_, az_;
 };
+
+// The state of a wing flying `tr` at time t in `wind`: its apparent wind
+// u_inf - dq/dt + `induced` (zero: kinematic), and its lift direction from
+// the tether direction, rolled by psi (paper B Eq. 10-13).
+KITEWAKE_API WingState<double> prescribed_wing_state(const PrescribedTrajectory& tr, double t, const Vec3<double>& wind,
+                                                     const Vec3<double>& induced = {});
 
 }  // namespace kitewake

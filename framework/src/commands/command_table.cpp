@@ -1,0 +1,120 @@
+// The table of commands that run a scenario or a sweep file
+// (commands/command_table.hpp): one entry per command, the scenario spec
+// assembled from it, and `check`'s per-command checks.
+
+#include "kitewake/commands/command_table.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+
+#include "kitewake/commands/optimize.hpp"
+#include "kitewake/commands/probe.hpp"
+#include "kitewake/commands/simulate.hpp"
+#include "kitewake/commands/steady.hpp"
+#include "kitewake/commands/sweep.hpp"
+#include "kitewake/core/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace kitewake {
+
+namespace {
+
+Scenario load(const CommandCall& call) { return load_scenario(call.file, call.plugin_dirs); }
+
+void run_probe_call(const CommandCall& call) { run_probe(load(call), call.options.at("--points"), call.out); }
+void run_steady_call(const CommandCall& call) { run_steady(load(call), call.out); }
+void run_simulate_call(const CommandCall& call) { run_simulate(load(call), call.out); }
+void run_optimize_call(const CommandCall& call) { run_optimize(load(call), call.out); }
+void run_sweep_call(const CommandCall& call) {
+  SweepOptions o;
+  if (const auto it = call.options.find("--workers"); it != call.options.end() && !it->second.empty()) {
+    char* end = nullptr;
+    const long n = std::strtol(it->second.c_str(), &end, 10);
+    if (*end != '\0' || n < 0) throw InputError("--workers " + it->second + ": expected a count (0: one per core)");
+    o.workers = static_cast<int>(n);
+  }
+  o.executable = fs::canonical("/proc/self/exe");
+  run_sweep(call.file, call.out, o);
+}
+
+std::string check_probe(const Scenario& sc) {
+  probe_velocities(sc, {}, Stage::check);
+  return "probe: mode, components and data files checked";
+}
+std::string check_steady(const Scenario& sc) {
+  run_steady(sc, {}, Stage::check);
+  return "steady: lift coefficients and models checked";
+}
+std::string check_simulate(const Scenario& sc) {
+  run_simulate(sc, {}, Stage::check);
+  return "simulate: mode, components and data files checked";
+}
+std::string check_optimize(const Scenario& sc) {
+  run_optimize(sc, {}, Stage::check);
+  return "optimize: settings, components and NLPs checked";
+}
+
+}  // namespace
+
+const std::vector<CommandEntry>& command_table() {
+  static const std::vector<CommandEntry> table{
+      {"probe", "Induced velocity of a configured wake at field points",
+       "Scenario YAML file with a 'probe:' section", probe_spec, true, "Output CSV, header x,y,z,ux,uy,uz",
+       {{"--points", "CSV of field points, header x,y,z", "P.csv", true}}, run_probe_call, check_probe},
+      {"steady", "Glide ratio of a wing on a steady circular orbit (paper T models)",
+       "Scenario YAML file with a 'steady:' section", steady_spec, false,
+       "Output directory (steady.csv, glide_ratio.png)", {}, run_steady_call, check_steady},
+      {"simulate",
+       "Wake of wings on a prescribed periodic orbit: induced velocities, loads, field maps. Trajectory CSV header: "
+       "t,x1,y1,z1,CL1,psi1[,x2,y2,z2,CL2,psi2][,xa,ya,za]",
+       "Scenario YAML file with a 'simulate:' section", simulate_spec, false, "Output directory", {},
+       run_simulate_call, check_simulate},
+      {"optimize",
+       "Wake-aware periodic optimal control (paper B Sect. 5-6): summary.json, trajectory.csv, solution.json, "
+       "orbit.csv (simulate input), orbit.png, induced_velocity.png",
+       "Scenario YAML file with an 'optimize:' section", optimize_spec, false, "Output directory", {},
+       run_optimize_call, check_optimize},
+      {"sweep",
+       "Runs `optimize` over variations of a scenario (resumable, parallel, MPI-aware): results.csv/json, "
+       "tradeoff.png (paper B Fig. 11)",
+       "Sweep YAML file (base, mode, vary)", nullptr, false,
+       "Output directory (reused: finished cases are not run again)",
+       {{"--workers", "Local worker processes (default: cores / MPI ranks)", "N", false}}, run_sweep_call, nullptr},
+  };
+  return table;
+}
+
+const ParameterSpec& scenario_spec() {
+  static const ParameterSpec spec = [] {
+    ParameterSpec s("A kitewake scenario: plugins, components and the settings of each command.");
+    s.string_vector("plugin_path", {},
+                    "Extra directories searched for plugin libraries before KITEWAKE_PLUGIN_PATH "
+                    "and the built-in directory; relative to this file.");
+    s.string_vector("plugin_libraries", {},
+                    "Plugin library files to load explicitly (a bare name is looked for in the "
+                    "search path; relative paths are relative to this file).");
+    s.component("dynamics", ComponentKind::dynamics, "", "The kite dynamics model.");
+    s.component("wake", ComponentKind::wake, "", "The wake representation.");
+    s.component("convection", ComponentKind::convection, "", "The wake convection law.");
+    s.component("solver", ComponentKind::solver, "", "The NLP backend.");
+    for (const auto& c : command_table())
+      if (c.section_spec) s.section(c.name, c.section_spec(), "Settings of `kitewake " + c.name + "`.");
+    return s;
+  }();
+  return spec;
+}
+
+Scenario load_scenario(const fs::path& file, const std::vector<fs::path>& extra_dirs) {
+  return load_scenario_file(file, scenario_spec(), extra_dirs);
+}
+
+std::vector<std::string> check_scenario(const Scenario& sc) {
+  std::vector<std::string> lines = construct_components(sc);
+  for (const auto& c : command_table())
+    if (c.section_spec && c.check && sc.has(c.name)) lines.push_back(c.check(sc));
+  return lines;
+}
+
+}  // namespace kitewake

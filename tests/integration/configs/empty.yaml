@@ -1,0 +1,1 @@
+# A scenario with nothing in it: comments only.
