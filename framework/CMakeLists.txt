@@ -1,9 +1,42 @@
-# The framework library (libkitewake.so): interfaces, parameters and YAML
-# config, plugin loader and registry, and the `kitewake` CLI.
+# The plugin SDK (libkitewake_sdk.so), the engine (libkitewake.so) and the
+# `kitewake` CLI.
 
 configure_file(include/kitewake/version.hpp.in
                ${PROJECT_BINARY_DIR}/generated/include/kitewake/version.hpp @ONLY)
 
+# The plugin SDK (libkitewake_sdk.so): what a plugin links and nothing more:
+# the scalar types and errors (core), the interfaces, the shared kernels and
+# numerics, parameter specs and values. The engine below (loader, config,
+# simulation, OCP, commands) links it; a plugin never links the engine.
+add_library(kitewake_sdk SHARED
+  src/core/anchors.cpp
+  src/core/atomic_file.cpp
+  src/core/text.cpp
+  src/interfaces/plugin_failure.cpp
+  src/kernels/trevisi_lifting_line.cpp
+  src/numerics/adaptive_quadrature.cpp
+  src/numerics/periodic_spline.cpp
+  src/params/parameter_spec.cpp
+  src/params/value.cpp)
+add_library(kitewake::sdk ALIAS kitewake_sdk)
+set_target_properties(kitewake_sdk PROPERTIES
+  OUTPUT_NAME kitewake_sdk
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  EXPORT_NAME sdk)
+target_include_directories(kitewake_sdk PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(kitewake_sdk PUBLIC cxx_std_20)
+# Boost 1.74's Boost.DLL otherwise needs boost_filesystem (DESIGN: toolchain facts).
+target_compile_definitions(kitewake_sdk PUBLIC BOOST_DLL_USE_STD_FS)
+target_link_libraries(kitewake_sdk
+  PUBLIC Eigen3::Eigen Boost::headers
+  PRIVATE fmt::fmt kitewake_warnings)
+
+# The engine (libkitewake.so): the plugin loader and registry, strict YAML
+# config, simulation, optimal control and the commands.
 add_library(kitewake_framework SHARED
   src/commands/command_table.cpp
   src/commands/optimize.cpp
@@ -16,22 +49,13 @@ add_library(kitewake_framework SHARED
   src/config/scenario.cpp
   src/config/scenario_yaml.cpp
   src/config/yaml_config.cpp
-  src/core/anchors.cpp
-  src/core/atomic_file.cpp
-  src/core/text.cpp
-  src/interfaces/plugin_failure.cpp
   src/io/csv.cpp
   src/io/input_file.cpp
   src/io/plot.cpp
   src/io/vtk.cpp
-  src/kernels/trevisi_lifting_line.cpp
-  src/numerics/adaptive_quadrature.cpp
-  src/numerics/periodic_spline.cpp
   src/ocp/block_nlp.cpp
   src/ocp/periodic_ocp.cpp
   src/ocp/radau.cpp
-  src/params/parameter_spec.cpp
-  src/params/value.cpp
   src/plugin/describe.cpp
   src/plugin/registry.cpp
   src/sim/dae_integrator.cpp
@@ -44,17 +68,11 @@ set_target_properties(kitewake_framework PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
   EXPORT_NAME framework)
-target_include_directories(kitewake_framework PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_features(kitewake_framework PUBLIC cxx_std_20)
+
 # OpenMP: the NLP assembler evaluates its blocks' derivatives in parallel.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-# Boost 1.74's Boost.DLL otherwise needs boost_filesystem (DESIGN: toolchain facts).
-target_compile_definitions(kitewake_framework PUBLIC BOOST_DLL_USE_STD_FS)
 target_link_libraries(kitewake_framework
-  PUBLIC Eigen3::Eigen Boost::headers
+  PUBLIC kitewake::sdk
   PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS} kitewake_warnings)
 
 add_executable(kitewake
@@ -67,7 +85,7 @@ add_subdirectory(testing)
 
 # ---- install: CLI, library, headers, conformance kit, CMake package ----
 include(CMakePackageConfigHelpers)
-install(TARGETS kitewake_framework EXPORT kitewakeTargets
+install(TARGETS kitewake_sdk kitewake_framework EXPORT kitewakeTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS kitewake RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

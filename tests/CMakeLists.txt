@@ -98,6 +98,12 @@ cli_test(conformance_kit_refuses_a_malformed_parameter_set 2
   "--parameters 'hybrid core_radius': 'core_radius' is not KEY=VALUE"
   $<TARGET_FILE:kitewake-conformance> --plugin hybrid --parameters "hybrid core_radius")
 
+# ---- plugins link the SDK, never the engine ----
+add_test(NAME plugins.link_only_the_sdk
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/links_only_the_sdk.sh
+    $<TARGET_FILE:convection> $<TARGET_FILE:vortex_wake> $<TARGET_FILE:steady_wake> $<TARGET_FILE:dual_kite>
+    $<TARGET_FILE:single_kite> $<TARGET_FILE:ipopt> $<TARGET_FILE:nlopt>)
+
 # ---- docs/plugins/*.md are what the generator writes ----
 add_test(NAME docs.plugin_pages_are_current
   COMMAND sh -c "rm -rf \"$1\" && \"$2\" docs --out \"$1\" && diff -ru \"$3\" \"$1\"" _

@@ -2,7 +2,7 @@
 #                     [OUTPUT_DIRECTORY <dir>] [NO_INSTALL])
 #
 # Builds a kitewake plugin: a MODULE library named kitewake_<target>.so that
-# links the framework, hides every symbol but its entry point and is installed
+# links the plugin SDK (never the engine), hides every symbol but its entry point and is installed
 # into the plugin directory of the kitewake it was built against
 # (<kitewake prefix>/lib/kitewake/plugins, which the installed CLI searches;
 # set KITEWAKE_PLUGIN_INSTALL_DIR before the call to install elsewhere).
@@ -16,7 +16,7 @@ function(kitewake_add_plugin target)
     message(FATAL_ERROR "kitewake_add_plugin(${target}): SOURCES is required")
   endif()
   add_library(${target} MODULE ${KWP_SOURCES})
-  target_link_libraries(${target} PRIVATE kitewake::framework ${KWP_LIBRARIES})
+  target_link_libraries(${target} PRIVATE kitewake::sdk ${KWP_LIBRARIES})
   if(TARGET kitewake_warnings)
     target_link_libraries(${target} PRIVATE kitewake_warnings)
   endif()

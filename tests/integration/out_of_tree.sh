@@ -8,6 +8,7 @@
 # there with no path given.
 set -euo pipefail
 build=$1; src=$2; work=$3
+here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 prefix=$work/prefix
 step() { echo "out_of_tree: $*"; }
@@ -22,6 +23,7 @@ grep -q "plugins are built optimized" configure.log || { step "no build type, bu
 cmake --build build-plugin -j 2 > build.log
 test -f build-plugin/kitewake_smoothed_dipole.so || { step "the plugin was not built"; exit 1; }
 grep -q -- "-O3" build-plugin/CMakeFiles/smoothed_dipole.dir/flags.make || { step "the plugin was not compiled optimized"; exit 1; }
+"$here/links_only_the_sdk.sh" build-plugin/kitewake_smoothed_dipole.so
 
 step "4. load it by config"
 "$prefix/bin/kitewake" --plugin-path build-plugin describe smoothed_dipole | grep -q 'smoothing_length'
