@@ -162,7 +162,7 @@ add_test(NAME cli.simulate_dual_kite_circle
 add_test(NAME cli.simulate_field_map
   COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && for f in field.vtk field.png summary.json; do test -s \"$3/$f\" || exit 1; done && grep -q 'DIMENSIONS 41 41 1' \"$3/field.vtk\" && test \"$(wc -l < \"$3/field.csv\")\" -eq 1682 && python3 \"$4/check_finite.py\" \"$3/field.csv\"" _
     ${_kw} ${_ex}/simulate_field_map.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_field ${_it})
-cli_test(simulate_reports_missing_keys 2 "simulate.period: required.*simulate.near_wake_cutoff: required.*convection: required"
+cli_test(simulate_reports_missing_keys 2 "simulate: missing required key 'period' .required when mode is periodic_orbit.*missing required key 'near_wake_cutoff'.*simulate: convection: required in mode periodic_orbit"
   ${_kw} simulate ${_cfg}/simulate_bad.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 # The wake marched from a vortex-free start against the periodic wake over the
 # last of 6.5 periods (we get 0.00102 |u_inf|).

@@ -87,11 +87,24 @@ void register_dynamics_checks(const PluginRegistry& registry, const PluginRecord
     EXPECT_EQ(l.residuals.size(), l.states.size() + l.algebraics.size())
         << "an index-1 DAE has one residual per state and algebraic variable";
     EXPECT_FALSE(l.wings.empty()) << "a kite model has at least one wing";
+    // Roles point at variables of the right unit (or are -1: none).
+    const auto nx = static_cast<int>(l.states.size()), ny = static_cast<int>(l.outputs.size());
+    auto state_role = [&](int index, int width, const char* unit, const std::string& what) {
+      if (index < 0) return;
+      ASSERT_LE(index + width, nx) << what << ": state index " << index << " out of range";
+      for (int k = 0; k < width; ++k) EXPECT_EQ(l.states[index + k].unit, unit) << what << ": " << l.states[index + k].name;
+    };
     for (const auto& w : l.wings) {
       EXPECT_GT(w.span, 0.0) << w.name;
       EXPECT_GT(w.aspect_ratio, 0.0) << w.name;
       EXPECT_GT(w.span_efficiency, 0.0) << w.name;
+      state_role(w.position_index, 3, "m", w.name + " position");
+      state_role(w.lift_coefficient_index, 1, "1", w.name + " C_L");
+      state_role(w.roll_index, 1, "rad", w.name + " roll");
+      EXPECT_LT(w.airspeed_output, ny) << w.name << ": airspeed output out of range";
     }
+    state_role(l.anchor_position_index, 3, "m", "anchor position");
+    EXPECT_LT(l.tether_force_output, ny) << "tether force output out of range";
     if (!l.symmetry.empty()) {
       ASSERT_EQ(l.symmetry.size(), l.states.size()) << "the symmetry maps every state";
       for (std::size_t i = 0; i < l.symmetry.size(); ++i) {

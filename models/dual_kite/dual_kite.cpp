@@ -114,8 +114,13 @@ DualKite::DualKite(const Parameters& p)
   L.outputs = {"tether_force", "tension_secondary1", "tension_secondary2", "airspeed1", "airspeed2"};
   L.invariants = {"length_error.main", "length_error.secondary1", "length_error.secondary2"};
   const double b = k_.wing.span();
-  L.wings = {WingInfo{"wing1", b, k_.wing.aspect_ratio, k_.wing.span_efficiency, wing_offset(0)},
-             WingInfo{"wing2", b, k_.wing.aspect_ratio, k_.wing.span_efficiency, wing_offset(1)}};
+  // Each wing's states: q, dq, CL, psi from wing_offset(i); outputs 3 + i its airspeed.
+  L.wings = {WingInfo{"wing1", b, k_.wing.aspect_ratio, k_.wing.span_efficiency, wing_offset(0),
+                      wing_offset(0) + 6, wing_offset(0) + 7, 3},
+             WingInfo{"wing2", b, k_.wing.aspect_ratio, k_.wing.span_efficiency, wing_offset(1),
+                      wing_offset(1) + 6, wing_offset(1) + 7, 4}};
+  L.anchor_position_index = 0;  // q0, the junction node
+  L.tether_force_output = 0;
   // Role reversal (paper B Eq. 60): wing 1's states with wing 2's.
   L.symmetry.resize(L.states.size());
   for (int k = 0; k < 6; ++k) L.symmetry[k] = k;

@@ -68,7 +68,8 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
     L.path_constraints = {"stress"};
     L.outputs = {"tether_force", "airspeed", "reel_out_power"};
     L.invariants = {"length_error"};
-    L.wings = {WingInfo{"wing", k_.wing.span(), k_.wing.aspect_ratio, k_.wing.span_efficiency, 0}};
+    L.wings = {WingInfo{"wing", k_.wing.span(), k_.wing.aspect_ratio, k_.wing.span_efficiency, 0, 6, 7, 1}};
+    L.tether_force_output = 0;
   }
 
   static ParameterSpec parameters() {

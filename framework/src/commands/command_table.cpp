@@ -61,25 +61,25 @@ std::string check_optimize(const Scenario& sc) {
 const std::vector<CommandEntry>& command_table() {
   static const std::vector<CommandEntry> table{
       {"probe", "Induced velocity of a configured wake at field points",
-       "Scenario YAML file with a 'probe:' section", probe_spec, true, "Output CSV, header x,y,z,ux,uy,uz",
+       "Scenario YAML file with a 'probe:' section", probe_spec, nullptr, true, "Output CSV, header x,y,z,ux,uy,uz",
        {{"--points", "CSV of field points, header x,y,z", "P.csv", true}}, run_probe_call, check_probe},
       {"steady", "Glide ratio of a wing on a steady circular orbit (paper T models)",
-       "Scenario YAML file with a 'steady:' section", steady_spec, false,
+       "Scenario YAML file with a 'steady:' section", steady_spec, nullptr, false,
        "Output directory (steady.csv, glide_ratio.png)", {}, run_steady_call, check_steady},
       {"simulate",
        "Wake of wings on a prescribed periodic orbit: induced velocities, loads, field maps. Trajectory CSV header: "
        "t,x1,y1,z1,CL1,psi1[,x2,y2,z2,CL2,psi2][,xa,ya,za]",
-       "Scenario YAML file with a 'simulate:' section", simulate_spec, false, "Output directory", {},
-       run_simulate_call, check_simulate},
+       "Scenario YAML file with a 'simulate:' section", simulate_spec, simulate_scenario_rules, false,
+       "Output directory", {}, run_simulate_call, check_simulate},
       {"optimize",
        "Wake-aware periodic optimal control (paper B Sect. 5-6): summary.json, trajectory.csv, solution.json, "
        "orbit.csv (simulate input), orbit.png, induced_velocity.png",
-       "Scenario YAML file with an 'optimize:' section", optimize_spec, false, "Output directory", {},
+       "Scenario YAML file with an 'optimize:' section", optimize_spec, nullptr, false, "Output directory", {},
        run_optimize_call, check_optimize},
       {"sweep",
        "Runs `optimize` over variations of a scenario (resumable, parallel, MPI-aware): results.csv/json, "
        "tradeoff.png (paper B Fig. 11)",
-       "Sweep YAML file (base, mode, vary)", nullptr, false,
+       "Sweep YAML file (base, mode, vary)", nullptr, nullptr, false,
        "Output directory (reused: finished cases are not run again)",
        {{"--workers", "Local worker processes (default: cores / MPI ranks)", "N", false}}, run_sweep_call, nullptr},
   };
@@ -99,8 +99,10 @@ const ParameterSpec& scenario_spec() {
     s.component("wake", ComponentKind::wake, "", "The wake representation.");
     s.component("convection", ComponentKind::convection, "", "The wake convection law.");
     s.component("solver", ComponentKind::solver, "", "The NLP backend.");
-    for (const auto& c : command_table())
+    for (const auto& c : command_table()) {
       if (c.section_spec) s.section(c.name, c.section_spec(), "Settings of `kitewake " + c.name + "`.");
+      if (c.scenario_rules) c.scenario_rules(s);
+    }
     return s;
   }();
   return spec;

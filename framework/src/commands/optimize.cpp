@@ -225,16 +225,20 @@ void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vecto
   summary["max_violation"] = v.scaled;
   summary["max_violation_at"] = v.where;
   summary["max_violation_si"] = v.si;
+  // The averages of every output; the tether force and the wings' airspeed
+  // by their roles in the layout.
   nlohmann::json avg;
-  double airspeed = 0;
-  int nair = 0;
+  std::vector<double> averages;
   for (std::size_t o = 0; o < L.outputs.size(); ++o) {
-    const double a = ocp.average_output(x, static_cast<int>(o));
-    avg[L.outputs[o]] = a;
-    if (L.outputs[o].rfind("airspeed", 0) == 0) airspeed += a, ++nair;
+    averages.push_back(ocp.average_output(x, static_cast<int>(o)));
+    avg[L.outputs[o]] = averages.back();
   }
   summary["averages"] = avg;
-  if (avg.contains("tether_force")) summary["avg_tether_force_N"] = avg["tether_force"];
+  if (L.tether_force_output >= 0) summary["avg_tether_force_N"] = averages[L.tether_force_output];
+  double airspeed = 0;
+  int nair = 0;
+  for (const auto& w : L.wings)
+    if (w.airspeed_output >= 0) airspeed += averages[w.airspeed_output], ++nair;
   if (nair > 0) summary["avg_airspeed_mps"] = airspeed / nair;
   summary[ocp.settings().role_reversal ? "half_period_s" : "period_s"] = t.period;
   for (std::size_t k = 0; k < L.parameters.size(); ++k) {
@@ -245,19 +249,13 @@ void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vecto
 
   // orbit.csv in simulate's format over the full loop (role reversal: the
   // second half is the first with the wings swapped).
+  // The columns come from the layout's roles: each wing's position, C_L and
+  // roll states, and the moving anchor.
   std::vector<int> pos, cl, psi;
-  for (const auto& w : L.wings) pos.push_back(w.position_index);
-  auto find = [&](const std::string& n) {
-    for (std::size_t k = 0; k < L.states.size(); ++k)
-      if (L.states[k].name == n) return static_cast<int>(k);
-    return -1;
-  };
+  for (const auto& w : L.wings)
+    pos.push_back(w.position_index), cl.push_back(w.lift_coefficient_index), psi.push_back(w.roll_index);
   const int nw = static_cast<int>(L.wings.size());
-  for (int i = 0; i < nw; ++i) {
-    const std::string sfx = nw == 1 ? "" : std::to_string(i + 1);
-    cl.push_back(find("CL" + sfx)), psi.push_back(find("psi" + sfx));
-  }
-  const int anchor = find("q0.x");
+  const int anchor = L.anchor_position_index;
   const bool simulate_format = std::all_of(pos.begin(), pos.end(), [](int p) { return p >= 0; }) &&
                                std::all_of(cl.begin(), cl.end(), [](int p) { return p >= 0; }) &&
                                std::all_of(psi.begin(), psi.end(), [](int p) { return p >= 0; }) && nw <= 2;

@@ -28,7 +28,8 @@ ParameterSpec simulate_spec() {
                 "start over `periods` periods, beside the periodic wake (paper B Fig. 6); time_marching: the "
                 "scenario's dynamics integrated in time (Radau IIA) with controls from a time series, coupled with "
                 "the wake it sheds when wake and convection are given.");
-  s.real("duration", 0, "s", "time_marching: simulated time (required).").at_least(0);
+  const std::vector<std::string> periodic{"periodic_orbit", "field_map", "wake_buildup"};
+  s.real("duration", 0, "s", "time_marching: simulated time.").at_least(0).required_when("mode", {"time_marching"});
   s.real("output_interval", 0.05, "s", "time_marching: interval of the rows of timeseries.csv.").above(0);
   s.string("controls", "", "time_marching: CSV with t and the model's control names (default: all zero).");
   s.enumeration("controls_interpolation", {"linear", "hold"}, "linear",
@@ -51,20 +52,24 @@ ParameterSpec simulate_spec() {
             "one, as the periodic wake and the optimizer).");
   s.integer("steps_per_period", 200, "wake_buildup: time steps per period (one element shed per wing and step).")
       .at_least(8);
-  s.string("trajectory", "", "CSV of one period of the orbit (header: see `kitewake simulate --help`), relative to this file.");
+  s.string("trajectory", "", "CSV of one period of the orbit (header: see `kitewake simulate --help`), relative to this file.")
+      .required_when("mode", periodic);
   s.integer("wings", 1, "Number of wings in the trajectory file (1 or 2).").at_least(1).at_most(2);
   s.enumeration("anchor", {"fixed", "moving"}, "fixed",
                 "The point e_r points away from (Eq. 13): `tether_anchor` (fixed) or the columns xa,ya,za (moving).");
   s.real_vector("tether_anchor", {0, 0, 0}, "m", "Fixed tether anchor (anchor: fixed).").of_size(3);
-  s.real("period", 0, "s", "The orbit's period (required).").at_least(0);
-  s.real_vector("wind", {0, 0, 0}, "m/s", "Uniform free-stream wind u_inf (required).").of_size(3);
+  s.real("period", 0, "s", "The orbit's period.").at_least(0).required_when("mode", periodic);
+  s.real_vector("wind", {0, 0, 0}, "m/s", "Uniform free-stream wind u_inf.").of_size(3).required_when("mode", periodic);
   s.real("wing_area", 200, "m^2", "Wing area S (loads).").above(0);
   s.real("aspect_ratio", 10, "1", "Wing aspect ratio AR; the span is sqrt(S AR).").above(0);
   s.real("span_efficiency", 0.749, "1", "Span efficiency e (Eq. 29-30).").above(0).at_most(1);
   s.real("cd0", 0.008, "1", "Parasitic drag coefficient C_D0 (loads).").at_least(0);
   s.real("air_density", 1.225, "kg/m^3", "Air density rho.").above(0);
-  s.real("near_wake_cutoff", 0, "s", "T of Eq. 19: each wing ignores its own wake younger than this (required, > 0).")
-      .at_least(0);
+  s.real("near_wake_cutoff", 0, "s",
+         "T of Eq. 19: each wing ignores its own wake younger than this (> 0; with time_marching, when the wake is "
+         "coupled).")
+      .at_least(0)
+      .required_when("mode", periodic);
   s.real("periods", 6.5, "1", "Wake history in periods (paper B Sect. 4.2 uses 6.5).").above(0);
   s.real("pitot_length", 0.9, "1", "Pitot probe length l_p in spans, ahead of the wing along the chord (Eq. 34).")
       .at_least(0);
@@ -76,7 +81,28 @@ ParameterSpec simulate_spec() {
   s.real_vector("plane_v", {0, 0, 1}, "m", "field_map: the plane's second edge.").of_size(3);
   s.integer("resolution_u", 41, "field_map: grid points along plane_u.").at_least(2);
   s.integer("resolution_v", 41, "field_map: grid points along plane_v.").at_least(2);
+  // The orbit's modes need a positive period and cut-off (the own wake at the
+  // wing is singular at tau = 0).
+  for (const char* key : {"period", "near_wake_cutoff"})
+    s.rule({key}, [key = std::string(key)](const Parameters& p) -> std::optional<std::string> {
+      if (p.get_string("mode") != "time_marching" && p.given(key) && !(p.get_real(key) > 0))
+        return std::string("must be positive") + (key == "near_wake_cutoff" ? " (the own wake at the wing is singular at tau = 0)" : "");
+      return std::nullopt;
+    });
   return s;
+}
+
+void simulate_scenario_rules(ParameterSpec& scenario) {
+  for (const char* slot : {"wake", "convection"})
+    scenario.rule({"simulate"}, [slot = std::string(slot)](const Parameters& root) -> std::optional<std::string> {
+      const auto& section = root.get_component("simulate");
+      if (!section.parameters) return std::nullopt;
+      const std::string& mode = section.parameters->get_string("mode");
+      const ComponentConfig& c = root.get_component(slot);
+      if (mode == "time_marching" || !c.type.empty()) return std::nullopt;
+      return slot + ": required in mode " + mode +
+             (slot == "wake" ? " (e.g. {type: hybrid})" : " (free, far or near)");
+    });
 }
 
 namespace {
@@ -191,15 +217,7 @@ void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'simulate:' section");
   const Parameters& p = *section.parameters;
   if (p.get_string("mode") == "time_marching") return run_time_marching(sc, p, out, stage);
-  std::vector<std::string> missing;
-  for (const char* k : {"trajectory", "period", "wind", "near_wake_cutoff"})
-    if (!p.given(k)) missing.push_back(key(sc, p, k) + ": required");
-  if (!sc.has("wake")) missing.push_back(sc.file.string() + ": wake: required (e.g. {type: hybrid})");
-  if (!sc.has("convection")) missing.push_back(sc.file.string() + ": convection: required (free, far or near)");
-  if (!missing.empty()) throw InputError(fmt::format("{}", fmt::join(missing, "\n")));
-  if (!(p.get_real("period") > 0)) throw InputError(key(sc, p, "period") + ": must be positive");
-  if (!(p.get_real("near_wake_cutoff") > 0))
-    throw InputError(key(sc, p, "near_wake_cutoff") + ": must be positive (the own wake at the wing is singular at tau = 0)");
+  // The mode's keys and components are required by the spec (simulate_spec, simulate_scenario_rules).
 
   kernels::WingProperties wp;
   wp.area = p.get_real("wing_area");

@@ -73,7 +73,6 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
     return (loc.file.empty() ? sc.file.string() : loc.to_string()) + ": simulate." + name;
   };
   if (!sc.has("dynamics")) throw InputError(sc.file.string() + ": dynamics: required for time_marching (e.g. single_kite)");
-  if (!p.given("duration")) throw InputError(key("duration") + ": required for time_marching");
   const bool coupled = sc.has("wake") || sc.has("convection");
   if (coupled && (!sc.has("wake") || !sc.has("convection")))
     throw InputError(sc.file.string() + ": time_marching with a wake needs both wake and convection");

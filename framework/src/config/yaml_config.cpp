@@ -41,7 +41,6 @@ class Validator {
   // `type:` key of a component through.
   void map(const YAML::Node& node, const ParameterSpec& spec, const std::string& path,
            Parameters& out, bool skip_type) {
-    const std::size_t errors_before = errors_.size();
     std::set<std::string> seen;
     if (node && !node.IsNull()) {
       for (auto it = node.begin(); it != node.end(); ++it) {
@@ -103,10 +102,25 @@ class Validator {
       }
       out.set(d.name, std::move(v));
     }
-    // Rules across keys, once the keys themselves are valid.
-    if (errors_.size() != errors_before) return;
+    // Keys a mode requires (ParamDecl::required_when).
+    for (const auto& d : spec.entries()) {
+      if (d.when_key.empty() || out.given(d.name) || !out.contains(d.when_key)) continue;
+      const std::string& mode = out.get_string(d.when_key);
+      if (std::find(d.when_values.begin(), d.when_values.end(), mode) == d.when_values.end()) continue;
+      error(where(node), path,
+            fmt::format("missing required key '{}' (required when {} is {}; {}{}: {})", d.name, d.when_key, mode,
+                        to_string(d.type), d.unit.empty() ? "" : ", " + d.unit, d.doc));
+    }
+    // Rules across keys, each once its keys have values (a key with an error
+    // has none), so they are reported with the other errors of the file.
     for (const auto& r : spec.rules()) {
-      const auto why = r.check(out);
+      if (!std::all_of(r.keys.begin(), r.keys.end(), [&](const std::string& k) { return out.contains(k); })) continue;
+      std::optional<std::string> why;
+      try {
+        why = r.check(out);
+      } catch (const std::exception&) {
+        continue;  // it reads a value that did not validate: that error is reported already
+      }
       if (!why) continue;
       std::string key = r.keys.front();
       for (const auto& k : r.keys)

@@ -209,6 +209,16 @@ std::vector<std::string> ParameterSpec::problems() const {
     for (const auto& k : rules_[r].keys)
       if (!find(k)) out.push_back("rule " + std::to_string(r + 1) + ": '" + k + "' is not a parameter");
   }
+  for (const auto& d : entries_) {
+    if (d.when_key.empty()) continue;
+    const ParamDecl* w = find(d.when_key);
+    if (!w || w->type != ParamType::enumeration)
+      out.push_back("parameter '" + d.name + "': required_when names '" + d.when_key + "', not an enumeration of this map");
+    else
+      for (const auto& v : d.when_values)
+        if (std::find(w->choices.begin(), w->choices.end(), v) == w->choices.end())
+          out.push_back("parameter '" + d.name + "': required_when " + d.when_key + " = '" + v + "', not one of its choices");
+  }
   std::set<std::string> seen;
   for (const auto& d : entries_) {
     const std::string who = "parameter '" + d.name + "'";

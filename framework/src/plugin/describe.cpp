@@ -32,6 +32,7 @@ std::string type_text(const ParamDecl& d) {
 
 std::string default_text(const ParamDecl& d) {
   if (d.required()) return d.example ? fmt::format("required (e.g. `{}`)", to_string(*d.example)) : "required";
+  if (!d.when_key.empty()) return fmt::format("required when `{}` is {}", d.when_key, join(d.when_values, ", "));
   if (d.type == ParamType::section) return "see below";
   if (d.type == ParamType::options) return "`{}`";
   return fmt::format("`{}`", to_string(*d.default_value));

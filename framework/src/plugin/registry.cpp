@@ -184,7 +184,7 @@ void PluginRegistry::add_library(const fs::path& file_in) {
         file.string(), theirs.handshake_size, KITEWAKE_VERSION_STRING, ours.handshake_size));
   if (auto diffs = handshake_mismatches(theirs, ours); !diffs.empty())
     throw PluginError(fmt::format("plugin library {}: ABI mismatch ({}); rebuild the plugin with "
-                                  "the compiler and Eigen this kitewake was built with",
+                                  "this kitewake's headers, compiler and Eigen",
                                   file.string(), join(diffs, "; ")));
 
   const std::vector<PluginDescriptor>* list = entry->plugins();

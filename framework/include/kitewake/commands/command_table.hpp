@@ -36,6 +36,9 @@ struct CommandEntry {
   std::string summary;  // one line for --help
   std::string file_help;
   ParameterSpec (*section_spec)() = nullptr;  // the section's spec; nullptr: no section
+  // Rules across the scenario's keys that the section brings (e.g. the
+  // components a mode needs), added to scenario_spec(); nullptr: none.
+  void (*scenario_rules)(ParameterSpec& scenario) = nullptr;
   bool out_is_file = false;                   // --out names a file (probe), else a directory
   std::string out_help;
   std::vector<CommandOption> options;

@@ -23,6 +23,9 @@
 namespace kitewake {
 
 KITEWAKE_API ParameterSpec simulate_spec();
+// The components a mode needs (wake and convection for the orbit's modes),
+// as rules of the scenario spec.
+KITEWAKE_API void simulate_scenario_rules(ParameterSpec& scenario);
 
 // Stage::check returns once the mode's keys are checked, the components
 // created and the orbit (or the initial state and controls) read.

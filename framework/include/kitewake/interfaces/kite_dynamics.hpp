@@ -39,6 +39,12 @@ struct WingInfo {
   double aspect_ratio = 0;     // AR
   double span_efficiency = 1;  // e
   int position_index = -1;     // index of q_i.x in the state vector (q_i.y, q_i.z follow)
+  // Roles of the layout, so that the commands need no names: the states
+  // holding the wing's C_L and roll psi (orbit.csv, `simulate`'s trajectory
+  // format) and the output holding its airspeed (summary.json); -1: none.
+  int lift_coefficient_index = -1;
+  int roll_index = -1;
+  int airspeed_output = -1;
 };
 
 struct DaeLayout {
@@ -53,6 +59,13 @@ struct DaeLayout {
   // what the index reduction no longer enforces, monitored as drift.
   std::vector<std::string> invariants;
   std::vector<WingInfo> wings;                // the wake sources, in order
+  // The state index of the x of the point the wings' tethers leave from when
+  // it moves (the dual kite's junction node: the moving anchor of orbit.csv);
+  // -1: the ground station.
+  int anchor_position_index = -1;
+  // The output that is the main tether's force (summary.json's
+  // avg_tether_force_N, which sweeps tabulate and plot); -1: none.
+  int tether_force_output = -1;
   // Role reversal (paper B Eq. 60): state i at t = T matches state symmetry[i]
   // at t = 0. Empty when the model has no such symmetry.
   std::vector<int> symmetry;

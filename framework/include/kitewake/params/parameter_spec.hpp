@@ -68,6 +68,11 @@ struct KITEWAKE_API ParamDecl {
   // A wake element's age threshold (ParameterSpec::age): read on the
   // consumer's clock, seconds in simulate and probe, periods T in optimize.
   bool element_age = false;
+  // Required only when the enumeration `when_key` of the same map has one of
+  // `when_values` (e.g. `mode`: a mode selects the keys it needs, as `type:`
+  // selects a plugin's); otherwise the default stands.
+  std::string when_key;
+  std::vector<std::string> when_values;
 
   bool required() const { return !default_value.has_value(); }
   // A human-readable range, e.g. "(0, inf)" or "[1, 10]"; empty if unbounded.
@@ -83,6 +88,10 @@ struct KITEWAKE_API ParamDecl {
   ParamDecl& at_most(double v) { max = v; max_exclusive = false; return *this; }
   ParamDecl& below(double v) { max = v; max_exclusive = true; return *this; }
   ParamDecl& of_size(std::size_t n) { size = n; return *this; }
+  ParamDecl& required_when(std::string key, std::vector<std::string> values) {
+    when_key = std::move(key), when_values = std::move(values);
+    return *this;
+  }
 };
 
 class KITEWAKE_API ParameterSpec {
