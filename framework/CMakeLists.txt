@@ -41,11 +41,13 @@ add_library(kitewake_framework SHARED
   src/commands/command_table.cpp
   src/commands/optimize.cpp
   src/commands/optimize_replay.cpp
+  src/commands/run_summary.cpp
   src/commands/probe.cpp
   src/commands/simulate.cpp
   src/commands/simulate_marching.cpp
   src/commands/steady.cpp
   src/commands/sweep.cpp
+  src/commands/sweep_plan.cpp
   src/config/scenario.cpp
   src/config/scenario_yaml.cpp
   src/config/yaml_config.cpp

@@ -18,6 +18,7 @@
 #include "kitewake/params/bound_spec.hpp"
 #include "kitewake/io/input_file.hpp"
 #include "optimize_replay.hpp"
+#include "run_summary.hpp"
 
 namespace fs = std::filesystem;
 
@@ -150,7 +151,7 @@ nlohmann::json time_breakdown(const StepReport& s) {
 
 void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
                    const std::vector<StepReport>& steps, double wall_s, const std::string& status,
-                   const nlohmann::json& warm_start) {
+                   const std::optional<RunWarmStart>& warm_start) {
   const DaeLayout& L = ocp.model().layout();
   const OcpTrajectory t = ocp.trajectory(x);
   // trajectory.csv
@@ -188,63 +189,52 @@ void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vecto
       sol["z_lower"].push_back(r.z_lower[i] / V[i].scale), sol["z_upper"].push_back(r.z_upper[i] / V[i].scale);
   }
   write_file_atomically(out / "solution.json", sol.dump() + "\n");
-  // Averages of every output (Radau quadrature).
-  nlohmann::json summary;
-  summary["status"] = status;
-  int iterations = 0;
-  double cpu = 0;
-  nlohmann::json js = nlohmann::json::array();
+  // summary.json: the run's figures that sweep reads back (RunSummary), then
+  // what people read (the time breakdown, violations, every output's average).
+  RunSummary rs;
+  rs.status = status;
   for (const auto& s : steps) {
-    iterations += s.result.iterations, cpu += s.result.cpu_seconds;
-    js.push_back({{"step", s.name},
-                  {"status", to_string(s.result.status)},
-                  {"solver_status", s.result.solver_status},
-                  {"iterations", s.result.iterations},
-                  {"cpu_s", s.result.cpu_seconds},
-                  {"wall_s", s.wall_s},
-                  {"final_nlp", s.final_nlp},
-                  {"cpu_per_iter_s", s.result.iterations > 0 ? s.result.cpu_seconds / s.result.iterations : 0.0},
-                  {"objective", s.result.objective},
-                  {"time_breakdown", time_breakdown(s)}});
+    rs.iterations += s.result.iterations, rs.cpu_s += s.result.cpu_seconds;
+    rs.steps.push_back({s.name, to_string(s.result.status), s.result.solver_status, s.result.iterations,
+                        s.result.cpu_seconds, s.wall_s, s.final_nlp, s.result.objective});
   }
-  summary["steps"] = js;
-  if (!warm_start.empty()) summary["warm_start"] = warm_start;
-  summary["iterations"] = iterations;
-  summary["cpu_s"] = cpu;
-  summary["cpu_per_iter_s"] = iterations > 0 ? cpu / iterations : 0.0;
-  summary["wall_s"] = wall_s;
-  summary["threads"] = omp_get_max_threads();  // the evaluation's OpenMP threads (results do not depend on it)
-  summary["variables"] = ocp.nlp().num_variables();
-  summary["constraints"] = ocp.nlp().num_constraints();
-  summary["jacobian_nonzeros"] = ocp.nlp().jacobian_pattern().nnz();
-  summary["hessian_nonzeros"] = ocp.nlp().hessian_pattern().nnz();
-  summary["wake_blocks"] = ocp.wake_blocks();
-  // The largest violation in the solver's scaled units (what its tolerance
-  // bounds), where it is, and its size in the row's own SI unit.
-  const BlockNlp::Violation v = ocp.nlp().max_violation(x);
-  summary["max_violation"] = v.scaled;
-  summary["max_violation_at"] = v.where;
-  summary["max_violation_si"] = v.si;
-  // The averages of every output; the tether force and the wings' airspeed
-  // by their roles in the layout.
+  rs.wall_s = wall_s;
+  rs.variables = ocp.nlp().num_variables();
+  rs.constraints = ocp.nlp().num_constraints();
+  rs.jacobian_nonzeros = ocp.nlp().jacobian_pattern().nnz();
+  rs.wake_blocks = ocp.wake_blocks();
+  rs.warm_start = warm_start;
+  // The averages of every output (Radau quadrature); the tether force and the
+  // wings' airspeed by their roles in the layout.
   nlohmann::json avg;
   std::vector<double> averages;
   for (std::size_t o = 0; o < L.outputs.size(); ++o) {
     averages.push_back(ocp.average_output(x, static_cast<int>(o)));
     avg[L.outputs[o]] = averages.back();
   }
-  summary["averages"] = avg;
-  if (L.tether_force_output >= 0) summary["avg_tether_force_N"] = averages[L.tether_force_output];
+  if (L.tether_force_output >= 0) rs.avg_tether_force_N = averages[L.tether_force_output];
   double airspeed = 0;
   int nair = 0;
   for (const auto& w : L.wings)
     if (w.airspeed_output >= 0) airspeed += averages[w.airspeed_output], ++nair;
-  if (nair > 0) summary["avg_airspeed_mps"] = airspeed / nair;
-  summary[ocp.settings().role_reversal ? "half_period_s" : "period_s"] = t.period;
-  for (std::size_t k = 0; k < L.parameters.size(); ++k) {
-    summary["parameters"][L.parameters[k].name] = t.theta[k];
+  if (nair > 0) rs.avg_airspeed_mps = airspeed / nair;
+  (ocp.settings().role_reversal ? rs.half_period_s : rs.period_s) = t.period;
+  for (std::size_t k = 0; k < L.parameters.size(); ++k) rs.parameters[L.parameters[k].name] = t.theta[k];
+
+  nlohmann::json summary;
+  write_run_summary(rs, summary);
+  for (std::size_t k = 0; k < steps.size(); ++k) summary["steps"][k]["time_breakdown"] = time_breakdown(steps[k]);
+  summary["threads"] = omp_get_max_threads();  // the evaluation's OpenMP threads (results do not depend on it)
+  summary["hessian_nonzeros"] = ocp.nlp().hessian_pattern().nnz();
+  // The largest violation in the solver's scaled units (what its tolerance
+  // bounds), where it is, and its size in the row's own SI unit.
+  const BlockNlp::Violation v = ocp.nlp().max_violation(x);
+  summary["max_violation"] = v.scaled;
+  summary["max_violation_at"] = v.where;
+  summary["max_violation_si"] = v.si;
+  summary["averages"] = avg;
+  for (std::size_t k = 0; k < L.parameters.size(); ++k)
     summary[L.parameters[k].name + "_" + L.parameters[k].unit] = t.theta[k];
-  }
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
 
   // orbit.csv in simulate's format over the full loop (role reversal: the
@@ -485,7 +475,7 @@ void run_optimize(const Scenario& sc, const fs::path& out, Stage stage) {
   };
   std::vector<double> x = ni->initial();
   std::vector<StepReport> steps;
-  nlohmann::json warm_report = nlohmann::json::object();  // summary.json's warm_start
+  std::optional<RunWarmStart> warm_report;  // summary.json's warm_start
   NlpWarmStart warm;
   bool have_warm = false;
   const double wake_barrier = settings.wake_barrier;
@@ -560,16 +550,16 @@ void run_optimize(const Scenario& sc, const fs::path& out, Stage stage) {
   bool warm_started = false;
   if (!warm_file.empty()) {
     const fs::path& wf = warm_path;
-    warm_report["file"] = wf.string();
+    warm_report = RunWarmStart{wf.string(), std::nullopt, ""};
     PeriodicOcp& o = *final_ocp;
     if (full) o.nlp().autoscale_rows(read_warm_start(wf, o.nlp()).x);  // the wake rows, as in the homotopy
     auto w = read_warm_start(wf, o.nlp());
     if (fallback && (w.missing > 0 || !w.has_multipliers)) {
-      warm_report["used"] = false;
-      warm_report["note"] = w.missing > 0 ? fmt::format("{} variables of this problem are not in it", w.missing)
+      warm_report->used = false;
+      warm_report->note = w.missing > 0 ? fmt::format("{} variables of this problem are not in it", w.missing)
                                           : std::string("its rows differ from this problem's (no multipliers for them)");
       fmt::print("warm start from {} not used ({}); running the homotopy\n", wf.string(),
-                 warm_report["note"].get<std::string>());
+                 warm_report->note);
     } else {
       const std::vector<double> guess = x;
       x = std::move(w.x);
@@ -586,11 +576,11 @@ void run_optimize(const Scenario& sc, const fs::path& out, Stage stage) {
       try {
         solve(o, "warm_start");
         warm_started = true;
-        warm_report["used"] = true;
+        warm_report->used = true;
       } catch (const RunError& e) {
         if (!fallback) throw;
-        warm_report["used"] = false;
-        warm_report["note"] = "its solve failed; the homotopy ran instead";
+        warm_report->used = false;
+        warm_report->note = "its solve failed; the homotopy ran instead";
         fmt::print("warm start failed ({}); running the homotopy\n", e.what());
         x = guess;
         have_warm = false;

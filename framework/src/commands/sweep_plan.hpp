@@ -1,0 +1,46 @@
+#pragma once
+// A sweep's plan, before anything runs: the sweep file read into SweepFile,
+// its cases (one at a time from a base, or the cartesian grid) and the
+// neighbour each case is warm-started from. Private to the sweep command;
+// exported for its unit tests.
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "kitewake/core/export.hpp"
+
+namespace kitewake {
+
+struct Change {
+  std::string key, value;  // dotted key, YAML scalar text
+};
+
+struct Case {
+  int index = 0;
+  std::vector<Change> changes;  // empty: the base case
+  std::string label;
+  int parent = -1;  // the neighbour it is warm-started from (-1: none)
+};
+
+struct SweepFile {
+  std::filesystem::path base;
+  std::string mode = "one_at_a_time";
+  bool include_base = true;
+  int workers = 0;
+  bool warm_start = true;  // from the case's neighbour
+  std::vector<std::pair<std::string, std::vector<std::string>>> vary;
+};
+
+// Reads and checks a sweep file (InputError with file:line:col); `base`
+// comes back absolute.
+KITEWAKE_API SweepFile read_sweep(const std::filesystem::path& file);
+// The cases, in order: one at a time (the base first if included), or the
+// cartesian grid with the last key varying fastest.
+KITEWAKE_API std::vector<Case> make_cases(const SweepFile& sweep);
+// Each case's neighbour (Case::parent), fixed before anything runs. One at a
+// time reads the base scenario for the base values of the varied keys.
+KITEWAKE_API void assign_neighbours(std::vector<Case>& cases, const SweepFile& sweep);
+
+}  // namespace kitewake

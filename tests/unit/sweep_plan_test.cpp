@@ -1,0 +1,73 @@
+// A sweep's plan (src/commands/sweep_plan.hpp): the cases a sweep file gives
+// and the neighbour each is warm-started from, against the rules written out
+// by hand for small files.
+#include "commands/sweep_plan.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "kitewake/core/error.hpp"
+#include "test_paths.hpp"
+
+namespace fs = std::filesystem;
+using kitewake::Case;
+
+namespace {
+fs::path write(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "kitewake_sweep_plan_test";
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+
+std::vector<int> parents(const std::vector<Case>& cases) {
+  std::vector<int> p;
+  for (const auto& c : cases) p.push_back(c.parent);
+  return p;
+}
+}  // namespace
+
+TEST(SweepPlan, RangesExpandToTheirValues) {
+  const auto s = kitewake::read_sweep(write("ranges.yaml", "base: b.yaml\nmode: cartesian\nvary:\n"
+                                                           "  a: {from: 2, to: 3, step: 1}\n  b: {from: 0, to: 1, count: 3}\n"));
+  ASSERT_EQ(s.vary.size(), 2u);
+  EXPECT_EQ(s.vary[0].second, (std::vector<std::string>{"2", "3"}));
+  EXPECT_EQ(s.vary[1].second, (std::vector<std::string>{"0", "0.5", "1"}));
+  EXPECT_TRUE(s.base.is_absolute());
+}
+
+TEST(SweepPlan, BadKeysNameTheirPlace) {
+  try {
+    kitewake::read_sweep(write("bad.yaml", "base: b.yaml\nvary:\n  a: {from: 1, to: 2, size: 3}\n"));
+    FAIL() << "no error";
+  } catch (const kitewake::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown key 'size'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SweepPlan, CartesianCasesChainAlongTheFirstKey) {
+  // a in {1, 2}, b in {x, y, z}: index = 3 i_a + i_b; each case's neighbour is
+  // one step back in the first key not at its first value.
+  const auto s = kitewake::read_sweep(write("grid.yaml", "base: b.yaml\nmode: cartesian\nvary:\n  a: [1, 2]\n  b: [x, y, z]\n"));
+  auto cases = kitewake::make_cases(s);
+  ASSERT_EQ(cases.size(), 6u);
+  EXPECT_EQ(cases[4].label, "a=2, b=y");
+  kitewake::assign_neighbours(cases, s);
+  EXPECT_EQ(parents(cases), (std::vector<int>{-1, 0, 1, 0, 1, 2}));
+}
+
+TEST(SweepPlan, OneAtATimeFansOutFromTheBaseValue) {
+  // The base's wind speed is the dual kite's default, 11.979 m/s: 11 and 13
+  // start from the base, 10 from 11 and 14 from 13 (the nearest value between
+  // a case's and the base's).
+  const std::string base = std::string(test_paths::source_dir) + "/tests/integration/configs/optimize_small_ipopt.yaml";
+  const auto s = kitewake::read_sweep(write("fan.yaml", "base: " + base + "\nvary:\n  dynamics.wind_speed: [11, 10, 13, 14]\n"));
+  auto cases = kitewake::make_cases(s);
+  ASSERT_EQ(cases.size(), 5u);
+  EXPECT_EQ(cases[0].label, "base");
+  kitewake::assign_neighbours(cases, s);
+  EXPECT_EQ(parents(cases), (std::vector<int>{-1, 0, 1, 0, 3}));
+}
