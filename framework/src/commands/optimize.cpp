@@ -87,7 +87,9 @@ const BoundSpec<OptimizeSettings>& binding() {
     b.real("fictitious_penalty", &S::fictitious_penalty, "1",
            "Weight on the squared scaled fictitious forces in the power step.")
         .at_least(0);
-    b.string("warm_start", &S::warm_start, "A solution.json of the same problem to start from (skips the homotopy).");
+    b.string("warm_start", &S::warm_start,
+             "A solution.json of the same problem to start from (skips the homotopy); relative to this file.")
+        .relative_to_file();
     b.boolean("warm_start_fallback", &S::warm_start_fallback,
               "If the warm start does not cover every variable with its multipliers (a different discretization), "
               "or its solve fails, run the homotopy instead (what `kitewake sweep` asks for when it starts a case "
@@ -455,8 +457,7 @@ void run_optimize(const Scenario& sc, const fs::path& out, Stage stage) {
   std::unique_ptr<PeriodicOcp> ni = build(false);
   std::unique_ptr<PeriodicOcp> full = s.induction ? build(true) : nullptr;
   const std::string& warm_file = settings.warm_start;
-  const fs::path warm_path = warm_file.empty() || fs::path(warm_file).is_absolute() ? fs::path(warm_file)
-                                                                                    : sc.file.parent_path() / warm_file;
+  const fs::path warm_path = warm_file;  // absolute: the loader resolves it against the scenario file
   if (stage == Stage::check) {
     if (!warm_file.empty()) read_warm_start(warm_path, full ? full->nlp() : ni->nlp());
     return;

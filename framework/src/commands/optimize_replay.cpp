@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "kitewake/commands/command_table.hpp"
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/io/csv.hpp"
 #include "kitewake/plugin/registry.hpp"
@@ -46,7 +47,7 @@ bool write_replay(const fs::path& out, const Scenario& sc, const PeriodicOcp& oc
     }
   write_csv(out / "controls.csv", cols, rows);
 
-  const YAML::Node src = load_scenario_yaml(sc.file);
+  const YAML::Node src = load_scenario_yaml(sc.file, scenario_spec());
   YAML::Node root(YAML::NodeType::Map);
   if (src["plugin_path"]) root["plugin_path"] = src["plugin_path"];
   root["dynamics"] = src["dynamics"];

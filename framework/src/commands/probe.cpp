@@ -20,10 +20,12 @@ ParameterSpec probe_spec() {
                   "prescribed periodic trajectory.");
   s.string("elements", "",
            "Mode (a): CSV of wake elements, header kind,x,y,z,gamma,nx,ny,nz,cx,cy,cz,ds (relative to "
-           "this file).");
+           "this file).")
+      .relative_to_file();
   s.string("trajectory", "",
            "Mode (b): CSV of one period of the wing's trajectory, header t,x,y,z,CL,psi (psi in rad; "
-           "relative to this file).");
+           "relative to this file).")
+      .relative_to_file();
   s.required_real("span", "m", "Wing span b.", 44.72).above(0);
   s.real("separation_factor", std::numbers::pi / 4, "1",
          "Mode (a): trailing-filament separation over span (mode (b) takes it from the wake plugin).")
@@ -53,10 +55,6 @@ ParameterSpec probe_spec() {
 
 namespace {
 
-fs::path relative_to(const Scenario& sc, const std::string& p) {
-  const fs::path path(p);
-  return path.is_absolute() ? path : fs::absolute(sc.file).parent_path() / path;
-}
 
 std::string key(const Scenario& sc, const Parameters& p, const std::string& name) {
   const auto& loc = p.location(name);
@@ -65,8 +63,8 @@ std::string key(const Scenario& sc, const Parameters& p, const std::string& name
 
 Vec3<double> vec(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
-std::vector<Vec3<double>> from_elements(const Scenario& sc, const Parameters& p, const std::vector<Vec3<double>>& pts) {
-  const fs::path file = relative_to(sc, p.get_string("elements"));
+std::vector<Vec3<double>> from_elements(const Parameters& p, const std::vector<Vec3<double>>& pts) {
+  const fs::path file = p.get_string("elements");
   const CsvTable t = CsvTable::read(file, {"kind", "x", "y", "z", "gamma", "nx", "ny", "nz", "cx", "cy", "cz", "ds"},
                                     {"kind"});
   const double width = p.get_real("separation_factor") * p.get_real("span");
@@ -131,7 +129,7 @@ std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const Parameters& 
   s.quadrature.rel_tol = 1e-10;
   s.convection_samples = static_cast<int>(p.get_int("convection_samples"));
   s.fixed_point_tolerance = 10 * p.get_real("tolerance");
-  const fs::path file = relative_to(sc, p.get_string("trajectory"));
+  const fs::path file = p.get_string("trajectory");
   PeriodicWing wing{PrescribedTrajectory::from_csv(file, p.get_real("period")),
                     WingInfo{"wing", p.get_real("span"), p.get_real("aspect_ratio"), p.get_real("span_efficiency")}};
   wing.trajectory.set_anchor(vec(p.get_real_vector("tether_anchor")));
@@ -153,7 +151,7 @@ std::vector<Vec3<double>> probe_velocities(const Scenario& sc, const std::vector
   if (elements == trajectory)
     throw InputError(sc.file.string() + ": probe: give exactly one of 'elements' (explicit elements) and "
                                         "'trajectory' (a prescribed periodic trajectory)");
-  auto out = elements ? from_elements(sc, p, stage == Stage::check ? std::vector<Vec3<double>>{} : points)
+  auto out = elements ? from_elements(p, stage == Stage::check ? std::vector<Vec3<double>>{} : points)
                       : from_trajectory(sc, p, points, stage);
   for (std::size_t i = 0; i < out.size(); ++i)
     if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z))

@@ -31,7 +31,8 @@ ParameterSpec simulate_spec() {
   const std::vector<std::string> periodic{"periodic_orbit", "field_map", "wake_buildup"};
   s.real("duration", 0, "s", "time_marching: simulated time.").at_least(0).required_when("mode", {"time_marching"});
   s.real("output_interval", 0.05, "s", "time_marching: interval of the rows of timeseries.csv.").above(0);
-  s.string("controls", "", "time_marching: CSV with t and the model's control names (default: all zero).");
+  s.string("controls", "", "time_marching: CSV with t and the model's control names (default: all zero).")
+      .relative_to_file();
   s.enumeration("controls_interpolation", {"linear", "hold"}, "linear",
                 "time_marching: between the samples of `controls`, linear, or hold (each sample's value until the "
                 "next, as the optimizer's piecewise-constant controls in controls.csv).");
@@ -53,6 +54,7 @@ ParameterSpec simulate_spec() {
   s.integer("steps_per_period", 200, "wake_buildup: time steps per period (one element shed per wing and step).")
       .at_least(8);
   s.string("trajectory", "", "CSV of one period of the orbit (header: see `kitewake simulate --help`), relative to this file.")
+      .relative_to_file()
       .required_when("mode", periodic);
   s.integer("wings", 1, "Number of wings in the trajectory file (1 or 2).").at_least(1).at_most(2);
   s.enumeration("anchor", {"fixed", "moving"}, "fixed",
@@ -109,20 +111,14 @@ namespace {
 
 Vec3<double> vec(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
-std::string key(const Scenario& sc, const Parameters& p, const std::string& name) {
-  const auto& loc = p.location(name);
-  return (loc.file.empty() ? sc.file.string() : loc.to_string()) + ": simulate." + name;
-}
-
-std::vector<PeriodicWing> read_orbit(const Scenario& sc, const Parameters& p, const WingInfo& info) {
+std::vector<PeriodicWing> read_orbit(const Parameters& p, const WingInfo& info) {
   const int n = static_cast<int>(p.get_int("wings"));
   const bool moving = p.get_string("anchor") == "moving";
   std::vector<std::string> cols{"t"};
   for (int i = 1; i <= n; ++i)
     for (const char* c : {"x", "y", "z", "CL", "psi"}) cols.push_back(fmt::format("{}{}", c, i));
   if (moving) cols.insert(cols.end(), {"xa", "ya", "za"});
-  const fs::path rel(p.get_string("trajectory"));
-  const fs::path file = rel.is_absolute() ? rel : fs::absolute(sc.file).parent_path() / rel;
+  const fs::path file = p.get_string("trajectory");
   const CsvTable t = CsvTable::read(file, cols);
   const double period = p.get_real("period");
   std::vector<double> ts;
@@ -238,11 +234,11 @@ void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
   s.quadrature.rel_tol = 1e-9;
   s.fixed_point_tolerance = 10 * p.get_real("tolerance");
   if (stage == Stage::check) {
-    read_orbit(sc, p, info);
+    read_orbit(p, info);
     return;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const PeriodicWake w(read_orbit(sc, p, info), wake, conv, s);
+  const PeriodicWake w(read_orbit(p, info), wake, conv, s);
   const double wind_speed = norm(s.wind);
   const double t_snap = p.get_real("time");
   nlohmann::json summary;
@@ -259,7 +255,7 @@ void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
     const double dt = period / steps;
     const int total = static_cast<int>(std::ceil(p.get_real("periods") * steps));
     const int every = std::max(1, steps / static_cast<int>(p.get_int("samples")));
-    WakeMarcher m(read_orbit(sc, p, info), wake, conv, s.wind, s.near_wake_cutoff, dt);
+    WakeMarcher m(read_orbit(p, info), wake, conv, s.wind, s.near_wake_cutoff, dt);
     std::vector<std::string> cols{"t"};
     for (int i = 1; i <= w.wings(); ++i)
       for (const char* c : {"u_x", "u_y", "u_z", "periodic_u_x", "periodic_u_y", "periodic_u_z"})

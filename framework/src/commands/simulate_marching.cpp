@@ -117,9 +117,7 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
 
   std::unique_ptr<ControlSeries> controls;
   if (!p.get_string("controls").empty()) {
-    const fs::path rel(p.get_string("controls"));
-    controls = std::make_unique<ControlSeries>(rel.is_absolute() ? rel : fs::absolute(sc.file).parent_path() / rel,
-                                               L.controls, p.get_string("controls_interpolation") == "hold",
+    controls = std::make_unique<ControlSeries>(p.get_string("controls"), L.controls, p.get_string("controls_interpolation") == "hold",
                                                p.get_real("controls_period"));
   }
   std::vector<Vec3<double>> induced(L.wings.size());

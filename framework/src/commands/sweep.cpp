@@ -38,7 +38,7 @@ namespace {
 // The base scenario with the case's changes, relative paths made absolute,
 // and the warm start from `warm` (a solution.json) if given.
 std::string case_yaml(const fs::path& base, const Case& c, const fs::path& warm = {}) {
-  YAML::Node root = load_scenario_yaml(base);
+  YAML::Node root = load_scenario_yaml(base, scenario_spec());
   if (!warm.empty()) {
     if (!root["optimize"] || !root["optimize"].IsMap()) root["optimize"] = YAML::Node(YAML::NodeType::Map);
     root["optimize"]["warm_start"] = warm.string();

@@ -37,6 +37,13 @@ class Validator {
 
   const std::vector<std::string>& errors() const { return errors_; }
 
+  // A file-valued string (ParamDecl::file_path), relative to this file's directory.
+  Value absolute_path(Value v) const {
+    auto* s = std::get_if<std::string>(&v);
+    if (!s || s->empty() || std::filesystem::path(*s).is_absolute()) return v;
+    return Value{(std::filesystem::absolute(std::filesystem::path(file_)).parent_path() / *s).lexically_normal().string()};
+  }
+
   // Validates the map `node` against `spec` into `out`. `skip_type` lets the
   // `type:` key of a component through.
   void map(const YAML::Node& node, const ParameterSpec& spec, const std::string& path,
@@ -72,7 +79,7 @@ class Validator {
         }
         if (auto v = convert(*d, val, kpath)) {
           if (auto why = check_value(*d, *v)) error(where(val), kpath, *why);
-          else out.set(k, std::move(*v), where(val));
+          else out.set(k, d->file_path ? absolute_path(std::move(*v)) : std::move(*v), where(val));
         }
       }
     }

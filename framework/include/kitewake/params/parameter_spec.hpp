@@ -73,6 +73,10 @@ struct KITEWAKE_API ParamDecl {
   // selects a plugin's); otherwise the default stands.
   std::string when_key;
   std::vector<std::string> when_values;
+  // A string that names a file relative to the file it is written in: the
+  // loader stores it absolute, so every consumer (and a scenario derived and
+  // written elsewhere: a sweep case, a replay) finds the same file.
+  bool file_path = false;
 
   bool required() const { return !default_value.has_value(); }
   // A human-readable range, e.g. "(0, inf)" or "[1, 10]"; empty if unbounded.
@@ -88,6 +92,7 @@ struct KITEWAKE_API ParamDecl {
   ParamDecl& at_most(double v) { max = v; max_exclusive = false; return *this; }
   ParamDecl& below(double v) { max = v; max_exclusive = true; return *this; }
   ParamDecl& of_size(std::size_t n) { size = n; return *this; }
+  ParamDecl& relative_to_file() { file_path = true; return *this; }
   ParamDecl& required_when(std::string key, std::vector<std::string> values) {
     when_key = std::move(key), when_values = std::move(values);
     return *this;
