@@ -91,7 +91,8 @@ const ParameterSpec& scenario_spec() {
     ParameterSpec s("A kitewake scenario: plugins, components and the settings of each command.");
     s.string_vector("plugin_path", {},
                     "Extra directories searched for plugin libraries before KITEWAKE_PLUGIN_PATH "
-                    "and the built-in directory; relative to this file.");
+                    "and the built-in directory; relative to this file.")
+        .relative_to_file();
     s.string_vector("plugin_libraries", {},
                     "Plugin library files to load explicitly (a bare name is looked for in the "
                     "search path; relative paths are relative to this file).");

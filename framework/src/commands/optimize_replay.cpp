@@ -47,7 +47,7 @@ bool write_replay(const fs::path& out, const Scenario& sc, const PeriodicOcp& oc
     }
   write_csv(out / "controls.csv", cols, rows);
 
-  const YAML::Node src = load_scenario_yaml(sc.file, scenario_spec());
+  const YAML::Node src = scenario_node(sc, scenario_spec());
   YAML::Node root(YAML::NodeType::Map);
   if (src["plugin_path"]) root["plugin_path"] = src["plugin_path"];
   root["dynamics"] = src["dynamics"];

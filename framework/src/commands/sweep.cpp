@@ -37,8 +37,8 @@ namespace {
 
 // The base scenario with the case's changes, relative paths made absolute,
 // and the warm start from `warm` (a solution.json) if given.
-std::string case_yaml(const fs::path& base, const Case& c, const fs::path& warm = {}) {
-  YAML::Node root = load_scenario_yaml(base, scenario_spec());
+std::string case_yaml(const Scenario& base, const Case& c, const fs::path& warm = {}) {
+  YAML::Node root = scenario_node(base, scenario_spec());
   if (!warm.empty()) {
     if (!root["optimize"] || !root["optimize"].IsMap()) root["optimize"] = YAML::Node(YAML::NodeType::Map);
     root["optimize"]["warm_start"] = warm.string();
@@ -305,11 +305,12 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
 // every invalid case.
 void validate_cases(const fs::path& file, const SweepFile& s, const std::vector<Case>& cases, const fs::path& out) {
   fs::create_directories(out / "cases");
+  const Scenario base = load_scenario(s.base);
   std::vector<std::string> errors;
   for (const auto& c : cases) {
     const fs::path d = case_dir(out, c);
     fs::create_directories(d);
-    if (!fs::exists(d / "scenario.yaml")) write_file_atomically(d / "scenario.yaml", case_yaml(s.base, c));
+    if (!fs::exists(d / "scenario.yaml")) write_file_atomically(d / "scenario.yaml", case_yaml(base, c));
     try {
       check_scenario(load_scenario(d / "scenario.yaml"));
     } catch (const InputError& e) {
@@ -355,6 +356,7 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
   assign_neighbours(cases, s);
   // Validate every case's scenario before running any (bad keys: exit 2 now).
   validate_cases(file, s, cases, out);
+  const Scenario base = load_scenario(s.base);
   const int rank = std::max(0, env_int("OMPI_COMM_WORLD_RANK", "PMI_RANK"));
   const int size = std::max(1, env_int("OMPI_COMM_WORLD_SIZE", "PMI_SIZE"));
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -387,9 +389,9 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
     // homotopy as the fallback; otherwise the scenario as validated.
     if (solved(c.parent))
       write_file_atomically(d / "scenario.yaml",
-                            case_yaml(s.base, c, fs::absolute(case_dir(out, cases[c.parent]) / "out" / "solution.json")));
+                            case_yaml(base, c, fs::absolute(case_dir(out, cases[c.parent]) / "out" / "solution.json")));
     else
-      write_file_atomically(d / "scenario.yaml", case_yaml(s.base, c));
+      write_file_atomically(d / "scenario.yaml", case_yaml(base, c));
     const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) throw RunError("sweep: fork failed");

@@ -1,18 +1,17 @@
 #pragma once
-// A scenario file's YAML tree with its file-valued keys made absolute (the
-// plugin_path list and every key its spec declares relative_to_file, in the
-// command sections), so that a derived scenario written elsewhere (a sweep
-// case, an optimum's replay.yaml) still finds them. Private to the
-// framework: yaml-cpp does not reach plugins.
+// A validated scenario written back as YAML: what the file gave (defaults are
+// left to the reader, so a derived file follows the engine's defaults), with
+// its file-valued keys already absolute (ParamDecl::file_path), so a derived
+// scenario written elsewhere (a sweep case, an optimum's replay.yaml) finds
+// them. One representation: the validated Parameters, never the raw file
+// again. Private to the framework: yaml-cpp does not reach plugins.
 
 #include <yaml-cpp/yaml.h>
 
-#include <filesystem>
-
-#include "kitewake/params/parameter_spec.hpp"
+#include "kitewake/config/scenario.hpp"
 
 namespace kitewake {
 
-YAML::Node load_scenario_yaml(const std::filesystem::path& file, const ParameterSpec& scenario_spec);
+YAML::Node scenario_node(const Scenario& scenario, const ParameterSpec& scenario_spec);
 
 }  // namespace kitewake

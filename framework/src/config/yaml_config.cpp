@@ -39,9 +39,14 @@ class Validator {
 
   // A file-valued string (ParamDecl::file_path), relative to this file's directory.
   Value absolute_path(Value v) const {
-    auto* s = std::get_if<std::string>(&v);
-    if (!s || s->empty() || std::filesystem::path(*s).is_absolute()) return v;
-    return Value{(std::filesystem::absolute(std::filesystem::path(file_)).parent_path() / *s).lexically_normal().string()};
+    auto resolve = [&](std::string& s) {
+      if (s.empty() || std::filesystem::path(s).is_absolute()) return;
+      s = (std::filesystem::absolute(std::filesystem::path(file_)).parent_path() / s).lexically_normal().string();
+    };
+    if (auto* s = std::get_if<std::string>(&v)) resolve(*s);
+    if (auto* list = std::get_if<std::vector<std::string>>(&v))
+      for (auto& s : *list) resolve(s);
+    return v;
   }
 
   // Validates the map `node` against `spec` into `out`. `skip_type` lets the
