@@ -204,141 +204,116 @@ void write_wake_vtk(const fs::path& file, const PeriodicWake& w, double t) {
                        {"normal", {}, normals}, {"chord", {}, chords}});
 }
 
-}  // namespace
-
-void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& out, Stage stage);  // simulate_marching.cpp
-
-void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
-  const auto& section = sc.root.get_component("simulate");
-  if (!section.parameters) throw InputError(sc.file.string() + ": no 'simulate:' section");
-  const Parameters& p = *section.parameters;
-  if (p.get_string("mode") == "time_marching") return run_time_marching(sc, p, out, stage);
-  // The mode's keys and components are required by the spec (simulate_spec, simulate_scenario_rules).
-
+// What the orbit's three modes share: the settings, the components and the
+// periodic wake of the orbit, computed once by run_simulate.
+struct OrbitRun {
+  const Parameters& p;
+  const fs::path& out;
   kernels::WingProperties wp;
-  wp.area = p.get_real("wing_area");
-  wp.aspect_ratio = p.get_real("aspect_ratio");
-  wp.span_efficiency = p.get_real("span_efficiency");
-  wp.cd0 = p.get_real("cd0");
-  const WingInfo info{"wing", wp.span(), wp.aspect_ratio, wp.span_efficiency};
-  auto wake = sc.registry->create_as<ElementWakeModel>(sc.root.get_component("wake"), ComponentKind::wake,
-                                                        "element wake (vortex loops or dipoles)");
-  auto conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
-                                                    "convection law");
-  const double period = p.get_real("period");
+  WingInfo info;
+  std::shared_ptr<ElementWakeModel> wake;
+  std::shared_ptr<ConvectionLaw> conv;
   PeriodicWakeSettings s;
-  s.wind = vec(p.get_real_vector("wind"));
-  s.near_wake_cutoff = p.get_real("near_wake_cutoff");
-  s.history = p.get_real("periods") * period;
-  s.quadrature.abs_tol = p.get_real("tolerance");
-  s.quadrature.rel_tol = 1e-9;
-  s.fixed_point_tolerance = 10 * p.get_real("tolerance");
-  if (stage == Stage::check) {
-    read_orbit(p, info);
-    return;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  const PeriodicWake w(read_orbit(p, info), wake, conv, s);
-  const double wind_speed = norm(s.wind);
-  const double t_snap = p.get_real("time");
-  nlohmann::json summary;
-  summary["mode"] = p.get_string("mode");
-  summary["wings"] = w.wings();
-  summary["period_s"] = period;
-  summary["history_s"] = s.history;
-  summary["fixed_point_iterations"] = w.fixed_point_iterations();
-  summary["wake"] = sc.root.get_component("wake").type;
-  summary["convection"] = sc.root.get_component("convection").type;
+  double period, wind_speed, t_snap;
+  const PeriodicWake& w;
+  std::chrono::steady_clock::time_point t0;
+};
 
-  if (p.get_string("mode") == "wake_buildup") {
-    const int steps = static_cast<int>(p.get_int("steps_per_period"));
-    const double dt = period / steps;
-    const int total = static_cast<int>(std::ceil(p.get_real("periods") * steps));
-    const int every = std::max(1, steps / static_cast<int>(p.get_int("samples")));
-    WakeMarcher m(read_orbit(p, info), wake, conv, s.wind, s.near_wake_cutoff, dt);
-    std::vector<std::string> cols{"t"};
-    for (int i = 1; i <= w.wings(); ++i)
-      for (const char* c : {"u_x", "u_y", "u_z", "periodic_u_x", "periodic_u_y", "periodic_u_z"})
-        cols.push_back(fmt::format("{}_{}", c, i));
-    std::vector<std::vector<double>> rows;
-    Progress progress("wake build-up");
-    double last_period_diff = 0;
-    for (int k = 1; k <= total; ++k) {
-      m.step();
-      progress.update(k, total);
-      if (k % every != 0) continue;
-      const double t = m.time();
-      std::vector<double> row{t};
-      for (int i = 0; i < w.wings(); ++i) {
-        const Vec3<double> q = w.wing(i).trajectory.position(t);
-        const Vec3<double> um = m.induced_velocity(q, i), up = w.induced_velocity(q, t, i);
-        row.insert(row.end(), {um.x, um.y, um.z, up.x, up.y, up.z});
-        if (t > (p.get_real("periods") - 1) * period) last_period_diff = std::max(last_period_diff, norm(um - up));
-      }
-      rows.push_back(row);
+// wake_buildup: the wake marched from a vortex-free start beside the periodic
+// wake (paper B Fig. 6): buildup.csv, buildup.png.
+void write_wake_buildup(const OrbitRun& run, nlohmann::json& summary) {
+  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w, t0] = run;
+  const int steps = static_cast<int>(p.get_int("steps_per_period"));
+  const double dt = period / steps;
+  const int total = static_cast<int>(std::ceil(p.get_real("periods") * steps));
+  const int every = std::max(1, steps / static_cast<int>(p.get_int("samples")));
+  WakeMarcher m(read_orbit(p, info), wake, conv, s.wind, s.near_wake_cutoff, dt);
+  std::vector<std::string> cols{"t"};
+  for (int i = 1; i <= w.wings(); ++i)
+    for (const char* c : {"u_x", "u_y", "u_z", "periodic_u_x", "periodic_u_y", "periodic_u_z"})
+      cols.push_back(fmt::format("{}_{}", c, i));
+  std::vector<std::vector<double>> rows;
+  Progress progress("wake build-up");
+  double last_period_diff = 0;
+  for (int k = 1; k <= total; ++k) {
+    m.step();
+    progress.update(k, total);
+    if (k % every != 0) continue;
+    const double t = m.time();
+    std::vector<double> row{t};
+    for (int i = 0; i < w.wings(); ++i) {
+      const Vec3<double> q = w.wing(i).trajectory.position(t);
+      const Vec3<double> um = m.induced_velocity(q, i), up = w.induced_velocity(q, t, i);
+      row.insert(row.end(), {um.x, um.y, um.z, up.x, up.y, up.z});
+      if (t > (p.get_real("periods") - 1) * period) last_period_diff = std::max(last_period_diff, norm(um - up));
     }
-    write_csv(out / "buildup.csv", cols, rows);
-    summary["steps_per_period"] = steps;
-    summary["elements"] = m.elements();
-    summary["last_period_max_difference_mps"] = last_period_diff;
-    summary["last_period_max_difference_over_wind"] = last_period_diff / wind_speed;
-    summary["cpu_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
-    PlotFigure fig;
-    fig.title = "Wake build-up from a vortex-free start (solid) and the periodic wake (dashed)";
-    fig.xlabel = "t [s]";
-    const char* comp[3] = {"x", "y", "z"};
-    for (int c = 0; c < 3; ++c) {
-      PlotPanel panel{fmt::format("u_{} / |u_inf|", comp[c]), {}};
-      for (int i = 0; i < w.wings(); ++i) {
-        PlotSeries a{fmt::format("wing {}, marched", i + 1), {}, {}, "line"}, b{fmt::format("wing {}, periodic", i + 1), {}, {}, "dashed"};
-        for (const auto& r : rows) {
-          a.x.push_back(r[0]), b.x.push_back(r[0]);
-          a.y.push_back(r[1 + 6 * i + c] / wind_speed), b.y.push_back(r[4 + 6 * i + c] / wind_speed);
-        }
-        panel.series.push_back(a);
-        panel.series.push_back(b);
+    rows.push_back(row);
+  }
+  write_csv(out / "buildup.csv", cols, rows);
+  summary["steps_per_period"] = steps;
+  summary["elements"] = m.elements();
+  summary["last_period_max_difference_mps"] = last_period_diff;
+  summary["last_period_max_difference_over_wind"] = last_period_diff / wind_speed;
+  summary["cpu_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  PlotFigure fig;
+  fig.title = "Wake build-up from a vortex-free start (solid) and the periodic wake (dashed)";
+  fig.xlabel = "t [s]";
+  const char* comp[3] = {"x", "y", "z"};
+  for (int c = 0; c < 3; ++c) {
+    PlotPanel panel{fmt::format("u_{} / |u_inf|", comp[c]), {}};
+    for (int i = 0; i < w.wings(); ++i) {
+      PlotSeries a{fmt::format("wing {}, marched", i + 1), {}, {}, "line"}, b{fmt::format("wing {}, periodic", i + 1), {}, {}, "dashed"};
+      for (const auto& r : rows) {
+        a.x.push_back(r[0]), b.x.push_back(r[0]);
+        a.y.push_back(r[1 + 6 * i + c] / wind_speed), b.y.push_back(r[4 + 6 * i + c] / wind_speed);
       }
-      fig.panels.push_back(panel);
+      panel.series.push_back(a);
+      panel.series.push_back(b);
     }
-    write_plot_png(out / "buildup.png", fig);
-    return;
+    fig.panels.push_back(panel);
   }
+  write_plot_png(out / "buildup.png", fig);
+}
 
-  if (p.get_string("mode") == "field_map") {
-    const Vec3<double> o = vec(p.get_real_vector("plane_origin")), du = vec(p.get_real_vector("plane_u")),
-                       dv = vec(p.get_real_vector("plane_v"));
-    const int nu = static_cast<int>(p.get_int("resolution_u")), nv = static_cast<int>(p.get_int("resolution_v"));
-    std::vector<Vec3<double>> pts, a;
-    std::vector<std::vector<double>> rows;
-    Progress progress("field map");
-    for (int j = 0; j < nv; ++j)
-      for (int i = 0; i < nu; ++i) {
-        const Vec3<double> q = o + du * (double(i) / (nu - 1)) + dv * (double(j) / (nv - 1));
-        const Vec3<double> u = w.induced_velocity(q, t_snap, -1) / wind_speed;
-        pts.push_back(q);
-        a.push_back(u);
-        rows.push_back({q.x, q.y, q.z, u.x, u.y, u.z});
-        progress.update(pts.size(), static_cast<std::size_t>(nu) * nv);
-      }
-    write_csv(out / "field.csv", {"x", "y", "z", "a_x", "a_y", "a_z"}, rows);
-    std::vector<double> ax, az;
-    for (const auto& v : a) ax.push_back(v.x), az.push_back(v.z);
-    write_vtk_grid(out / "field.vtk", fmt::format("kitewake induction factors at t = {} s", t_snap), nu, nv, pts,
-                   {{"induction", {}, a}, {"a_x", ax, {}}, {"a_z", az, {}}});
-    summary["cpu_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
-    PlotFigure fig;
-    fig.title = fmt::format("Induction factors at t = {} s", t_snap);
-    fig.xlabel = "along plane_u [m]";
-    fig.ylabel = "along plane_v [m]";
-    fig.images = {{nu, nv, ax, 0, norm(du), 0, norm(dv), "a_x = u_x / |u_inf|"},
-                  {nu, nv, az, 0, norm(du), 0, norm(dv), "a_z = u_z / |u_inf|"}};
-    write_plot_png(out / "field.png", fig);
-    return;
-  }
+// field_map: induction factors on a plane at one instant: field.csv, field.vtk, field.png.
+void write_field_map(const OrbitRun& run, nlohmann::json& summary) {
+  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w, t0] = run;
+  const Vec3<double> o = vec(p.get_real_vector("plane_origin")), du = vec(p.get_real_vector("plane_u")),
+                     dv = vec(p.get_real_vector("plane_v"));
+  const int nu = static_cast<int>(p.get_int("resolution_u")), nv = static_cast<int>(p.get_int("resolution_v"));
+  std::vector<Vec3<double>> pts, a;
+  std::vector<std::vector<double>> rows;
+  Progress progress("field map");
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const Vec3<double> q = o + du * (double(i) / (nu - 1)) + dv * (double(j) / (nv - 1));
+      const Vec3<double> u = w.induced_velocity(q, t_snap, -1) / wind_speed;
+      pts.push_back(q);
+      a.push_back(u);
+      rows.push_back({q.x, q.y, q.z, u.x, u.y, u.z});
+      progress.update(pts.size(), static_cast<std::size_t>(nu) * nv);
+    }
+  write_csv(out / "field.csv", {"x", "y", "z", "a_x", "a_y", "a_z"}, rows);
+  std::vector<double> ax, az;
+  for (const auto& v : a) ax.push_back(v.x), az.push_back(v.z);
+  write_vtk_grid(out / "field.vtk", fmt::format("kitewake induction factors at t = {} s", t_snap), nu, nv, pts,
+                 {{"induction", {}, a}, {"a_x", ax, {}}, {"a_z", az, {}}});
+  summary["cpu_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  PlotFigure fig;
+  fig.title = fmt::format("Induction factors at t = {} s", t_snap);
+  fig.xlabel = "along plane_u [m]";
+  fig.ylabel = "along plane_v [m]";
+  fig.images = {{nu, nv, ax, 0, norm(du), 0, norm(dv), "a_x = u_x / |u_inf|"},
+                {nu, nv, az, 0, norm(du), 0, norm(dv), "a_z = u_z / |u_inf|"}};
+  write_plot_png(out / "field.png", fig);
+}
 
-  // periodic_orbit
+// periodic_orbit: induced velocities at the wings and pitot probes and the
+// loads over one period: timeseries.csv, wake.vtk, induced_velocity.png, loads.png.
+void write_periodic_orbit(const OrbitRun& run, nlohmann::json& summary) {
+  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w, t0] = run;
   const int n = static_cast<int>(p.get_int("samples"));
   const double lp = p.get_real("pitot_length") * wp.span(), rho = p.get_real("air_density");
   std::vector<std::string> cols{"t"};
@@ -409,6 +384,59 @@ void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
   }
   write_plot_png(out / "induced_velocity.png", iv);
   write_plot_png(out / "loads.png", ld);
+}
+
+}  // namespace
+
+void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& out, Stage stage);  // simulate_marching.cpp
+
+void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
+  const auto& section = sc.root.get_component("simulate");
+  if (!section.parameters) throw InputError(sc.file.string() + ": no 'simulate:' section");
+  const Parameters& p = *section.parameters;
+  if (p.get_string("mode") == "time_marching") return run_time_marching(sc, p, out, stage);
+  // The mode's keys and components are required by the spec (simulate_spec, simulate_scenario_rules).
+
+  kernels::WingProperties wp;
+  wp.area = p.get_real("wing_area");
+  wp.aspect_ratio = p.get_real("aspect_ratio");
+  wp.span_efficiency = p.get_real("span_efficiency");
+  wp.cd0 = p.get_real("cd0");
+  const WingInfo info{"wing", wp.span(), wp.aspect_ratio, wp.span_efficiency};
+  auto wake = sc.registry->create_as<ElementWakeModel>(sc.root.get_component("wake"), ComponentKind::wake,
+                                                        "element wake (vortex loops or dipoles)");
+  auto conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
+                                                    "convection law");
+  const double period = p.get_real("period");
+  PeriodicWakeSettings s;
+  s.wind = vec(p.get_real_vector("wind"));
+  s.near_wake_cutoff = p.get_real("near_wake_cutoff");
+  s.history = p.get_real("periods") * period;
+  s.quadrature.abs_tol = p.get_real("tolerance");
+  s.quadrature.rel_tol = 1e-9;
+  s.fixed_point_tolerance = 10 * p.get_real("tolerance");
+  if (stage == Stage::check) {
+    read_orbit(p, info);
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const PeriodicWake w(read_orbit(p, info), wake, conv, s);
+  const double wind_speed = norm(s.wind);
+  const double t_snap = p.get_real("time");
+  nlohmann::json summary;
+  summary["mode"] = p.get_string("mode");
+  summary["wings"] = w.wings();
+  summary["period_s"] = period;
+  summary["history_s"] = s.history;
+  summary["fixed_point_iterations"] = w.fixed_point_iterations();
+  summary["wake"] = sc.root.get_component("wake").type;
+  summary["convection"] = sc.root.get_component("convection").type;
+
+  const OrbitRun run{p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w, t0};
+  const std::string& mode = p.get_string("mode");
+  if (mode == "wake_buildup") write_wake_buildup(run, summary);
+  else if (mode == "field_map") write_field_map(run, summary);
+  else write_periodic_orbit(run, summary);
 }
 
 }  // namespace kitewake
