@@ -39,6 +39,7 @@ target_link_libraries(kitewake_sdk
 # config, simulation, optimal control and the commands.
 add_library(kitewake_framework SHARED
   src/commands/command_table.cpp
+  src/commands/homotopy_schedule.cpp
   src/commands/optimize.cpp
   src/commands/optimize_replay.cpp
   src/commands/run_summary.cpp

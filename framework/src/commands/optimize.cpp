@@ -18,6 +18,7 @@
 #include "kitewake/params/bound_spec.hpp"
 #include "kitewake/io/input_file.hpp"
 #include "optimize_replay.hpp"
+#include "homotopy_schedule.hpp"
 #include "run_summary.hpp"
 
 namespace fs = std::filesystem;
@@ -591,49 +592,26 @@ void run_optimize(const Scenario& sc, const fs::path& out, Stage stage) {
   }
   if (!warm_started) {
     ni->set_objective_reference(x);
-    bool on_full = false;
-    for (const auto& h : settings.homotopy) {
-      if (h == "tracking") {
-        // Follow the guess orbit at its period; fictitious forces make it feasible.
-        ni->set_homotopy_controls_free(has_fictitious);
-        ni->fix_period(true, ni->nlp().variables()[ni->period_index()].initial);
-        ni->weights() = weights(0, 1, has_fictitious ? 1e-3 : 0.0, 0);
-        solve(*ni, "tracking");
-      } else if (h == "power") {
-        if (hold_period) ni->fix_period(true, ni->nlp().variables()[ni->period_index()].initial);
-        else ni->fix_period(false, 0);
-        ni->set_objective_reference(x);
-        if (has_fictitious) {
-          ni->weights() = weights(1, 0, settings.fictitious_penalty, 0);
-          solve(*ni, "power (fictitious forces penalized)");
-          ni->set_homotopy_controls_free(false);
-        }
-        ni->weights() = weights(1, 0, 0, 0);
-        solve(*ni, "power");
-      } else if (h == "induction" && full) {
-        if (!on_full) {
-          to_full();
-          full->set_homotopy_controls_free(false);
-          full->set_objective_reference(x);
-          on_full = true;
-        }
-        for (double f : settings.induction_steps) {
-          full->weights() = weights(1, 0, 0, f);
-          full->lift_wake(x);
-          fmt::print("induction factor {:g}: largest induced velocity at a wing {:.3g} m/s\n", f,
-                     full->max_induced_velocity(x));
-          solve(*full, fmt::format("induction {:g}", f));
-        }
+    // The homotopy (homotopy_schedule.hpp): each step's changes, in order, then its solve.
+    for (const HomotopyStep& step : homotopy_schedule(settings, has_fictitious)) {
+      if (step.enter_wake_nlp) to_full();
+      PeriodicOcp& ocp = step.wake_nlp ? *full : *ni;
+      if (step.homotopy_controls_free) ocp.set_homotopy_controls_free(*step.homotopy_controls_free);
+      if (step.period_fixed) {
+        if (*step.period_fixed) ocp.fix_period(true, ocp.nlp().variables()[ocp.period_index()].initial);
+        else ocp.fix_period(false, 0);
       }
-    }
-    if (full && !on_full) {
-      to_full();
-      full->weights() = weights(1, 0, 0, 1);
-      full->lift_wake(x);
-    }
-    if (full && hold_period && on_full) {
-      full->fix_period(false, 0);
-      solve(*full, "period released");
+      if (step.new_objective_reference) ocp.set_objective_reference(x);
+      if (step.weights) {
+        const HomotopyWeights& w = *step.weights;
+        ocp.weights() = weights(w.power, w.tracking, w.fictitious, w.induction);
+      }
+      if (step.lift_wake) ocp.lift_wake(x);
+      if (!step.solve) continue;
+      if (step.lift_wake)
+        fmt::print("induction factor {:g}: largest induced velocity at a wing {:.3g} m/s\n", step.weights->induction,
+                   ocp.max_induced_velocity(x));
+      solve(ocp, step.name);
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
