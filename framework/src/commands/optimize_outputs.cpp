@@ -1,0 +1,228 @@
+#include "optimize_outputs.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "kitewake/core/atomic_file.hpp"
+#include "kitewake/core/error.hpp"
+#include "kitewake/io/csv.hpp"
+#include "kitewake/io/plot.hpp"
+
+namespace fs = std::filesystem;
+
+namespace kitewake {
+
+namespace {
+
+// Where a step's wall time went: the NLP's evaluations (timed by BlockNlp),
+// the solver's linear algebra (as the backend reports it) and the rest
+// (the solver's own work: line search, updates, scaling, callbacks).
+nlohmann::json time_breakdown(const StepReport& s) {
+  const EvaluationTiming& t = s.timing;
+  const double linear = std::max(0.0, s.result.linear_solver_seconds);
+  const double known = t.total() + linear;
+  nlohmann::json j = {{"hessian_s", t.hessian.seconds},
+                      {"jacobian_s", t.jacobian.seconds},
+                      {"constraints_s", t.constraints.seconds},
+                      {"objective_and_gradient_s", t.objective.seconds + t.gradient.seconds},
+                      {"hessian_evaluations", t.hessian.calls},
+                      {"jacobian_evaluations", t.jacobian.calls},
+                      {"constraint_evaluations", t.constraints.calls}};
+  if (s.result.linear_solver_seconds >= 0) j["linear_solver_s"] = linear;
+  j["other_s"] = std::max(0.0, s.wall_s - known);
+  return j;
+}
+
+// trajectory.csv: every collocation node: t, states, controls, algebraics,
+// induced velocities, outputs.
+void write_trajectory_csv(const fs::path& out, const DaeLayout& L, const OcpTrajectory& t) {
+  // trajectory.csv
+  std::vector<std::string> cols{"t"};
+  for (const auto& v : L.states) cols.push_back(v.name);
+  for (const auto& v : L.controls) cols.push_back(v.name);
+  for (const auto& v : L.algebraics) cols.push_back(v.name);
+  for (const auto& w : L.wings)
+    for (const char* c : {"x", "y", "z"}) cols.push_back(fmt::format("w_{}.{}", w.name, c));
+  for (const auto& o : L.outputs) cols.push_back(o);
+  std::vector<std::vector<double>> rows;
+  for (std::size_t n = 0; n < t.time.size(); ++n) {
+    std::vector<double> r{t.time[n]};
+    for (const auto* v : {&t.x[n], &t.u[n], &t.z[n], &t.w[n], &t.outputs[n]}) r.insert(r.end(), v->begin(), v->end());
+    rows.push_back(std::move(r));
+  }
+  write_csv(out / "trajectory.csv", cols, rows);
+}
+
+// solution.json: every variable by name, with the multipliers (a warm start).
+void write_solution_json(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
+                         const std::vector<StepReport>& steps) {
+  // solution.json: every variable by name
+  const auto& V = ocp.nlp().variables();
+  nlohmann::json sol;
+  sol["format"] = "kitewake-ocp-solution-1";
+  sol["names"] = nlohmann::json::array();
+  sol["values"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < V.size(); ++i) sol["names"].push_back(V[i].name), sol["values"].push_back(x[i]);
+  // Multipliers in SI (independent of the scales of the next run), with the
+  // objective reference they belong to, so a warm start restarts near the end.
+  sol["objective_reference"] = ocp.objective_reference();
+  if (!steps.empty() && steps.back().result.lambda.size() == ocp.nlp().constraints_info().size() &&
+      steps.back().result.z_lower.size() == V.size()) {
+    const auto& r = steps.back().result;
+    const auto& C = ocp.nlp().constraints_info();
+    for (std::size_t k = 0; k < C.size(); ++k)
+      sol["constraint_names"].push_back(C[k].name), sol["lambda"].push_back(r.lambda[k] / C[k].scale);
+    for (std::size_t i = 0; i < V.size(); ++i)
+      sol["z_lower"].push_back(r.z_lower[i] / V[i].scale), sol["z_upper"].push_back(r.z_upper[i] / V[i].scale);
+  }
+  write_file_atomically(out / "solution.json", sol.dump() + "\n");
+}
+
+// summary.json: the run's figures (RunSummary) and what people read.
+void write_summary_json(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
+                        const OcpTrajectory& t, const std::vector<StepReport>& steps, double wall_s,
+                        const std::string& status, const std::optional<RunWarmStart>& warm_start) {
+  const DaeLayout& L = ocp.model().layout();
+  // summary.json: the run's figures that sweep reads back (RunSummary), then
+  // what people read (the time breakdown, violations, every output's average).
+  RunSummary rs;
+  rs.status = status;
+  for (const auto& s : steps) {
+    rs.iterations += s.result.iterations, rs.cpu_s += s.result.cpu_seconds;
+    rs.steps.push_back({s.name, to_string(s.result.status), s.result.solver_status, s.result.iterations,
+                        s.result.cpu_seconds, s.wall_s, s.final_nlp, s.result.objective});
+  }
+  rs.wall_s = wall_s;
+  rs.variables = ocp.nlp().num_variables();
+  rs.constraints = ocp.nlp().num_constraints();
+  rs.jacobian_nonzeros = ocp.nlp().jacobian_pattern().nnz();
+  rs.wake_blocks = ocp.wake_blocks();
+  rs.warm_start = warm_start;
+  // The averages of every output (Radau quadrature); the tether force and the
+  // wings' airspeed by their roles in the layout.
+  nlohmann::json avg;
+  std::vector<double> averages;
+  for (std::size_t o = 0; o < L.outputs.size(); ++o) {
+    averages.push_back(ocp.average_output(x, static_cast<int>(o)));
+    avg[L.outputs[o]] = averages.back();
+  }
+  if (L.tether_force_output >= 0) rs.avg_tether_force_N = averages[L.tether_force_output];
+  double airspeed = 0;
+  int nair = 0;
+  for (const auto& w : L.wings)
+    if (w.airspeed_output >= 0) airspeed += averages[w.airspeed_output], ++nair;
+  if (nair > 0) rs.avg_airspeed_mps = airspeed / nair;
+  (ocp.settings().role_reversal ? rs.half_period_s : rs.period_s) = t.period;
+  for (std::size_t k = 0; k < L.parameters.size(); ++k) rs.parameters[L.parameters[k].name] = t.theta[k];
+
+  nlohmann::json summary;
+  write_run_summary(rs, summary);
+  for (std::size_t k = 0; k < steps.size(); ++k) summary["steps"][k]["time_breakdown"] = time_breakdown(steps[k]);
+  summary["threads"] = omp_get_max_threads();  // the evaluation's OpenMP threads (results do not depend on it)
+  summary["hessian_nonzeros"] = ocp.nlp().hessian_pattern().nnz();
+  // The largest violation in the solver's scaled units (what its tolerance
+  // bounds), where it is, and its size in the row's own SI unit.
+  const BlockNlp::Violation v = ocp.nlp().max_violation(x);
+  summary["max_violation"] = v.scaled;
+  summary["max_violation_at"] = v.where;
+  summary["max_violation_si"] = v.si;
+  summary["averages"] = avg;
+  for (std::size_t k = 0; k < L.parameters.size(); ++k)
+    summary[L.parameters[k].name + "_" + L.parameters[k].unit] = t.theta[k];
+  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+
+}
+
+// orbit.csv (simulate's trajectory format, from the layout's roles), orbit.png
+// and induced_velocity.png (paper B Fig. 10 and 12).
+void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
+                       const OcpTrajectory& t) {
+  const DaeLayout& L = ocp.model().layout();
+  // orbit.csv in simulate's format over the full loop (role reversal: the
+  // second half is the first with the wings swapped).
+  // The columns come from the layout's roles: each wing's position, C_L and
+  // roll states, and the moving anchor.
+  std::vector<int> pos, cl, psi;
+  for (const auto& w : L.wings)
+    pos.push_back(w.position_index), cl.push_back(w.lift_coefficient_index), psi.push_back(w.roll_index);
+  const int nw = static_cast<int>(L.wings.size());
+  const int anchor = L.anchor_position_index;
+  const bool simulate_format = std::all_of(pos.begin(), pos.end(), [](int p) { return p >= 0; }) &&
+                               std::all_of(cl.begin(), cl.end(), [](int p) { return p >= 0; }) &&
+                               std::all_of(psi.begin(), psi.end(), [](int p) { return p >= 0; }) && nw <= 2;
+  std::vector<double> loop_t, w1x;
+  if (simulate_format) {
+    std::vector<std::string> oc{"t"};
+    for (int i = 0; i < nw; ++i)
+      for (const char* c : {"x", "y", "z", "CL", "psi"}) oc.push_back(fmt::format("{}{}", c, i + 1));
+    if (anchor >= 0) oc.insert(oc.end(), {"xa", "ya", "za"});
+    std::vector<std::vector<double>> orows;
+    const int halves = ocp.settings().role_reversal ? 2 : 1;
+    for (int h = 0; h < halves; ++h)
+      for (std::size_t n = 0; n < t.time.size(); ++n) {
+        if (h == 1 && n + 1 == t.time.size()) continue;  // the loop's end is its start
+        std::vector<double> r{t.time[n] + h * t.period};
+        for (int i = 0; i < nw; ++i) {
+          const int src = halves == 2 ? (i + h) % 2 : i;
+          for (int c = 0; c < 3; ++c) r.push_back(t.x[n][pos[src] + c]);
+          r.push_back(t.x[n][cl[src]]), r.push_back(t.x[n][psi[src]]);
+        }
+        if (anchor >= 0)
+          for (int c = 0; c < 3; ++c) r.push_back(t.x[n][anchor + c]);
+        orows.push_back(std::move(r));
+        loop_t.push_back(t.time[n] + h * t.period);
+        w1x.push_back(t.w[n][3 * (halves == 2 ? h % 2 : 0)]);
+      }
+    write_csv(out / "orbit.csv", oc, orows);
+  }
+  // Plots: the orbit seen from downwind (y, z) and from the side (x, z) (Fig. 10),
+  // and the induced velocity at wing 1 over the loop (Fig. 12).
+  try {
+    PlotFigure f;
+    f.title = fmt::format("Optimal orbit, T = {:.3f} s, average {} = {:.4g}", t.period,
+                          ocp.settings().objective_output, ocp.average_output(x, ocp.output_index(ocp.settings().objective_output)));
+    f.xlabel = "y [m]", f.ylabel = "z [m]";
+    // The whole loop: with role reversal the second half of wing i is the
+    // first half of the other wing.
+    const int halves = ocp.settings().role_reversal && nw == 2 ? 2 : 1;
+    for (int i = 0; i < nw; ++i) {
+      PlotSeries s;
+      s.label = L.wings[i].name;
+      for (int h = 0; h < halves; ++h) {
+        const int src = halves == 2 ? (i + h) % 2 : i;
+        for (std::size_t n = 0; n < t.time.size(); ++n)
+          s.x.push_back(t.x[n][pos[src] + 1]), s.y.push_back(t.x[n][pos[src] + 2]);
+      }
+      s.x.push_back(s.x.front()), s.y.push_back(s.y.front());
+      f.series.push_back(s);
+    }
+    f.title += " (seen from downwind)";
+    write_plot_png(out / "orbit.png", f);
+    if (!w1x.empty()) {
+      PlotFigure g;
+      g.title = "Induced velocity at wing 1 (x), over one loop";
+      g.xlabel = "t [s]", g.ylabel = "w_x [m/s]";
+      g.series.push_back(PlotSeries{"wing 1", loop_t, w1x, "line"});
+      write_plot_png(out / "induced_velocity.png", g);
+    }
+  } catch (const RunError& e) {
+    fmt::print(stderr, "warning: {}\n", e.what());
+  }
+}
+
+}  // namespace
+
+void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
+                   const std::vector<StepReport>& steps, double wall_s, const std::string& status,
+                   const std::optional<RunWarmStart>& warm_start) {
+  const OcpTrajectory t = ocp.trajectory(x);
+  write_trajectory_csv(out, ocp.model().layout(), t);
+  write_solution_json(out, ocp, x, steps);
+  write_summary_json(out, ocp, x, t, steps, wall_s, status, warm_start);
+  write_orbit_files(out, ocp, x, t);
+}
+
+}  // namespace kitewake
