@@ -9,55 +9,15 @@
 
 #include "kitewake/commands/command_table.hpp"
 #include "kitewake/core/error.hpp"
+#include "kitewake/config/yaml_config.hpp"
 #include "kitewake/io/input_file.hpp"
+#include "kitewake/plugin/registry.hpp"
 
 namespace fs = std::filesystem;
 
 namespace kitewake {
 
 namespace {
-
-std::string where(const fs::path& f, const YAML::Node& n) {
-  return fmt::format("{}:{}:{}", f.string(), n.Mark().line + 1, n.Mark().column + 1);
-}
-
-std::string scalar_text(double v) {
-  std::string s = fmt::format("{:.10g}", v);
-  return s;
-}
-
-// A list of scalars, or {from, to, count} (evenly spaced), or {from, to, step}.
-std::vector<std::string> values_of(const fs::path& f, const std::string& key, const YAML::Node& n) {
-  std::vector<std::string> v;
-  if (n.IsSequence()) {
-    for (const auto& e : n) {
-      if (!e.IsScalar()) throw InputError(where(f, e) + ": vary." + key + ": values must be scalars");
-      v.push_back(e.Scalar());
-    }
-  } else if (n.IsMap()) {
-    for (const auto& kv : n) {
-      const std::string k = kv.first.Scalar();
-      if (k != "from" && k != "to" && k != "count" && k != "step")
-        throw InputError(where(f, kv.first) + ": vary." + key + ": unknown key '" + k + "' (from, to, count or step)");
-    }
-    if (!n["from"] || !n["to"] || (!n["count"] == !n["step"]))
-      throw InputError(where(f, n) + ": vary." + key + ": a range needs from, to and one of count or step");
-    const double a = n["from"].as<double>(), b = n["to"].as<double>();
-    if (n["count"]) {
-      const int c = n["count"].as<int>();
-      if (c < 1) throw InputError(where(f, n["count"]) + ": vary." + key + ".count must be at least 1");
-      for (int i = 0; i < c; ++i) v.push_back(scalar_text(c == 1 ? a : a + (b - a) * i / (c - 1)));
-    } else {
-      const double s = n["step"].as<double>();
-      if (!(s > 0) || b < a) throw InputError(where(f, n["step"]) + ": vary." + key + ": step must be > 0 and to >= from");
-      for (int i = 0; a + i * s <= b + 1e-9 * std::abs(s); ++i) v.push_back(scalar_text(a + i * s));
-    }
-  } else {
-    throw InputError(where(f, n) + ": vary." + key + ": give a list of values or a range {from, to, count}");
-  }
-  if (v.empty()) throw InputError(where(f, n) + ": vary." + key + ": no values");
-  return v;
-}
 
 std::optional<double> number(const std::string& v) {
   try {
@@ -92,42 +52,43 @@ std::optional<double> base_number(const Parameters& root, const std::string& key
 
 }  // namespace
 
+const ParameterSpec& sweep_spec() {
+  static const ParameterSpec spec = [] {
+    ParameterSpec s("A sweep file: a base scenario and the keys to vary; `kitewake sweep` runs `optimize` on each case.");
+    ParamDecl base;
+    base.name = "base";
+    base.type = ParamType::string;
+    base.doc = "The scenario file to vary (relative to this file).";
+    s.add(std::move(base)).with_example(std::string("scenario.yaml")).relative_to_file();
+    s.enumeration("mode", {"one_at_a_time", "cartesian"}, "one_at_a_time",
+                  "one_at_a_time: each value of each key alone, the others at the base's; cartesian: every "
+                  "combination (the last key varying fastest).");
+    s.boolean("include_base", true, "one_at_a_time: run the base scenario itself as case 0.");
+    s.integer("workers", 0, "Local worker processes (0: the cores, divided among MPI ranks; --workers overrides).")
+        .at_least(0);
+    s.enumeration("warm_start", {"neighbour", "none"}, "neighbour",
+                  "neighbour: start each case from its neighbouring case's solution (with the homotopy as the "
+                  "fallback); none: every case from the homotopy.");
+    s.required_value_lists("vary",
+                           "Dotted scenario keys (e.g. dynamics.wind_speed, optimize.intervals), each with a list "
+                           "of values or a range {from, to, count} / {from, to, step}.",
+                           ValueLists{{"dynamics.wind_speed", {"10", "12"}}});
+    return s;
+  }();
+  return spec;
+}
+
 SweepFile read_sweep(const fs::path& file) {
-  YAML::Node root;
-  const std::string text = read_input_file(file);
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", file.string(), e.mark.line + 1, e.mark.column + 1, e.msg));
-  }
-  if (!root.IsMap()) throw InputError(file.string() + ": a sweep file is a map (base, mode, vary, ...)");
+  // Validated like every other file (unknown keys, types, ranges, file:line:col).
+  const PluginRegistry no_plugins;
+  const Parameters p = load_yaml_file(file, sweep_spec(), no_plugins);
   SweepFile s;
-  for (const auto& kv : root) {
-    const std::string k = kv.first.Scalar();
-    if (k == "base") s.base = kv.second.Scalar();
-    else if (k == "mode") {
-      s.mode = kv.second.Scalar();
-      if (s.mode != "one_at_a_time" && s.mode != "cartesian")
-        throw InputError(where(file, kv.second) + ": mode: '" + s.mode + "' is not one_at_a_time or cartesian");
-    } else if (k == "include_base") s.include_base = kv.second.as<bool>();
-    else if (k == "workers") s.workers = kv.second.as<int>();
-    else if (k == "warm_start") {
-      const std::string w = kv.second.Scalar();
-      if (w != "neighbour" && w != "none")
-        throw InputError(where(file, kv.second) + ": warm_start: '" + w + "' is not neighbour or none");
-      s.warm_start = w == "neighbour";
-    }
-    else if (k == "vary") {
-      if (!kv.second.IsMap()) throw InputError(where(file, kv.second) + ": vary: a map of dotted keys to values");
-      for (const auto& e : kv.second) s.vary.emplace_back(e.first.Scalar(), values_of(file, e.first.Scalar(), e.second));
-    } else {
-      throw InputError(where(file, kv.first) + ": unknown key '" + k +
-                       "' (base, mode, include_base, workers, warm_start, vary)");
-    }
-  }
-  if (s.base.empty()) throw InputError(file.string() + ": base: required (the scenario file to vary)");
-  if (s.vary.empty()) throw InputError(file.string() + ": vary: required (the keys to vary)");
-  if (s.base.is_relative()) s.base = fs::absolute(file).parent_path() / s.base;
+  s.base = p.get_string("base");
+  s.mode = p.get_string("mode");
+  s.include_base = p.get_bool("include_base");
+  s.workers = static_cast<int>(p.get_int("workers"));
+  s.warm_start = p.get_string("warm_start") == "neighbour";
+  s.vary = p.get_value_lists("vary");
   return s;
 }
 

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "kitewake/commands/sweep.hpp"
 #include "kitewake/core/export.hpp"
 
 namespace kitewake {
@@ -33,8 +34,8 @@ struct SweepFile {
   std::vector<std::pair<std::string, std::vector<std::string>>> vary;
 };
 
-// Reads and checks a sweep file (InputError with file:line:col); `base`
-// comes back absolute.
+// Reads and validates a sweep file against sweep_spec() (commands/sweep.hpp;
+// InputError with file:line:col); `base` comes back absolute.
 KITEWAKE_API SweepFile read_sweep(const std::filesystem::path& file);
 // The cases, in order: one at a time (the base first if included), or the
 // cartesian grid with the last key varying fastest.

@@ -34,6 +34,12 @@ YAML::Node value_node(const Value& v, const ParamDecl& d, const PluginRegistry& 
     for (const auto& e : *x) n.push_back(e);
     return n;
   }
+  if (const auto* x = std::get_if<ValueLists>(&v)) {
+    YAML::Node n(YAML::NodeType::Map);
+    for (const auto& [k, values] : *x)
+      for (const auto& e : values) n[k].push_back(YAML::Load(e));
+    return n;
+  }
   if (const auto* x = std::get_if<OptionMap>(&v)) {
     YAML::Node n(YAML::NodeType::Map);
     for (const auto& [k, e] : *x) n[k] = scalar_node(e);

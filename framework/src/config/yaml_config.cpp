@@ -210,6 +210,64 @@ class Validator {
     return "'" + n.Scalar() + "'";
   }
 
+  // One list of a value_lists map: scalars as written, or a range
+  // {from, to, count} (evenly spaced, both ends in) or {from, to, step}.
+  std::optional<std::vector<std::string>> value_list(const YAML::Node& n, const std::string& path) {
+    std::vector<std::string> v;
+    if (n.IsSequence()) {
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        if (!n[i].IsScalar()) {
+          error(where(n[i]), fmt::format("{}[{}]", path, i), "values must be scalars");
+          return std::nullopt;
+        }
+        v.push_back(n[i].Scalar());
+      }
+    } else if (n.IsMap()) {
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        const std::string k = it->first.Scalar();
+        if (k != "from" && k != "to" && k != "count" && k != "step") {
+          error(where(it->first), path, "unknown key '" + k + "'" + did_you_mean(k, {"from", "to", "count", "step"}) +
+                                            " (a range is {from, to, count} or {from, to, step})");
+          return std::nullopt;
+        }
+      }
+      const auto from_given = n["from"] ? real(n["from"]) : std::nullopt;
+      const auto to_given = n["to"] ? real(n["to"]) : std::nullopt;
+      if (!from_given || !to_given || (!n["count"] == !n["step"])) {
+        error(where(n), path, "a range needs from and to (numbers) and one of count or step");
+        return std::nullopt;
+      }
+      const double from_value = *from_given, to_value = *to_given;
+      const double* from = &from_value;
+      const double* to = &to_value;
+      auto text = [](double x) { return fmt::format("{:.10g}", x); };
+      if (n["count"]) {
+        const auto c = integer(n["count"]);
+        if (!c || *c < 1) {
+          error(where(n["count"]), path + ".count", "must be an integer of at least 1");
+          return std::nullopt;
+        }
+        for (std::int64_t i = 0; i < *c; ++i)
+          v.push_back(text(*c == 1 ? *from : *from + (*to - *from) * static_cast<double>(i) / static_cast<double>(*c - 1)));
+      } else {
+        const auto s = real(n["step"]);
+        if (!s || !(*s > 0) || *to < *from) {
+          error(where(n["step"]), path + ".step", "must be a number > 0, with to >= from");
+          return std::nullopt;
+        }
+        for (int i = 0; *from + i * *s <= *to + 1e-9 * std::abs(*s); ++i) v.push_back(text(*from + i * *s));
+      }
+    } else {
+      error(where(n), path, "give a list of values or a range {from, to, count}");
+      return std::nullopt;
+    }
+    if (v.empty()) {
+      error(where(n), path, "no values");
+      return std::nullopt;
+    }
+    return v;
+  }
+
   std::optional<Value> convert(const ParamDecl& d, const YAML::Node& n, const std::string& path) {
     auto bad = [&](const std::string& expected) -> std::optional<Value> {
       error(where(n), path, "expected " + expected + ", got " + shape(n));
@@ -271,6 +329,18 @@ class Validator {
           else opts.emplace_back(k, v.Scalar());
         }
         return Value{std::move(opts)};
+      }
+      case ParamType::value_lists: {
+        if (!n.IsMap()) return bad("a map of names to lists of values");
+        ValueLists lists;
+        bool ok = true;
+        for (auto it = n.begin(); it != n.end(); ++it) {
+          const std::string k = it->first.Scalar();
+          if (auto values = value_list(it->second, path + "." + k)) lists.emplace_back(k, std::move(*values));
+          else ok = false;
+        }
+        if (!ok) return std::nullopt;
+        return Value{std::move(lists)};
       }
       case ParamType::section: {
         if (!n.IsMap()) return bad("a map");

@@ -22,6 +22,7 @@ std::string_view to_string(ParamType t) {
     case ParamType::enumeration: return "enum";
     case ParamType::component: return "component";
     case ParamType::options: return "options";
+    case ParamType::value_lists: return "named lists";
     case ParamType::section: return "section";
   }
   return "?";
@@ -99,6 +100,9 @@ ParamDecl& ParameterSpec::component(std::string name, ComponentKind kind, std::s
   ParamDecl& d = add(decl(std::move(name), ParamType::component, std::move(doc))).with_default(std::move(c));
   d.kind = kind;
   return d;
+}
+ParamDecl& ParameterSpec::required_value_lists(std::string name, std::string doc, ValueLists example) {
+  return add(decl(std::move(name), ParamType::value_lists, std::move(doc))).with_example(std::move(example));
 }
 ParamDecl& ParameterSpec::options(std::string name, std::string doc) {
   return add(decl(std::move(name), ParamType::options, std::move(doc))).with_default(OptionMap{});
@@ -188,6 +192,14 @@ std::optional<std::string> check_value(const ParamDecl& d, const Value& v) {
     case ParamType::section:
       if (!std::holds_alternative<ComponentConfig>(v)) return "expected a map";
       return std::nullopt;
+    case ParamType::value_lists: {
+      const auto* lists = std::get_if<ValueLists>(&v);
+      if (!lists) return "expected a map of names to lists of values";
+      if (lists->empty()) return "no names given";
+      for (const auto& [name, values] : *lists)
+        if (values.empty()) return name + ": no values";
+      return std::nullopt;
+    }
     case ParamType::options:
       if (!std::holds_alternative<OptionMap>(v)) return "expected a map of options";
       return std::nullopt;

@@ -52,6 +52,10 @@ std::string to_string(const Value& v) {
           return s + "]";
         } else if constexpr (std::is_same_v<T, ComponentConfig>) {
           return x.type.empty() ? std::string("(none)") : "{type: " + x.type + "}";
+        } else if constexpr (std::is_same_v<T, ValueLists>) {
+          std::string s = "{";
+          for (std::size_t i = 0; i < x.size(); ++i) s += (i ? ", " : "") + x[i].first + ": " + to_string(Value(x[i].second));
+          return s + "}";
         } else {
           std::string s = "{";
           for (std::size_t i = 0; i < x.size(); ++i)
@@ -114,6 +118,10 @@ const ComponentConfig& Parameters::get_component(const std::string& n) const {
 }
 const OptionMap& Parameters::get_options(const std::string& n) const {
   return typed<OptionMap>(*this, n, "an options map");
+}
+
+const ValueLists& Parameters::get_value_lists(const std::string& n) const {
+  return typed<ValueLists>(*this, n, "named lists of values");
 }
 
 }  // namespace kitewake

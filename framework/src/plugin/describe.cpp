@@ -72,7 +72,7 @@ std::string describe_markdown(const PluginDescriptor& p) {
   out += fmt::format("\n## Example\n\n```yaml\n{}:\n  type: {}\n", to_string(p.kind), p.name);
   for (const auto& d : p.spec.entries()) {
     const auto& v = d.required() ? d.example : d.default_value;
-    if (!v || d.type == ParamType::section || d.type == ParamType::options ||
+    if (!v || d.type == ParamType::section || d.type == ParamType::options || d.type == ParamType::value_lists ||
         d.type == ParamType::component)
       continue;
     out += fmt::format("  {}: {}\n", d.name, to_string(*v));

@@ -30,6 +30,7 @@
 #include <filesystem>
 
 #include "kitewake/core/export.hpp"
+#include "kitewake/params/parameter_spec.hpp"
 
 namespace kitewake {
 
@@ -39,6 +40,9 @@ struct SweepOptions {
 };
 
 // A YAML file whose top level has `vary:` is a sweep file.
+// The keys of a sweep file (`kitewake describe sweep`).
+KITEWAKE_API const ParameterSpec& sweep_spec();
+
 KITEWAKE_API bool is_sweep_file(const std::filesystem::path& file);
 
 // Validates a sweep file as `run_sweep` does before it runs anything: the file

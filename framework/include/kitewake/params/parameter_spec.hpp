@@ -31,6 +31,8 @@ enum class ParamType {
   options,        // a free map of scalar options handed to a third-party library
                   // that checks the names itself (e.g. Ipopt options)
   section,        // a nested map with a fixed spec of its own (a command's settings)
+  value_lists,    // a map of names to lists of values, each a list of scalars or a
+                  // range {from, to, count} / {from, to, step} (a sweep's `vary`)
 };
 
 KITEWAKE_API std::string_view to_string(ParamType t);
@@ -123,6 +125,7 @@ class KITEWAKE_API ParameterSpec {
                        std::string doc);
   ParamDecl& options(std::string name, std::string doc);
   ParamDecl& section(std::string name, ParameterSpec spec, std::string doc);
+  ParamDecl& required_value_lists(std::string name, std::string doc, ValueLists example);
   // A fully spelled-out declaration.
   ParamDecl& add(ParamDecl decl);
   // A rule across keys of this map (see SpecRule).

@@ -35,8 +35,12 @@ struct ComponentConfig {
 using OptionValue = std::variant<bool, std::int64_t, double, std::string>;
 using OptionMap = std::vector<std::pair<std::string, OptionValue>>;  // in file order
 
+// Named lists of values (a sweep's `vary`): each name with its values as YAML
+// scalar texts, in file order; ranges are expanded by the loader.
+using ValueLists = std::vector<std::pair<std::string, std::vector<std::string>>>;
+
 using Value = std::variant<bool, std::int64_t, double, std::string, std::vector<double>,
-                           std::vector<std::string>, ComponentConfig, OptionMap>;
+                           std::vector<std::string>, ComponentConfig, OptionMap, ValueLists>;
 
 // Text of a value as it would be written in YAML (for docs and messages).
 KITEWAKE_API std::string to_string(const Value& v);
@@ -63,6 +67,7 @@ class KITEWAKE_API Parameters {
   const std::vector<std::string>& get_string_vector(const std::string& name) const;
   const ComponentConfig& get_component(const std::string& name) const;
   const OptionMap& get_options(const std::string& name) const;
+  const ValueLists& get_value_lists(const std::string& name) const;
 
   const std::map<std::string, Value>& values() const { return values_; }
 
