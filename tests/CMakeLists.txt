@@ -127,6 +127,9 @@ cli_test(probe_circle_example 0 "wrote .*probe_circle.csv"
 cli_test(probe_needs_points 2 "--points is required" ${_kw} probe ${_ex}/probe_circle.yaml --out x.csv)
 cli_test(probe_malformed_points 2 "bad_points.csv:3:3: column 'y': 'oops' is not a finite number"
   ${_kw} probe ${_ex}/probe_circle.yaml --points ${_cfg}/bad_points.csv --out ${CMAKE_CURRENT_BINARY_DIR}/never.csv)
+cli_test(check_reports_what_a_probe_trajectory_needs 2
+  "probe_trajectory_incomplete.yaml:3:3: probe.period: required with a trajectory.*probe.wind: required with a trajectory.*probe.history: required with a trajectory.*probe: wake: required with a trajectory.*probe: convection: required with a trajectory"
+  ${_kw} check ${_cfg}/probe_trajectory_incomplete.yaml)
 cli_test(probe_without_section 2 "good.yaml: no 'probe:' section"
   ${_kw} probe ${_cfg}/good.yaml --points ${_ex}/probe_points.csv --out ${CMAKE_CURRENT_BINARY_DIR}/never.csv)
 

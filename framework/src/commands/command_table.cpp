@@ -61,7 +61,7 @@ std::string check_optimize(const Scenario& sc) {
 const std::vector<CommandEntry>& command_table() {
   static const std::vector<CommandEntry> table{
       {"probe", "Induced velocity of a configured wake at field points",
-       "Scenario YAML file with a 'probe:' section", probe_spec, nullptr, true, "Output CSV, header x,y,z,ux,uy,uz",
+       "Scenario YAML file with a 'probe:' section", probe_spec, probe_scenario_rules, true, "Output CSV, header x,y,z,ux,uy,uz",
        {{"--points", "CSV of field points, header x,y,z", "P.csv", true}}, run_probe_call, check_probe},
       {"steady", "Glide ratio of a wing on a steady circular orbit (paper T models)",
        "Scenario YAML file with a 'steady:' section", steady_spec, nullptr, false,

@@ -50,16 +50,34 @@ ParameterSpec probe_spec() {
             "Mode (b): samples per period of the wing's induced velocity, for the far-wake convection "
             "law and the induced apparent wind.")
       .at_least(8);
+  // The mode is chosen by which file is given; mode (b) needs its keys.
+  s.rule({"elements", "trajectory"}, [](const Parameters& p) -> std::optional<std::string> {
+    if (p.get_string("elements").empty() == p.get_string("trajectory").empty())
+      return "give exactly one of 'elements' (explicit elements) and 'trajectory' (a prescribed periodic trajectory)";
+    return std::nullopt;
+  });
+  for (const char* key : {"period", "wind", "history"})
+    s.rule({key}, [key = std::string(key)](const Parameters& p) -> std::optional<std::string> {
+      if (p.get_string("trajectory").empty()) return std::nullopt;
+      if (!p.given(key)) return "required with a trajectory";
+      if (key == "period" && !(p.get_real(key) > 0)) return "must be positive";
+      return std::nullopt;
+    });
   return s;
 }
 
-namespace {
-
-
-std::string key(const Scenario& sc, const Parameters& p, const std::string& name) {
-  const auto& loc = p.location(name);
-  return (loc.file.empty() ? sc.file.string() : loc.to_string()) + ": probe." + name;
+void probe_scenario_rules(ParameterSpec& scenario) {
+  for (const char* slot : {"wake", "convection"})
+    scenario.rule({"probe"}, [slot = std::string(slot)](const Parameters& root) -> std::optional<std::string> {
+      const auto& section = root.get_component("probe");
+      if (!section.parameters || section.parameters->get_string("trajectory").empty()) return std::nullopt;
+      if (!root.get_component(slot).type.empty()) return std::nullopt;
+      return slot + ": required with a trajectory" +
+             (slot == "wake" ? " (e.g. {type: vortex_loop})" : " (free, far or near)");
+    });
 }
+
+namespace {
 
 Vec3<double> vec(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
@@ -107,13 +125,7 @@ std::vector<Vec3<double>> from_elements(const Parameters& p, const std::vector<V
 
 std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const Parameters& p, const std::vector<Vec3<double>>& pts,
                                           Stage stage) {
-  std::vector<std::string> missing;
-  for (const char* k : {"period", "wind", "history"})
-    if (!p.given(k)) missing.push_back(key(sc, p, k) + ": required with a trajectory");
-  if (!sc.has("wake")) missing.push_back(sc.file.string() + ": wake: required with a trajectory (e.g. {type: vortex_loop})");
-  if (!sc.has("convection")) missing.push_back(sc.file.string() + ": convection: required with a trajectory (free, far or near)");
-  if (!missing.empty()) throw InputError(fmt::format("{}", fmt::join(missing, "\n")));
-  if (!(p.get_real("period") > 0)) throw InputError(key(sc, p, "period") + ": must be positive");
+  // Its keys and components are required by the spec (probe_spec's rules, probe_scenario_rules).
 
   auto wake = sc.registry->create_as<ElementWakeModel>(sc.root.get_component("wake"), ComponentKind::wake,
                                                         "element wake (vortex loops or dipoles)");
@@ -147,10 +159,7 @@ std::vector<Vec3<double>> probe_velocities(const Scenario& sc, const std::vector
   const auto& section = sc.root.get_component("probe");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'probe:' section");
   const Parameters& p = *section.parameters;
-  const bool elements = !p.get_string("elements").empty(), trajectory = !p.get_string("trajectory").empty();
-  if (elements == trajectory)
-    throw InputError(sc.file.string() + ": probe: give exactly one of 'elements' (explicit elements) and "
-                                        "'trajectory' (a prescribed periodic trajectory)");
+  const bool elements = !p.get_string("elements").empty();  // exactly one mode: probe_spec's rule
   auto out = elements ? from_elements(p, stage == Stage::check ? std::vector<Vec3<double>>{} : points)
                       : from_trajectory(sc, p, points, stage);
   for (std::size_t i = 0; i < out.size(); ++i)

@@ -20,6 +20,8 @@
 namespace kitewake {
 
 KITEWAKE_API ParameterSpec probe_spec();
+// The components a trajectory needs (wake and convection), as rules of the scenario spec.
+KITEWAKE_API void probe_scenario_rules(ParameterSpec& scenario);
 
 // The induced velocity at each point; paths in the scenario are relative to
 // its file. Throws InputError for bad input, RunError for a failed computation.
