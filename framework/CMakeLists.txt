@@ -46,6 +46,7 @@ add_library(kitewake_framework SHARED
   src/commands/run_summary.cpp
   src/commands/probe.cpp
   src/commands/simulate.cpp
+  src/commands/simulate_settings.cpp
   src/commands/simulate_marching.cpp
   src/commands/steady.cpp
   src/commands/sweep.cpp

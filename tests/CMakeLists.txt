@@ -155,6 +155,8 @@ foreach(case b1 b2 b3 b4 b5 b6 b7)
     COMMAND sh -c "\"$1\" steady \"$2\" --out \"$3\" && python3 \"$4/check_finite.py\" \"$3/steady.csv\" && python3 \"$4/check_steady.py\" appendix_b \"$3\" $5 $6" _
       ${_kw} ${_tv}/${case}.yaml ${CMAKE_CURRENT_BINARY_DIR}/steady_${case} ${_it} ${_values})
 endforeach()
+cli_test(check_steady_lists 2 "steady_bad_lists.yaml:6:22: steady.lift_coefficients: give exactly one of.*steady_bad_lists.yaml:7:27: steady.lift_coefficient_range: expected .first > 0, last > first.*steady_bad_lists.yaml:8:14: steady.reference: expected pairs"
+  ${_kw} check ${_cfg}/steady_bad_lists.yaml)
 cli_test(steady_rejects_nonpositive_cl 2 "steady_bad.yaml:3:26: steady.inverse_turning_ratio: 1.2 is out of range \\(0, 1\\).*steady_bad.yaml:4:22: steady.lift_coefficients: element 1: 0 is out of range \\(0, inf\\)"
   ${_kw} steady ${_cfg}/steady_bad.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 
@@ -202,6 +204,8 @@ cli_test(optimize_window_too_wide 2 "optimize_bad_window.yaml:8:22: optimize.win
 # at the same place, without solving.
 cli_test(check_catches_what_optimize_rejects 2 "optimize_bad_window.yaml:8:22: optimize.window_neighbours: N_f = 8: the window 2 N_f . 1 = 17 is wider than the 16"
   ${_kw} check ${_cfg}/optimize_bad_window.yaml)
+cli_test(check_rejects_a_key_of_another_mode 2 "simulate_wrong_mode.yaml:7:12: simulate.samples: applies only when mode is periodic_orbit or wake_buildup, not time_marching.*time_marching with a wake needs both"
+  ${_kw} check ${_cfg}/simulate_wrong_mode.yaml)
 cli_test(check_catches_what_simulate_rejects 2 "simulate_bad.yaml.*convection: required"
   ${_kw} check ${_cfg}/simulate_bad.yaml)
 

@@ -18,7 +18,6 @@ simulate:
   wing_area: 200
   aspect_ratio: 10
   span_efficiency: 0.749
-  cd0: 0.008
   near_wake_cutoff: 0.5
   periods: 6.5
   samples: 48

@@ -125,6 +125,14 @@ TEST(Probe, BadInputIsReportedWithFileAndKey) {
   EXPECT_THAT(e, HasSubstr("probe.period: required with a trajectory"));
   EXPECT_THAT(e, HasSubstr("probe.wind: required with a trajectory"));
   EXPECT_THAT(e, HasSubstr("wake: required with a trajectory"));
+  // Each mode's keys apply to it alone: a trajectory's key beside elements, and
+  // the elements' separation beside a trajectory, are errors, not ignored.
+  EXPECT_THAT(error_of(write("mixed.yaml", "probe: {elements: a.csv, span: 1, history: 40}\n")),
+              HasSubstr("probe.history: applies only with a trajectory"));
+  EXPECT_THAT(error_of(write("mixed_b.yaml",
+                             "probe: {trajectory: tr.csv, span: 1, period: 4, wind: [10, 0, 0], history: 40, "
+                             "separation_factor: 0.8}\n")),
+              HasSubstr("probe.separation_factor: applies only with elements"));
   write("el.csv", "kind,x,y,z,gamma,nx,ny,nz,cx,cy,cz,ds\nloop,0,0,0,1,0,0,2,1,0,0,1\n");
   EXPECT_THAT(error_of(write("el.yaml", "probe: {elements: el.csv, span: 1}\n")),
               HasSubstr("el.csv:2: (nx,ny,nz) and (cx,cy,cz) must be unit vectors"));

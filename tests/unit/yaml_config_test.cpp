@@ -140,3 +140,24 @@ TEST(YamlConfig, SectionKeysAreStrictToo) {
   EXPECT_EQ(l.error("tether_length: 1\nprobe:\n  tolerence: 1e-3\n"),
             "case.yaml:3:3: probe: unknown key 'tolerence'; did you mean 'tolerance'?");
 }
+
+// `mode:` selects the keys that apply, as `type:` selects a plugin's: a key of
+// another mode is an error at its own line, a key of the mode is accepted.
+TEST(YamlConfig, AKeyOfAnotherModeIsAnErrorAtItsLine) {
+  ParameterSpec s("modes");
+  s.enumeration("mode", {"orbit", "marching"}, "orbit", "Mode.");
+  s.real("duration", 0, "s", "Simulated time.").only_when("mode", {"marching"});
+  s.integer("samples", 64, "Samples.").only_when("mode", {"orbit"});
+  EXPECT_TRUE(s.problems().empty());
+  PluginRegistry registry;
+  EXPECT_NO_THROW(load_yaml_text("mode: marching\nduration: 3\n", "case.yaml", s, registry));
+  try {
+    load_yaml_text("mode: marching\nduration: 3\nsamples: 8\n", "case.yaml", s, registry);
+    FAIL() << "a key of another mode passed";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("case.yaml:3:10: samples: applies only when mode is orbit, not marching"));
+  }
+  ParameterSpec bad("bad");
+  bad.real("duration", 0, "s", "Simulated time.").only_when("mode", {"marching"});
+  EXPECT_THAT(bad.problems().front(), HasSubstr("only_when names 'mode', not an enumeration"));
+}

@@ -9,68 +9,111 @@
 #include "kitewake/io/csv.hpp"
 #include "kitewake/kernels/vortex_dipole.hpp"
 #include "kitewake/kernels/vortex_loop.hpp"
+#include "kitewake/params/bound_spec.hpp"
 #include "kitewake/sim/periodic_wake.hpp"
 
 namespace fs = std::filesystem;
 
 namespace kitewake {
 
-ParameterSpec probe_spec() {
-  ParameterSpec s("Settings of `kitewake probe`: the wake to probe, from explicit elements or from a "
-                  "prescribed periodic trajectory.");
-  s.string("elements", "",
-           "Mode (a): CSV of wake elements, header kind,x,y,z,gamma,nx,ny,nz,cx,cy,cz,ds (relative to "
-           "this file).")
-      .relative_to_file();
-  s.string("trajectory", "",
-           "Mode (b): CSV of one period of the wing's trajectory, header t,x,y,z,CL,psi (psi in rad; "
-           "relative to this file).")
-      .relative_to_file();
-  s.required_real("span", "m", "Wing span b.", 44.72).above(0);
-  s.real("separation_factor", std::numbers::pi / 4, "1",
-         "Mode (a): trailing-filament separation over span (mode (b) takes it from the wake plugin).")
-      .above(0)
-      .at_most(1);
-  s.real("aspect_ratio", 10, "1", "Mode (b): wing aspect ratio AR.").above(0);
-  s.real("span_efficiency", 1, "1", "Mode (b): span efficiency e of Eq. 29-30.").above(0).at_most(1);
-  s.real("period", 0, "s", "Mode (b): the trajectory's period (required).").at_least(0);
-  s.real_vector("wind", {0, 0, 0}, "m/s", "Mode (b): uniform free-stream wind u_inf (required).").of_size(3);
-  s.real_vector("tether_anchor", {0, 0, 0}, "m", "Mode (b): the point e_r points away from (Eq. 13).").of_size(3);
-  s.real("time", 0, "s", "Mode (b): the evaluation instant t.");
-  s.real("near_wake_cutoff", 0, "s", "Mode (b): lower end of the wake-age range of Eq. 19.").at_least(0);
-  s.real("history", 0, "s", "Mode (b): upper end of the wake-age range (required), e.g. 6.5 periods.").at_least(0);
-  s.real("tolerance", 1e-6, "m/s", "Mode (b): absolute tolerance of the adaptive quadrature per integral.").above(0);
-  s.enumeration("observer", {"other", "own"}, "other",
-                "Mode (b): whose wake the field points see it as: `other` (no near-wake rule) or the "
-                "shedding wing's `own` (the model's near-wake and own-wake rules, e.g. T and T_A).");
-  s.enumeration("apparent_wind", {"kinematic", "with_induction"}, "kinematic",
-                "Mode (b): apparent wind for shedding: u_inf - dq/dt, or with the induced velocity at the "
-                "wing added by fixed-point iteration.");
-  s.integer("convection_samples", 64,
-            "Mode (b): samples per period of the wing's induced velocity, for the far-wake convection "
-            "law and the induced apparent wind.")
-      .at_least(8);
-  // The mode is chosen by which file is given; mode (b) needs its keys.
-  s.rule({"elements", "trajectory"}, [](const Parameters& p) -> std::optional<std::string> {
-    if (p.get_string("elements").empty() == p.get_string("trajectory").empty())
-      return "give exactly one of 'elements' (explicit elements) and 'trajectory' (a prescribed periodic trajectory)";
-    return std::nullopt;
-  });
-  for (const char* key : {"period", "wind", "history"})
-    s.rule({key}, [key = std::string(key)](const Parameters& p) -> std::optional<std::string> {
-      if (p.get_string("trajectory").empty()) return std::nullopt;
-      if (!p.given(key)) return "required with a trajectory";
-      if (key == "period" && !(p.get_real(key) > 0)) return "must be positive";
+namespace {
+
+// Each setting of `probe:` declared once, with the field it fills.
+struct ProbeSettings {
+  std::string elements, trajectory;  // mode (a) or mode (b)
+  double span = 0;
+  double separation_factor = std::numbers::pi / 4;
+  double aspect_ratio = 10, span_efficiency = 1, period = 0;
+  std::vector<double> wind{0, 0, 0}, tether_anchor{0, 0, 0};
+  double time = 0, near_wake_cutoff = 0, history = 0, tolerance = 1e-6;
+  std::string observer = "other", apparent_wind = "kinematic";
+  int convection_samples = 64;
+};
+
+// The keys of mode (b), meaningless with explicit elements.
+const std::vector<std::string> kTrajectoryKeys{"aspect_ratio",     "span_efficiency", "period",    "wind",
+                                                "tether_anchor",    "time",            "near_wake_cutoff",
+                                                "history",          "tolerance",       "observer",
+                                                "apparent_wind",    "convection_samples"};
+
+const BoundSpec<ProbeSettings>& binding() {
+  static const BoundSpec<ProbeSettings> b = [] {
+    using S = ProbeSettings;
+    BoundSpec<S> b("Settings of `kitewake probe`: the wake to probe, from explicit elements or from a "
+                   "prescribed periodic trajectory.");
+    b.string("elements", &S::elements,
+             "Mode (a): CSV of wake elements, header kind,x,y,z,gamma,nx,ny,nz,cx,cy,cz,ds (relative to "
+             "this file).")
+        .relative_to_file();
+    b.string("trajectory", &S::trajectory,
+             "Mode (b): CSV of one period of the wing's trajectory, header t,x,y,z,CL,psi (psi in rad; "
+             "relative to this file).")
+        .relative_to_file();
+    b.required_real("span", &S::span, "m", "Wing span b.", 44.72).above(0);
+    b.real("separation_factor", &S::separation_factor, "1",
+           "Mode (a): trailing-filament separation over span (mode (b) takes it from the wake plugin).")
+        .above(0)
+        .at_most(1);
+    b.real("aspect_ratio", &S::aspect_ratio, "1", "Mode (b): wing aspect ratio AR.").above(0);
+    b.real("span_efficiency", &S::span_efficiency, "1", "Mode (b): span efficiency e of Eq. 29-30.").above(0).at_most(1);
+    b.real("period", &S::period, "s", "Mode (b): the trajectory's period (required).").at_least(0);
+    b.real_vector("wind", &S::wind, "m/s", "Mode (b): uniform free-stream wind u_inf (required).").of_size(3);
+    b.real_vector("tether_anchor", &S::tether_anchor, "m", "Mode (b): the point e_r points away from (Eq. 13).")
+        .of_size(3);
+    b.real("time", &S::time, "s", "Mode (b): the evaluation instant t.");
+    b.real("near_wake_cutoff", &S::near_wake_cutoff, "s", "Mode (b): lower end of the wake-age range of Eq. 19.")
+        .at_least(0);
+    b.real("history", &S::history, "s", "Mode (b): upper end of the wake-age range (required), e.g. 6.5 periods.")
+        .at_least(0);
+    b.real("tolerance", &S::tolerance, "m/s", "Mode (b): absolute tolerance of the adaptive quadrature per integral.")
+        .above(0);
+    b.enumeration("observer", &S::observer, {"other", "own"},
+                  "Mode (b): whose wake the field points see it as: `other` (no near-wake rule) or the "
+                  "shedding wing's `own` (the model's near-wake and own-wake rules, e.g. T and T_A).");
+    b.enumeration("apparent_wind", &S::apparent_wind, {"kinematic", "with_induction"},
+                  "Mode (b): apparent wind for shedding: u_inf - dq/dt, or with the induced velocity at the "
+                  "wing added by fixed-point iteration.");
+    b.integer("convection_samples", &S::convection_samples,
+              "Mode (b): samples per period of the wing's induced velocity, for the far-wake convection "
+              "law and the induced apparent wind.")
+        .at_least(8);
+    // The mode is chosen by which file is given; each mode's keys apply to it alone.
+    b.rule({"elements", "trajectory"}, [](const S& s) -> std::optional<std::string> {
+      if (s.elements.empty() == s.trajectory.empty())
+        return "give exactly one of 'elements' (explicit elements) and 'trajectory' (a prescribed periodic trajectory)";
       return std::nullopt;
     });
-  return s;
+    for (const char* key : {"period", "wind", "history"})
+      b.rule({key}, [key = std::string(key)](const S& s, const Parameters& p) -> std::optional<std::string> {
+        if (s.trajectory.empty()) return std::nullopt;
+        if (!p.given(key)) return "required with a trajectory";
+        if (key == "period" && !(s.period > 0)) return "must be positive";
+        return std::nullopt;
+      });
+    for (const auto& key : kTrajectoryKeys)
+      b.rule({key}, [key](const S& s, const Parameters& p) -> std::optional<std::string> {
+        if (!s.elements.empty() && p.given(key)) return "applies only with a trajectory (mode (b)), not with elements";
+        return std::nullopt;
+      });
+    b.rule({"separation_factor"}, [](const S& s, const Parameters& p) -> std::optional<std::string> {
+      if (!s.trajectory.empty() && p.given("separation_factor"))
+        return "applies only with elements (mode (a)); with a trajectory the wake plugin sets it";
+      return std::nullopt;
+    });
+    return b;
+  }();
+  return b;
 }
+
+}  // namespace
+
+ParameterSpec probe_spec() { return binding().spec(); }
 
 void probe_scenario_rules(ParameterSpec& scenario) {
   for (const char* slot : {"wake", "convection"})
     scenario.rule({"probe"}, [slot = std::string(slot)](const Parameters& root) -> std::optional<std::string> {
       const auto& section = root.get_component("probe");
-      if (!section.parameters || section.parameters->get_string("trajectory").empty()) return std::nullopt;
+      if (!section.parameters || binding().read(*section.parameters).trajectory.empty()) return std::nullopt;
       if (!root.get_component(slot).type.empty()) return std::nullopt;
       return slot + ": required with a trajectory" +
              (slot == "wake" ? " (e.g. {type: vortex_loop})" : " (free, far or near)");
@@ -81,11 +124,11 @@ namespace {
 
 Vec3<double> vec(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
-std::vector<Vec3<double>> from_elements(const Parameters& p, const std::vector<Vec3<double>>& pts) {
-  const fs::path file = p.get_string("elements");
+std::vector<Vec3<double>> from_elements(const ProbeSettings& p, const std::vector<Vec3<double>>& pts) {
+  const fs::path file = p.elements;
   const CsvTable t = CsvTable::read(file, {"kind", "x", "y", "z", "gamma", "nx", "ny", "nz", "cx", "cy", "cz", "ds"},
                                     {"kind"});
-  const double width = p.get_real("separation_factor") * p.get_real("span");
+  const double width = p.separation_factor * p.span;
   struct Item {
     bool loop;
     WakeElement<double> e;
@@ -123,7 +166,7 @@ std::vector<Vec3<double>> from_elements(const Parameters& p, const std::vector<V
   return out;
 }
 
-std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const Parameters& p, const std::vector<Vec3<double>>& pts,
+std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const ProbeSettings& p, const std::vector<Vec3<double>>& pts,
                                           Stage stage) {
   // Its keys and components are required by the spec (probe_spec's rules, probe_scenario_rules).
 
@@ -132,24 +175,23 @@ std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const Parameters& 
   auto conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
                                                     "convection law");
   PeriodicWakeSettings s;
-  s.wind = vec(p.get_real_vector("wind"));
-  s.near_wake_cutoff = p.get_real("near_wake_cutoff");
+  s.wind = vec(p.wind);
+  s.near_wake_cutoff = p.near_wake_cutoff;
   s.other_wake_start = s.near_wake_cutoff;  // the probe's tau range applies to the whole wake
-  s.history = p.get_real("history");
-  s.induction_in_apparent_wind = p.get_string("apparent_wind") == "with_induction";
-  s.quadrature.abs_tol = p.get_real("tolerance");
+  s.history = p.history;
+  s.induction_in_apparent_wind = p.apparent_wind == "with_induction";
+  s.quadrature.abs_tol = p.tolerance;
   s.quadrature.rel_tol = 1e-10;
-  s.convection_samples = static_cast<int>(p.get_int("convection_samples"));
-  s.fixed_point_tolerance = 10 * p.get_real("tolerance");
-  const fs::path file = p.get_string("trajectory");
-  PeriodicWing wing{PrescribedTrajectory::from_csv(file, p.get_real("period")),
-                    WingInfo{"wing", p.get_real("span"), p.get_real("aspect_ratio"), p.get_real("span_efficiency")}};
-  wing.trajectory.set_anchor(vec(p.get_real_vector("tether_anchor")));
+  s.convection_samples = p.convection_samples;
+  s.fixed_point_tolerance = 10 * p.tolerance;
+  PeriodicWing wing{PrescribedTrajectory::from_csv(p.trajectory, p.period),
+                    WingInfo{"wing", p.span, p.aspect_ratio, p.span_efficiency}};
+  wing.trajectory.set_anchor(vec(p.tether_anchor));
   if (stage == Stage::check) return {};
   const PeriodicWake w({wing}, wake, conv, s);
-  const int observer = p.get_string("observer") == "own" ? 0 : -1;
+  const int observer = p.observer == "own" ? 0 : -1;
   std::vector<Vec3<double>> out;
-  for (const auto& q : pts) out.push_back(w.induced_velocity(q, p.get_real("time"), observer));
+  for (const auto& q : pts) out.push_back(w.induced_velocity(q, p.time, observer));
   return out;
 }
 
@@ -158,8 +200,8 @@ std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const Parameters& 
 std::vector<Vec3<double>> probe_velocities(const Scenario& sc, const std::vector<Vec3<double>>& points, Stage stage) {
   const auto& section = sc.root.get_component("probe");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'probe:' section");
-  const Parameters& p = *section.parameters;
-  const bool elements = !p.get_string("elements").empty();  // exactly one mode: probe_spec's rule
+  const ProbeSettings p = binding().read(*section.parameters);
+  const bool elements = !p.elements.empty();  // exactly one mode: probe_spec's rule
   auto out = elements ? from_elements(p, stage == Stage::check ? std::vector<Vec3<double>>{} : points)
                       : from_trajectory(sc, p, points, stage);
   for (std::size_t i = 0; i < out.size(); ++i)

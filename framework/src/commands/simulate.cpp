@@ -15,112 +15,26 @@
 #include "kitewake/kernels/wing_aerodynamics.hpp"
 #include "kitewake/sim/periodic_wake.hpp"
 #include "kitewake/sim/wake_marcher.hpp"
+#include "simulate_settings.hpp"
 
 namespace fs = std::filesystem;
 
 namespace kitewake {
 
-ParameterSpec simulate_spec() {
-  ParameterSpec s("Settings of `kitewake simulate`: wings on a prescribed periodic orbit and their wake.");
-  s.enumeration("mode", {"periodic_orbit", "field_map", "wake_buildup", "time_marching"}, "periodic_orbit",
-                "periodic_orbit: induced velocities and loads over one period of the periodic wake; field_map: "
-                "induction factors on a plane at one instant; wake_buildup: the wake marched from a vortex-free "
-                "start over `periods` periods, beside the periodic wake (paper B Fig. 6); time_marching: the "
-                "scenario's dynamics integrated in time (Radau IIA) with controls from a time series, coupled with "
-                "the wake it sheds when wake and convection are given.");
-  const std::vector<std::string> periodic{"periodic_orbit", "field_map", "wake_buildup"};
-  s.real("duration", 0, "s", "time_marching: simulated time.").at_least(0).required_when("mode", {"time_marching"});
-  s.real("output_interval", 0.05, "s", "time_marching: interval of the rows of timeseries.csv.").above(0);
-  s.string("controls", "", "time_marching: CSV with t and the model's control names (default: all zero).")
-      .relative_to_file();
-  s.enumeration("controls_interpolation", {"linear", "hold"}, "linear",
-                "time_marching: between the samples of `controls`, linear, or hold (each sample's value until the "
-                "next, as the optimizer's piecewise-constant controls in controls.csv).");
-  s.real("controls_period", 0, "s",
-         "time_marching: repeat the controls table with this period (0: hold its last row after its end).")
-      .at_least(0);
-  s.options("initial_state", "time_marching: initial values of states and parameters by name (others: the "
-                              "model's nominal values), e.g. {q.x: 300, l: 400}.");
-  s.real("rtol", 1e-6, "1", "time_marching: relative tolerance of the integrator.").above(0);
-  s.real("atol", 1e-6, "1", "time_marching: absolute tolerance of the integrator.").above(0);
-  s.real("max_step", 0.05, "s", "time_marching: largest integrator step.").above(0);
-  s.real("wake_step", 0.02, "s",
-         "time_marching with a wake: each wing sheds one element per wake step (from its state at the step's "
-         "midpoint); the induced velocity at the wings is updated every half step.")
-      .above(0);
-  s.boolean("induction_in_shedding", false,
-            "time_marching: shed with the apparent wind including the induced velocity (default: the kinematic "
-            "one, as the periodic wake and the optimizer).");
-  s.integer("steps_per_period", 200, "wake_buildup: time steps per period (one element shed per wing and step).")
-      .at_least(8);
-  s.string("trajectory", "", "CSV of one period of the orbit (header: see `kitewake simulate --help`), relative to this file.")
-      .relative_to_file()
-      .required_when("mode", periodic);
-  s.integer("wings", 1, "Number of wings in the trajectory file (1 or 2).").at_least(1).at_most(2);
-  s.enumeration("anchor", {"fixed", "moving"}, "fixed",
-                "The point e_r points away from (Eq. 13): `tether_anchor` (fixed) or the columns xa,ya,za (moving).");
-  s.real_vector("tether_anchor", {0, 0, 0}, "m", "Fixed tether anchor (anchor: fixed).").of_size(3);
-  s.real("period", 0, "s", "The orbit's period.").at_least(0).required_when("mode", periodic);
-  s.real_vector("wind", {0, 0, 0}, "m/s", "Uniform free-stream wind u_inf.").of_size(3).required_when("mode", periodic);
-  s.real("wing_area", 200, "m^2", "Wing area S (loads).").above(0);
-  s.real("aspect_ratio", 10, "1", "Wing aspect ratio AR; the span is sqrt(S AR).").above(0);
-  s.real("span_efficiency", 0.749, "1", "Span efficiency e (Eq. 29-30).").above(0).at_most(1);
-  s.real("cd0", 0.008, "1", "Parasitic drag coefficient C_D0 (loads).").at_least(0);
-  s.real("air_density", 1.225, "kg/m^3", "Air density rho.").above(0);
-  s.real("near_wake_cutoff", 0, "s",
-         "T of Eq. 19: each wing ignores its own wake younger than this (> 0; with time_marching, when the wake is "
-         "coupled).")
-      .at_least(0)
-      .required_when("mode", periodic);
-  s.real("periods", 6.5, "1", "Wake history in periods (paper B Sect. 4.2 uses 6.5).").above(0);
-  s.real("pitot_length", 0.9, "1", "Pitot probe length l_p in spans, ahead of the wing along the chord (Eq. 34).")
-      .at_least(0);
-  s.integer("samples", 64, "Output instants per period (periodic_orbit).").at_least(4);
-  s.real("time", 0, "s", "Instant of the wake geometry (wake.vtk) and of the field map.");
-  s.real("tolerance", 1e-5, "m/s", "Absolute tolerance of the wake quadrature.").above(0);
-  s.real_vector("plane_origin", {0, 0, 0}, "m", "field_map: a corner of the plane.").of_size(3);
-  s.real_vector("plane_u", {0, 1, 0}, "m", "field_map: the plane's first edge (direction and length).").of_size(3);
-  s.real_vector("plane_v", {0, 0, 1}, "m", "field_map: the plane's second edge.").of_size(3);
-  s.integer("resolution_u", 41, "field_map: grid points along plane_u.").at_least(2);
-  s.integer("resolution_v", 41, "field_map: grid points along plane_v.").at_least(2);
-  // The orbit's modes need a positive period and cut-off (the own wake at the
-  // wing is singular at tau = 0).
-  for (const char* key : {"period", "near_wake_cutoff"})
-    s.rule({key}, [key = std::string(key)](const Parameters& p) -> std::optional<std::string> {
-      if (p.get_string("mode") != "time_marching" && p.given(key) && !(p.get_real(key) > 0))
-        return std::string("must be positive") + (key == "near_wake_cutoff" ? " (the own wake at the wing is singular at tau = 0)" : "");
-      return std::nullopt;
-    });
-  return s;
-}
-
-void simulate_scenario_rules(ParameterSpec& scenario) {
-  for (const char* slot : {"wake", "convection"})
-    scenario.rule({"simulate"}, [slot = std::string(slot)](const Parameters& root) -> std::optional<std::string> {
-      const auto& section = root.get_component("simulate");
-      if (!section.parameters) return std::nullopt;
-      const std::string& mode = section.parameters->get_string("mode");
-      const ComponentConfig& c = root.get_component(slot);
-      if (mode == "time_marching" || !c.type.empty()) return std::nullopt;
-      return slot + ": required in mode " + mode +
-             (slot == "wake" ? " (e.g. {type: hybrid})" : " (free, far or near)");
-    });
-}
-
 namespace {
 
 Vec3<double> vec(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
-std::vector<PeriodicWing> read_orbit(const Parameters& p, const WingInfo& info) {
-  const int n = static_cast<int>(p.get_int("wings"));
-  const bool moving = p.get_string("anchor") == "moving";
+std::vector<PeriodicWing> read_orbit(const SimulateSettings& p, const WingInfo& info) {
+  const int n = p.wings;
+  const bool moving = p.anchor == "moving";
   std::vector<std::string> cols{"t"};
   for (int i = 1; i <= n; ++i)
     for (const char* c : {"x", "y", "z", "CL", "psi"}) cols.push_back(fmt::format("{}{}", c, i));
   if (moving) cols.insert(cols.end(), {"xa", "ya", "za"});
-  const fs::path file = p.get_string("trajectory");
+  const fs::path file = p.trajectory;
   const CsvTable t = CsvTable::read(file, cols);
-  const double period = p.get_real("period");
+  const double period = p.period;
   std::vector<double> ts;
   for (std::size_t r = 0; r < t.rows(); ++r) {
     if (r > 0 && !(t.number(r, "t") > ts.back()))
@@ -147,7 +61,7 @@ std::vector<PeriodicWing> read_orbit(const Parameters& p, const WingInfo& info) 
       for (std::size_t r = 0; r < t.rows(); ++r) a.push_back({t.number(r, "xa"), t.number(r, "ya"), t.number(r, "za")});
       w.trajectory.set_anchor(ts, a, period);
     } else {
-      w.trajectory.set_anchor(vec(p.get_real_vector("tether_anchor")));
+      w.trajectory.set_anchor(vec(p.tether_anchor));
     }
     wings.push_back(std::move(w));
   }
@@ -207,7 +121,7 @@ void write_wake_vtk(const fs::path& file, const PeriodicWake& w, double t) {
 // What the orbit's three modes share: the settings, the components and the
 // periodic wake of the orbit, computed once by run_simulate.
 struct OrbitRun {
-  const Parameters& p;
+  const SimulateSettings& p;
   const fs::path& out;
   kernels::WingProperties wp;
   WingInfo info;
@@ -223,10 +137,10 @@ struct OrbitRun {
 // wake (paper B Fig. 6): buildup.csv, buildup.png.
 void write_wake_buildup(const OrbitRun& run, nlohmann::json& summary) {
   const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w, t0] = run;
-  const int steps = static_cast<int>(p.get_int("steps_per_period"));
+  const int steps = p.steps_per_period;
   const double dt = period / steps;
-  const int total = static_cast<int>(std::ceil(p.get_real("periods") * steps));
-  const int every = std::max(1, steps / static_cast<int>(p.get_int("samples")));
+  const int total = static_cast<int>(std::ceil(p.periods * steps));
+  const int every = std::max(1, steps / p.samples);
   WakeMarcher m(read_orbit(p, info), wake, conv, s.wind, s.near_wake_cutoff, dt);
   std::vector<std::string> cols{"t"};
   for (int i = 1; i <= w.wings(); ++i)
@@ -245,7 +159,7 @@ void write_wake_buildup(const OrbitRun& run, nlohmann::json& summary) {
       const Vec3<double> q = w.wing(i).trajectory.position(t);
       const Vec3<double> um = m.induced_velocity(q, i), up = w.induced_velocity(q, t, i);
       row.insert(row.end(), {um.x, um.y, um.z, up.x, up.y, up.z});
-      if (t > (p.get_real("periods") - 1) * period) last_period_diff = std::max(last_period_diff, norm(um - up));
+      if (t > (p.periods - 1) * period) last_period_diff = std::max(last_period_diff, norm(um - up));
     }
     rows.push_back(row);
   }
@@ -279,9 +193,8 @@ void write_wake_buildup(const OrbitRun& run, nlohmann::json& summary) {
 // field_map: induction factors on a plane at one instant: field.csv, field.vtk, field.png.
 void write_field_map(const OrbitRun& run, nlohmann::json& summary) {
   const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w, t0] = run;
-  const Vec3<double> o = vec(p.get_real_vector("plane_origin")), du = vec(p.get_real_vector("plane_u")),
-                     dv = vec(p.get_real_vector("plane_v"));
-  const int nu = static_cast<int>(p.get_int("resolution_u")), nv = static_cast<int>(p.get_int("resolution_v"));
+  const Vec3<double> o = vec(p.plane_origin), du = vec(p.plane_u), dv = vec(p.plane_v);
+  const int nu = p.resolution_u, nv = p.resolution_v;
   std::vector<Vec3<double>> pts, a;
   std::vector<std::vector<double>> rows;
   Progress progress("field map");
@@ -314,8 +227,8 @@ void write_field_map(const OrbitRun& run, nlohmann::json& summary) {
 // loads over one period: timeseries.csv, wake.vtk, induced_velocity.png, loads.png.
 void write_periodic_orbit(const OrbitRun& run, nlohmann::json& summary) {
   const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w, t0] = run;
-  const int n = static_cast<int>(p.get_int("samples"));
-  const double lp = p.get_real("pitot_length") * wp.span(), rho = p.get_real("air_density");
+  const int n = p.samples;
+  const double lp = p.pitot_length * wp.span(), rho = p.air_density;
   std::vector<std::string> cols{"t"};
   for (int i = 1; i <= w.wings(); ++i)
     for (const char* c : {"u_x", "u_y", "u_z", "pitot_u_x", "pitot_u_y", "pitot_u_z", "F_x", "F_y", "F_z", "airspeed"})
@@ -388,33 +301,35 @@ void write_periodic_orbit(const OrbitRun& run, nlohmann::json& summary) {
 
 }  // namespace
 
-void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& out, Stage stage);  // simulate_marching.cpp
+// simulate_marching.cpp; `keys` gives the settings' file locations.
+void run_time_marching(const Scenario& sc, const SimulateSettings& p, const Parameters& keys, const fs::path& out,
+                       Stage stage);
 
 void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
   const auto& section = sc.root.get_component("simulate");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'simulate:' section");
-  const Parameters& p = *section.parameters;
-  if (p.get_string("mode") == "time_marching") return run_time_marching(sc, p, out, stage);
+  const SimulateSettings p = simulate_binding().read(*section.parameters);
+  if (!p.orbit_mode()) return run_time_marching(sc, p, *section.parameters, out, stage);
   // The mode's keys and components are required by the spec (simulate_spec, simulate_scenario_rules).
 
   kernels::WingProperties wp;
-  wp.area = p.get_real("wing_area");
-  wp.aspect_ratio = p.get_real("aspect_ratio");
-  wp.span_efficiency = p.get_real("span_efficiency");
-  wp.cd0 = p.get_real("cd0");
+  wp.area = p.wing_area;
+  wp.aspect_ratio = p.aspect_ratio;
+  wp.span_efficiency = p.span_efficiency;
+  wp.cd0 = p.cd0;
   const WingInfo info{"wing", wp.span(), wp.aspect_ratio, wp.span_efficiency};
   auto wake = sc.registry->create_as<ElementWakeModel>(sc.root.get_component("wake"), ComponentKind::wake,
                                                         "element wake (vortex loops or dipoles)");
   auto conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
                                                     "convection law");
-  const double period = p.get_real("period");
+  const double period = p.period;
   PeriodicWakeSettings s;
-  s.wind = vec(p.get_real_vector("wind"));
-  s.near_wake_cutoff = p.get_real("near_wake_cutoff");
-  s.history = p.get_real("periods") * period;
-  s.quadrature.abs_tol = p.get_real("tolerance");
+  s.wind = vec(p.wind);
+  s.near_wake_cutoff = p.near_wake_cutoff;
+  s.history = p.periods * period;
+  s.quadrature.abs_tol = p.tolerance;
   s.quadrature.rel_tol = 1e-9;
-  s.fixed_point_tolerance = 10 * p.get_real("tolerance");
+  s.fixed_point_tolerance = 10 * p.tolerance;
   if (stage == Stage::check) {
     read_orbit(p, info);
     return;
@@ -422,9 +337,9 @@ void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
   const auto t0 = std::chrono::steady_clock::now();
   const PeriodicWake w(read_orbit(p, info), wake, conv, s);
   const double wind_speed = norm(s.wind);
-  const double t_snap = p.get_real("time");
+  const double t_snap = p.time;
   nlohmann::json summary;
-  summary["mode"] = p.get_string("mode");
+  summary["mode"] = p.mode;
   summary["wings"] = w.wings();
   summary["period_s"] = period;
   summary["history_s"] = s.history;
@@ -433,7 +348,7 @@ void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
   summary["convection"] = sc.root.get_component("convection").type;
 
   const OrbitRun run{p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w, t0};
-  const std::string& mode = p.get_string("mode");
+  const std::string& mode = p.mode;
   if (mode == "wake_buildup") write_wake_buildup(run, summary);
   else if (mode == "field_map") write_field_map(run, summary);
   else write_periodic_orbit(run, summary);

@@ -20,6 +20,7 @@
 #include "kitewake/io/plot.hpp"
 #include "kitewake/sim/dae_integrator.hpp"
 #include "kitewake/sim/wake_marcher.hpp"
+#include "simulate_settings.hpp"
 
 namespace fs = std::filesystem;
 
@@ -67,18 +68,14 @@ class ControlSeries {
 
 }  // namespace
 
-void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& out, Stage stage) {
+void run_time_marching(const Scenario& sc, const SimulateSettings& p, const Parameters& keys, const fs::path& out,
+                       Stage stage) {
   auto key = [&](const std::string& name) {
-    const auto& loc = p.location(name);
+    const auto& loc = keys.location(name);
     return (loc.file.empty() ? sc.file.string() : loc.to_string()) + ": simulate." + name;
   };
-  if (!sc.has("dynamics")) throw InputError(sc.file.string() + ": dynamics: required for time_marching (e.g. single_kite)");
-  const bool coupled = sc.has("wake") || sc.has("convection");
-  if (coupled && (!sc.has("wake") || !sc.has("convection")))
-    throw InputError(sc.file.string() + ": time_marching with a wake needs both wake and convection");
-  if (coupled && !(p.get_real("wake_step") > 0)) throw InputError(key("wake_step") + ": must be positive");
-  if (coupled && !(p.get_real("near_wake_cutoff") > 0))
-    throw InputError(key("near_wake_cutoff") + ": must be positive when the wake is coupled");
+  // dynamics, and wake with convection or neither: simulate_scenario_rules.
+  const bool coupled = sc.has("wake");
 
   auto model = sc.registry->create_as<KiteDynamics>(sc.root.get_component("dynamics"), ComponentKind::dynamics,
                                                     "kite dynamics");
@@ -94,7 +91,7 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
   std::vector<double> x, theta;
   for (const auto& v : L.states) x.push_back(v.nominal);
   for (const auto& v : L.parameters) theta.push_back(v.nominal);
-  for (const auto& [name, value] : p.get_options("initial_state")) {
+  for (const auto& [name, value] : p.initial_state) {
     const double* d = std::get_if<double>(&value);
     const std::int64_t* i = std::get_if<std::int64_t>(&value);
     if (!d && !i) throw InputError(key("initial_state") + "." + name + ": expected a number");
@@ -116,9 +113,9 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
                                    L.invariants[k], inv[k]));
 
   std::unique_ptr<ControlSeries> controls;
-  if (!p.get_string("controls").empty()) {
-    controls = std::make_unique<ControlSeries>(p.get_string("controls"), L.controls, p.get_string("controls_interpolation") == "hold",
-                                               p.get_real("controls_period"));
+  if (!p.controls.empty()) {
+    controls = std::make_unique<ControlSeries>(p.controls, L.controls, p.controls_interpolation == "hold",
+                                               p.controls_period);
   }
   std::vector<Vec3<double>> induced(L.wings.size());
   DaeInputs in;
@@ -129,9 +126,9 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
   in.induced = [&](double) { return induced; };
   in.theta = theta;
   DaeIntegratorOptions opt;
-  opt.rtol = p.get_real("rtol");
-  opt.atol = p.get_real("atol");
-  opt.max_step = p.get_real("max_step");
+  opt.rtol = p.rtol;
+  opt.atol = p.atol;
+  opt.max_step = p.max_step;
   const DaeIntegrator integ(*model, in, opt);
   std::vector<double> xdot(L.states.size(), 0.0), z;
   for (const auto& v : L.algebraics) z.push_back(v.nominal);
@@ -151,7 +148,7 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
     for (const char* c : {"x", "y", "z"}) cols.push_back(fmt::format("induced_{}_{}", c, i + 1));
   std::vector<std::vector<double>> rows;
   std::unique_ptr<MarchedWake> marched;
-  if (coupled) marched = std::make_unique<MarchedWake>(wake, conv, p.get_real("near_wake_cutoff"));
+  if (coupled) marched = std::make_unique<MarchedWake>(wake, conv, p.near_wake_cutoff);
   std::vector<double> u(L.controls.size()), outputs(L.outputs.size());
   std::vector<WingState<double>> ws(L.wings.size());
   const std::vector<Vec3<double>> no_induction(L.wings.size());
@@ -180,9 +177,9 @@ void run_time_marching(const Scenario& sc, const Parameters& p, const fs::path& 
     for (std::size_t i = 0; i < ws.size(); ++i) induced[i] = marched->induced_velocity(ws[i].position, static_cast<int>(i));
   };
 
-  const double duration = p.get_real("duration"), every = p.get_real("output_interval");
-  const double wake_step = p.get_real("wake_step");
-  const bool induced_apparent_wind = p.get_bool("induction_in_shedding");
+  const double duration = p.duration, every = p.output_interval;
+  const double wake_step = p.wake_step;
+  const bool induced_apparent_wind = p.induction_in_shedding;
   double t = 0, h = std::min(0.01, opt.max_step), next_out = 0, max_drift = 0;
   int steps = 0, outputs_done = 0;
   // Integrates to `target`, stopping at every output instant on the way.

@@ -9,37 +9,67 @@
 #include "kitewake/interfaces/wake_model.hpp"
 #include "kitewake/io/csv.hpp"
 #include "kitewake/io/plot.hpp"
+#include "kitewake/params/bound_spec.hpp"
 
 namespace kitewake {
 
-ParameterSpec steady_spec() {
-  ParameterSpec s("Settings of `kitewake steady`: a wing on a steady circular orbit (paper T).");
-  s.required_real("aspect_ratio", "1", "Wing aspect ratio AR.", 20).above(0);
-  s.required_real("inverse_turning_ratio", "1", "kappa_0 = (b/2) / R_0 (paper T Eq. 22).", 0.15).above(0).below(1);
-  s.required_real("parasitic_drag", "1", "C_D0: drag coefficient at zero lift (wing and tether).", 0.05).above(0);
-  s.real_vector("lift_coefficients", {}, "1", "The C_L values to analyse (or use lift_coefficient_range).").above(0);
-  s.real_vector("lift_coefficient_range", {}, "1", "[first, last, count]: count C_L values evenly spaced.");
-  s.real_vector("reference", {}, "1",
-                "Published reference points as a flat list [C_L1, G1, C_L2, G2, ...] (e.g. QBlade in paper T).");
-  s.string("title", "", "Plot title (default: the case's AR, kappa_0 and C_D0).");
-  return s;
-}
-
 namespace {
 
-std::vector<double> lift_coefficients(const Scenario& sc, const Parameters& p) {
-  const auto& list = p.get_real_vector("lift_coefficients");
-  const auto& range = p.get_real_vector("lift_coefficient_range");
-  if (list.empty() == range.empty())
-    throw InputError(sc.file.string() + ": steady: give exactly one of 'lift_coefficients' and 'lift_coefficient_range'");
-  if (!list.empty()) return list;
-  if (range.size() != 3 || !(range[0] > 0) || !(range[1] > range[0]) || range[2] < 2 || range[2] != std::floor(range[2]))
-    throw InputError(p.location("lift_coefficient_range").to_string() +
-                     ": steady.lift_coefficient_range: expected [first > 0, last > first, count >= 2 (an integer)]");
-  std::vector<double> out;
-  const int n = static_cast<int>(range[2]);
-  for (int i = 0; i < n; ++i) out.push_back(range[0] + (range[1] - range[0]) * i / (n - 1));
-  return out;
+// Each setting of `steady:` declared once, with the field it fills.
+struct SteadySettings {
+  double aspect_ratio = 0, inverse_turning_ratio = 0, parasitic_drag = 0;
+  std::vector<double> lift_coefficients, lift_coefficient_range, reference;
+  std::string title;
+
+  std::vector<double> lift_coefficient_list() const {
+    if (!lift_coefficients.empty()) return lift_coefficients;
+    const auto& r = lift_coefficient_range;
+    std::vector<double> out;
+    const int n = static_cast<int>(r[2]);
+    for (int i = 0; i < n; ++i) out.push_back(r[0] + (r[1] - r[0]) * i / (n - 1));
+    return out;
+  }
+};
+
+const BoundSpec<SteadySettings>& binding() {
+  static const BoundSpec<SteadySettings> b = [] {
+    using S = SteadySettings;
+    using Why = std::optional<std::string>;
+    BoundSpec<S> b("Settings of `kitewake steady`: a wing on a steady circular orbit (paper T).");
+    b.required_real("aspect_ratio", &S::aspect_ratio, "1", "Wing aspect ratio AR.", 20).above(0);
+    b.required_real("inverse_turning_ratio", &S::inverse_turning_ratio, "1", "kappa_0 = (b/2) / R_0 (paper T Eq. 22).",
+                    0.15)
+        .above(0)
+        .below(1);
+    b.required_real("parasitic_drag", &S::parasitic_drag, "1", "C_D0: drag coefficient at zero lift (wing and tether).",
+                    0.05)
+        .above(0);
+    b.real_vector("lift_coefficients", &S::lift_coefficients, "1",
+                  "The C_L values to analyse (or use lift_coefficient_range).")
+        .above(0);
+    b.real_vector("lift_coefficient_range", &S::lift_coefficient_range, "1",
+                  "[first, last, count]: count C_L values evenly spaced.");
+    b.real_vector("reference", &S::reference, "1",
+                  "Published reference points as a flat list [C_L1, G1, C_L2, G2, ...] (e.g. QBlade in paper T).");
+    b.string("title", &S::title, "Plot title (default: the case's AR, kappa_0 and C_D0).");
+    b.rule({"lift_coefficients", "lift_coefficient_range"}, [](const S& s) -> Why {
+      if (s.lift_coefficients.empty() == s.lift_coefficient_range.empty())
+        return "give exactly one of 'lift_coefficients' and 'lift_coefficient_range'";
+      return std::nullopt;
+    });
+    b.rule({"lift_coefficient_range"}, [](const S& s) -> Why {
+      const auto& r = s.lift_coefficient_range;
+      if (r.empty() || (r.size() == 3 && r[0] > 0 && r[1] > r[0] && r[2] >= 2 && r[2] == std::floor(r[2])))
+        return std::nullopt;
+      return "expected [first > 0, last > first, count >= 2 (an integer)]";
+    });
+    b.rule({"reference"}, [](const S& s) -> Why {
+      if (s.reference.size() % 2 != 0) return "expected pairs [C_L, G, ...]";
+      return std::nullopt;
+    });
+    return b;
+  }();
+  return b;
 }
 
 // A steady wake model from a YAML fragment, through the registry like any
@@ -53,14 +83,14 @@ std::shared_ptr<SteadyWakeModel> model(const Scenario& sc, const std::string& ya
 
 }  // namespace
 
+ParameterSpec steady_spec() { return binding().spec(); }
+
 void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stage) {
   const auto& section = sc.root.get_component("steady");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'steady:' section");
-  const Parameters& p = *section.parameters;
-  const std::vector<double> cls = lift_coefficients(sc, p);
-  const auto& ref = p.get_real_vector("reference");
-  if (ref.size() % 2 != 0)
-    throw InputError(p.location("reference").to_string() + ": steady.reference: expected pairs [C_L, G, ...]");
+  const SteadySettings p = binding().read(*section.parameters);  // its rules ran in the loader
+  const std::vector<double> cls = p.lift_coefficient_list();
+  const auto& ref = p.reference;
 
   const auto explicit_m = model(sc, "{type: trevisi_steady, closure: explicit}");
   const auto implicit_m = model(sc, "{type: trevisi_steady, closure: implicit}");
@@ -68,7 +98,7 @@ void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stag
   const auto gaunaa_m = model(sc, "gaunaa");
   if (stage == Stage::check) return;
 
-  const double ar = p.get_real("aspect_ratio"), k0 = p.get_real("inverse_turning_ratio"), cd0 = p.get_real("parasitic_drag");
+  const double ar = p.aspect_ratio, k0 = p.inverse_turning_ratio, cd0 = p.parasitic_drag;
   auto op = [&](double cl) {
     SteadyOperatingPoint<double> o;
     o.lift_coefficient = cl;
@@ -98,9 +128,7 @@ void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stag
   write_csv(out / "steady.csv", columns, rows);
 
   PlotFigure fig;
-  fig.title = p.get_string("title").empty()
-                  ? fmt::format("Glide ratio, AR = {}, kappa_0 = {}, C_D0 = {}", ar, k0, cd0)
-                  : p.get_string("title");
+  fig.title = p.title.empty() ? fmt::format("Glide ratio, AR = {}, kappa_0 = {}, C_D0 = {}", ar, k0, cd0) : p.title;
   fig.xlabel = "lift coefficient C_L";
   fig.ylabel = "glide ratio G";
   auto column = [&](std::size_t c) {

@@ -123,6 +123,14 @@ class Validator {
             fmt::format("missing required key '{}' (required when {} is {}; {}{}: {})", d.name, d.when_key, mode,
                         to_string(d.type), d.unit.empty() ? "" : ", " + d.unit, d.doc));
     }
+    // Keys of other modes (ParamDecl::only_when).
+    for (const auto& d : spec.entries()) {
+      if (d.only_key.empty() || !out.given(d.name) || !out.contains(d.only_key)) continue;
+      const std::string& mode = out.get_string(d.only_key);
+      if (std::find(d.only_values.begin(), d.only_values.end(), mode) != d.only_values.end()) continue;
+      error(out.location(d.name), path.empty() ? d.name : path + "." + d.name,
+            fmt::format("applies only when {} is {}, not {}", d.only_key, join(d.only_values, " or "), mode));
+    }
     // Rules across keys, each once its keys have values (a key with an error
     // has none), so they are reported with the other errors of the file.
     for (const auto& r : spec.rules()) {

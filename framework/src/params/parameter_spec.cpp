@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include "kitewake/core/text.hpp"
 
@@ -221,16 +222,19 @@ std::vector<std::string> ParameterSpec::problems() const {
     for (const auto& k : rules_[r].keys)
       if (!find(k)) out.push_back("rule " + std::to_string(r + 1) + ": '" + k + "' is not a parameter");
   }
-  for (const auto& d : entries_) {
-    if (d.when_key.empty()) continue;
-    const ParamDecl* w = find(d.when_key);
-    if (!w || w->type != ParamType::enumeration)
-      out.push_back("parameter '" + d.name + "': required_when names '" + d.when_key + "', not an enumeration of this map");
-    else
-      for (const auto& v : d.when_values)
+  for (const auto& d : entries_)
+    for (const auto& [what, key, values] : {std::tuple{"required_when", &d.when_key, &d.when_values},
+                                           std::tuple{"only_when", &d.only_key, &d.only_values}}) {
+      if (key->empty()) continue;
+      const ParamDecl* w = find(*key);
+      if (!w || w->type != ParamType::enumeration) {
+        out.push_back("parameter '" + d.name + "': " + what + " names '" + *key + "', not an enumeration of this map");
+        continue;
+      }
+      for (const auto& v : *values)
         if (std::find(w->choices.begin(), w->choices.end(), v) == w->choices.end())
-          out.push_back("parameter '" + d.name + "': required_when " + d.when_key + " = '" + v + "', not one of its choices");
-  }
+          out.push_back("parameter '" + d.name + "': " + what + " " + *key + " = '" + v + "', not one of its choices");
+    }
   std::set<std::string> seen;
   for (const auto& d : entries_) {
     const std::string who = "parameter '" + d.name + "'";

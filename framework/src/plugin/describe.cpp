@@ -48,7 +48,10 @@ std::string spec_markdown(const ParameterSpec& spec, const std::string& prefix) 
     const std::string range = d.range_text();
     out += fmt::format("| `{}{}` | {} | {} | {} | {} | {} |\n", prefix, d.name, cell(type_text(d)),
                        d.unit.empty() ? "" : cell(d.unit), cell(default_text(d)),
-                       range.empty() ? "" : "`" + range + "`", cell(d.doc));
+                       range.empty() ? "" : "`" + range + "`",
+                       cell(d.only_key.empty() ? d.doc
+                                               : fmt::format("{} Only when `{}` is {}.", d.doc, d.only_key,
+                                                             join(d.only_values, ", "))));
   }
   if (std::any_of(spec.entries().begin(), spec.entries().end(), [](const ParamDecl& d) { return d.element_age; }))
     out += fmt::format("\nUnit `{}`: an element age, read on the clock of the command: seconds in `simulate` "

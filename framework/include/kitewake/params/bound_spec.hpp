@@ -33,6 +33,12 @@ class BoundSpec {
     bind(name, field, [](const Parameters& p, const std::string& n) { return p.get_real(n); });
     return spec_.real(std::move(name), get(defaults_, field), std::move(unit), std::move(doc));
   }
+  // A real the file must give (no default); `example` is shown in the docs.
+  template <class F>
+  ParamDecl& required_real(std::string name, F field, std::string unit, std::string doc, double example) {
+    bind(name, field, [](const Parameters& p, const std::string& n) { return p.get_real(n); });
+    return spec_.required_real(std::move(name), std::move(unit), std::move(doc), example);
+  }
   template <class F>
   ParamDecl& integer(std::string name, F field, std::string doc) {
     bind(name, field, [](const Parameters& p, const std::string& n) { return static_cast<int>(p.get_int(n)); });
@@ -56,6 +62,17 @@ class BoundSpec {
     return spec_.enumeration(std::move(name), {std::move(if_true), std::move(if_false)}, fallback, std::move(doc));
   }
   template <class F>
+  ParamDecl& enumeration(std::string name, F field, std::vector<std::string> choices, std::string doc) {
+    bind(name, field, [](const Parameters& p, const std::string& n) { return p.get_string(n); });
+    return spec_.enumeration(std::move(name), std::move(choices), get(defaults_, field), std::move(doc));
+  }
+  // A map of free keys (e.g. initial values by state name); the consumer checks its keys.
+  template <class F>
+  ParamDecl& options(std::string name, F field, std::string doc) {
+    bind(name, field, [](const Parameters& p, const std::string& n) { return p.get_options(n); });
+    return spec_.options(std::move(name), std::move(doc));
+  }
+  template <class F>
   ParamDecl& real_vector(std::string name, F field, std::string unit, std::string doc) {
     bind(name, field, [](const Parameters& p, const std::string& n) { return p.get_real_vector(n); });
     return spec_.real_vector(std::move(name), get(defaults_, field), std::move(unit), std::move(doc));
@@ -69,6 +86,13 @@ class BoundSpec {
   // A rule across settings, on the filled struct: the reason it fails, or nothing.
   BoundSpec& rule(std::vector<std::string> keys, std::function<std::optional<std::string>(const T&)> check) {
     spec_.rule(std::move(keys), [this, check = std::move(check)](const Parameters& p) { return check(read(p)); });
+    return *this;
+  }
+
+  // The same, for a rule that also asks which keys the file gives (Parameters::given).
+  BoundSpec& rule(std::vector<std::string> keys,
+                  std::function<std::optional<std::string>(const T&, const Parameters&)> check) {
+    spec_.rule(std::move(keys), [this, check = std::move(check)](const Parameters& p) { return check(read(p), p); });
     return *this;
   }
 

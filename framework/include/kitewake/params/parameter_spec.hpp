@@ -75,6 +75,11 @@ struct KITEWAKE_API ParamDecl {
   // selects a plugin's); otherwise the default stands.
   std::string when_key;
   std::vector<std::string> when_values;
+  // Meaningful only when the enumeration `only_key` has one of `only_values`:
+  // the key of one mode given in another is an error (the mode selects a
+  // sub-spec), not silently ignored.
+  std::string only_key;
+  std::vector<std::string> only_values;
   // A string that names a file relative to the file it is written in: the
   // loader stores it absolute, so every consumer (and a scenario derived and
   // written elsewhere: a sweep case, a replay) finds the same file.
@@ -97,6 +102,10 @@ struct KITEWAKE_API ParamDecl {
   ParamDecl& relative_to_file() { file_path = true; return *this; }
   ParamDecl& required_when(std::string key, std::vector<std::string> values) {
     when_key = std::move(key), when_values = std::move(values);
+    return *this;
+  }
+  ParamDecl& only_when(std::string key, std::vector<std::string> values) {
+    only_key = std::move(key), only_values = std::move(values);
     return *this;
   }
 };
