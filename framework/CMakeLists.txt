@@ -41,6 +41,7 @@ add_library(kitewake_framework SHARED
   src/commands/command_table.cpp
   src/commands/homotopy_schedule.cpp
   src/commands/optimize.cpp
+  src/commands/optimize_warm_start.cpp
   src/commands/optimize_outputs.cpp
   src/commands/optimize_replay.cpp
   src/commands/run_summary.cpp

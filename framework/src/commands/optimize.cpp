@@ -20,6 +20,7 @@
 #include "optimize_replay.hpp"
 #include "homotopy_schedule.hpp"
 #include "optimize_outputs.hpp"
+#include "optimize_warm_start.hpp"
 #include "run_summary.hpp"
 
 namespace fs = std::filesystem;
@@ -125,93 +126,6 @@ ParameterSpec optimize_spec() { return binding().spec(); }
 OptimizeSettings read_optimize_settings(const Parameters& section) { return binding().read(section); }
 
 namespace {
-
-// Values for `nlp`'s variables from (names, values); missing ones keep their
-// initial value. Returns the count of missing ones.
-int by_name(const std::vector<std::string>& names, const std::vector<double>& values, const BlockNlp& nlp,
-            std::vector<double>& x, std::string* first_missing = nullptr) {
-  std::unordered_map<std::string, double> map;
-  for (std::size_t i = 0; i < names.size(); ++i) map[names[i]] = values[i];
-  x.clear();
-  int missing = 0;
-  for (const auto& v : nlp.variables()) {
-    const auto it = map.find(v.name);
-    if (it == map.end()) {
-      if (missing++ == 0 && first_missing) *first_missing = v.name;
-      x.push_back(v.initial);
-    } else {
-      x.push_back(it->second);
-    }
-  }
-  return missing;
-}
-
-std::vector<std::string> names_of(const BlockNlp& nlp) {
-  std::vector<std::string> n;
-  for (const auto& v : nlp.variables()) n.push_back(v.name);
-  return n;
-}
-
-struct WarmStartFile {
-  std::vector<double> x;
-  double objective_reference = 0;
-  int missing = 0;  // variables of this problem not in the file
-  bool has_multipliers = false;
-  NlpWarmStart warm;  // scaled for `nlp`
-};
-
-WarmStartFile read_warm_start(const fs::path& file, const BlockNlp& nlp) {
-  // A solution is one compact JSON line: no line limit.
-  const std::string text = read_input_file(file, "optimize.warm_start", {kMaxInputFileBytes, 0});
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const std::exception& e) {
-    throw InputError("optimize.warm_start: " + file.string() + " is not JSON: " + e.what());
-  }
-  if (!j.contains("names") || !j.contains("values") || j["names"].size() != j["values"].size())
-    throw InputError("optimize.warm_start: " + file.string() + " is not a kitewake solution file");
-  std::vector<std::string> names;
-  std::vector<double> values;
-  for (std::size_t i = 0; i < j["names"].size(); ++i)
-    names.push_back(j["names"][i].get<std::string>()), values.push_back(j["values"][i].get<double>());
-  std::vector<double> x;
-  std::string first_missing;
-  const int missing = by_name(names, values, nlp, x, &first_missing);
-  if (missing == static_cast<int>(nlp.variables().size()))
-    throw InputError("optimize.warm_start: " + file.string() + " shares no variable with this problem");
-  if (missing > 0)
-    fmt::print("warm start: {} variables not in {} (first: {}); those keep the guess\n", missing, file.string(),
-               first_missing);
-  WarmStartFile w;
-  w.missing = missing;
-  w.x = std::move(x);
-  w.objective_reference = j.value("objective_reference", 0.0);
-  if (missing == 0 && j.contains("lambda") && j.contains("constraint_names")) {
-    std::unordered_map<std::string, double> lam;
-    for (std::size_t k = 0; k < j["lambda"].size(); ++k) lam[j["constraint_names"][k].get<std::string>()] = j["lambda"][k].get<double>();
-    const auto& C = nlp.constraints_info();
-    const auto& V = nlp.variables();
-    bool all = C.size() == lam.size();
-    for (std::size_t k = 0; k < C.size() && all; ++k) {
-      const auto it = lam.find(C[k].name);
-      if (it == lam.end()) all = false;
-      else w.warm.lambda.push_back(it->second * C[k].scale);
-    }
-    if (all && j["z_lower"].size() == V.size()) {
-      for (std::size_t i = 0; i < V.size(); ++i)
-        w.warm.z_lower.push_back(j["z_lower"][i].get<double>() * V[i].scale),
-            w.warm.z_upper.push_back(j["z_upper"][i].get<double>() * V[i].scale);
-      w.has_multipliers = true;
-      w.warm.barrier = 1e-6;
-    }
-  }
-  return w;
-}
-
-}  // namespace
-
-namespace {
 // The transcription names a bad setting as "optimize.KEY: ..."; the key's
 // place in the file goes in front (the section's, for a default).
 std::string located(const Scenario& sc, const ComponentConfig& section, const std::string& what) {
@@ -226,17 +140,28 @@ std::string located(const Scenario& sc, const ComponentConfig& section, const st
 }
 }  // namespace
 
-void run_optimize(const Scenario& sc, const fs::path& out, Stage stage) {
-  const auto& section = sc.root.get_component("optimize");
-  if (!section.parameters) throw InputError(sc.file.string() + ": no 'optimize:' section");
-  const Parameters& p = *section.parameters;
+namespace {
+
+// Plan: the components and the NLPs of a run. The steps without wake run on
+// the (much smaller) no-induction NLP; its solution carries over to the wake
+// NLP by variable name.
+struct OptimizeProblem {
+  OptimizeSettings settings;
+  std::shared_ptr<const KiteDynamics> model;
+  std::shared_ptr<NlpBackend> solver;
+  std::unique_ptr<PeriodicOcp> ni, full;  // full: with the wake (null without induction)
+  PeriodicOcp& final_ocp() const { return full ? *full : *ni; }
+};
+
+OptimizeProblem plan_problem(const Scenario& sc, const ComponentConfig& section, Stage stage) {
+  OptimizeProblem pr;
   if (!sc.has("dynamics")) throw InputError(located(sc, section, "optimize needs a `dynamics:` component"));
   if (!sc.has("solver")) throw InputError(located(sc, section, "optimize needs a `solver:` component (ipopt or nlopt)"));
-  auto model = sc.registry->create_as<KiteDynamics>(sc.root.get_component("dynamics"), ComponentKind::dynamics,
-                                                    "kite dynamics");
-  auto solver = sc.registry->create_as<NlpBackend>(sc.root.get_component("solver"), ComponentKind::solver, "NLP backend");
-  const OptimizeSettings settings = read_optimize_settings(p);
-  const OcpSettings& s = settings.ocp;
+  pr.model = sc.registry->create_as<KiteDynamics>(sc.root.get_component("dynamics"), ComponentKind::dynamics,
+                                                  "kite dynamics");
+  pr.solver = sc.registry->create_as<NlpBackend>(sc.root.get_component("solver"), ComponentKind::solver, "NLP backend");
+  pr.settings = read_optimize_settings(*section.parameters);
+  const OcpSettings& s = pr.settings.ocp;
   std::shared_ptr<const ElementWakeModel> wake;
   std::shared_ptr<const ConvectionLaw> conv;
   if (s.induction) {
@@ -248,190 +173,220 @@ void run_optimize(const Scenario& sc, const fs::path& out, Stage stage) {
     conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
                                                  "convection law");
   }
-
-  const auto t0 = std::chrono::steady_clock::now();
   auto build = [&](bool induction) {
     OcpSettings si = s;
     si.induction = induction;
     const auto b0 = std::chrono::steady_clock::now();
     std::unique_ptr<PeriodicOcp> o;
     try {
-      o = std::make_unique<PeriodicOcp>(model, induction ? wake : nullptr, induction ? conv : nullptr, si);
+      o = std::make_unique<PeriodicOcp>(pr.model, induction ? wake : nullptr, induction ? conv : nullptr, si);
     } catch (const InputError& e) {
       throw InputError(located(sc, section, e.what()));
     }
     const double bs = std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();
     if (stage == Stage::run)
       fmt::print("NLP ({}): {} variables, {} constraints, {} Jacobian and {} Hessian nonzeros, {} wake blocks ({:.2f} s)\n",
-               induction ? "with wake" : "no induction", o->nlp().num_variables(), o->nlp().num_constraints(),
-               o->nlp().jacobian_pattern().nnz(), o->nlp().hessian_pattern().nnz(), o->wake_blocks(), bs);
+                 induction ? "with wake" : "no induction", o->nlp().num_variables(), o->nlp().num_constraints(),
+                 o->nlp().jacobian_pattern().nnz(), o->nlp().hessian_pattern().nnz(), o->wake_blocks(), bs);
     return o;
   };
-  // The steps without wake run on the (much smaller) no-induction NLP; its
-  // solution carries over to the wake NLP by variable name.
-  std::unique_ptr<PeriodicOcp> ni = build(false);
-  std::unique_ptr<PeriodicOcp> full = s.induction ? build(true) : nullptr;
-  const std::string& warm_file = settings.warm_start;
-  const fs::path warm_path = warm_file;  // absolute: the loader resolves it against the scenario file
+  pr.ni = build(false);
+  if (s.induction) pr.full = build(true);
+  return pr;
+}
+
+// Run: the iterate and the solver's multipliers carried from step to step.
+class HomotopyRun {
+ public:
+  HomotopyRun(const Scenario& sc, OptimizeProblem& pr, fs::path out)
+      : sc_(sc), pr_(pr), out_(std::move(out)), x_(pr.ni->initial()) {
+    for (const auto& u : pr.model->layout().controls) has_fictitious_ = has_fictitious_ || u.homotopy;
+  }
+
+  // The warm start of optimize.warm_start; false if it was not used (with
+  // the fallback: the file does not fit, or its solve failed).
+  bool warm_start(const fs::path& file);
+  // The homotopy (homotopy_schedule.hpp): each step's changes, in order, then its solve.
+  void run_schedule();
+  void report() const {
+    write_outputs(out_, pr_.final_ocp(), x_, steps_, elapsed(), "solved", warm_report_);
+    if (!write_replay(out_, sc_, pr_.final_ocp(), pr_.final_ocp().trajectory(x_), pr_.settings.ocp.induction))
+      fmt::print("no replay.yaml: role reversal on a model without a control symmetry\n");
+  }
+  // With optimize.hold_period_for_wake, T is held in the wake steps.
+  void hold_period_if_asked() {
+    if (pr_.full && pr_.settings.ocp.induction && pr_.settings.hold_period_for_wake)
+      pr_.full->fix_period(true, pr_.full->nlp().variables()[pr_.full->period_index()].initial);
+  }
+
+ private:
+  OcpWeights weights(double power, double tracking, double fictitious, double induction) const {
+    return OcpWeights{power, tracking, fictitious, pr_.settings.regularization, induction,
+                      pr_.settings.design_regularization};
+  }
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  void solve(PeriodicOcp& ocp, const std::string& name);
+  void enter_wake_nlp();
+
+  const Scenario& sc_;
+  OptimizeProblem& pr_;
+  fs::path out_;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+  std::vector<double> x_;
+  std::vector<StepReport> steps_;
+  std::optional<RunWarmStart> warm_report_;  // summary.json's warm_start
+  NlpWarmStart warm_;
+  bool have_warm_ = false, has_fictitious_ = false;
+};
+
+void HomotopyRun::solve(PeriodicOcp& ocp, const std::string& name) {
+  ocp.set_initial(x_);
+  fmt::print("---- homotopy step: {} ----\n", name);
+  ocp.nlp().reset_timing();
+  const auto w0 = std::chrono::steady_clock::now();
+  NlpResult r = pr_.solver->solve(ocp.nlp(), have_warm_ ? &warm_ : nullptr);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  if (!r.x.empty()) x_ = ocp.nlp().to_si(r.x);
+  warm_.lambda = r.lambda, warm_.z_lower = r.z_lower, warm_.z_upper = r.z_upper;
+  warm_.barrier = &ocp == pr_.full.get() ? pr_.settings.wake_barrier : 0.0;
+  have_warm_ = !r.lambda.empty();
+  fmt::print("step {}: {} ({}), {} iterations, {:.2f} s CPU, {:.2f} s wall\n", name, to_string(r.status),
+             r.solver_status, r.iterations, r.cpu_seconds, wall);
+  steps_.push_back({name, r, wall, &ocp == &pr_.final_ocp(), ocp.nlp().timing()});
+  const auto& t = steps_.back().timing;
+  fmt::print("  wall: Hessian {:.2f} s ({} evaluations), Jacobian {:.2f} s, constraints and objective {:.2f} s, "
+             "linear solver {}, other {:.2f} s\n",
+             t.hessian.seconds, t.hessian.calls, t.jacobian.seconds,
+             t.constraints.seconds + t.objective.seconds + t.gradient.seconds,
+             r.linear_solver_seconds >= 0 ? fmt::format("{:.2f} s", r.linear_solver_seconds) : std::string("?"),
+             std::max(0.0, wall - t.total() - std::max(0.0, r.linear_solver_seconds)));
+  std::fflush(stdout);
+  if (!converged(r.status)) {
+    write_outputs(out_, ocp, x_, steps_, elapsed(), to_string(r.status), warm_report_);
+    throw RunError(fmt::format("optimize: homotopy step '{}' did not converge ({}: {}){}; the last iterate is in {}",
+                               name, to_string(r.status), r.solver_status,
+                               ocp.nlp().last_error.empty() ? "" : " - " + ocp.nlp().last_error, out_.string()));
+  }
+}
+
+// Onto the wake NLP by name: variables, bound multipliers, row scales and
+// constraint multipliers of the rows both have; the wake's own rows are
+// scaled at the carried-over point and start with zero multipliers.
+void HomotopyRun::enter_wake_nlp() {
+  PeriodicOcp& ni = *pr_.ni;
+  PeriodicOcp& full = *pr_.full;
+  std::vector<double> xf, zl, zu;
+  const auto vn = names_of(ni.nlp());
+  by_name(vn, x_, full.nlp(), xf);
+  x_ = std::move(xf);
+  full.set_initial(x_);
+  // The wake rows are velocities (m/s), the dynamics rows forces (up to
+  // 1e7 N): every row is scaled to a largest Jacobian entry of 1 here, or
+  // the solver chases force residuals at round-off. Multipliers follow:
+  // lambda_scaled = lambda_SI * scale.
+  full.nlp().autoscale_rows(x_);
+  std::unordered_map<std::string, int> row;
+  const auto& nc = ni.nlp().constraints_info();
+  for (std::size_t r = 0; r < nc.size(); ++r) row[nc[r].name] = static_cast<int>(r);
+  auto& fc = full.nlp().constraints_info();
+  std::vector<double> lam(fc.size(), 0.0);
+  for (std::size_t r = 0; r < fc.size(); ++r)
+    if (auto it = row.find(fc[r].name); it != row.end() && have_warm_)
+      lam[r] = warm_.lambda[it->second] * fc[r].scale / nc[it->second].scale;
+  if (!have_warm_) return;
+  std::vector<double> zl0 = warm_.z_lower, zu0 = warm_.z_upper;
+  by_name(vn, zl0, full.nlp(), zl);
+  by_name(vn, zu0, full.nlp(), zu);
+  const auto& fv = full.nlp().variables();
+  for (std::size_t i = 0; i < fv.size(); ++i)
+    if (std::find(vn.begin(), vn.end(), fv[i].name) == vn.end()) zl[i] = zu[i] = 0.0;
+  warm_.lambda = lam, warm_.z_lower = zl, warm_.z_upper = zu;
+  warm_.barrier = pr_.settings.wake_barrier;
+}
+
+bool HomotopyRun::warm_start(const fs::path& wf) {
+  const bool fallback = pr_.settings.warm_start_fallback;
+  warm_report_ = RunWarmStart{wf.string(), std::nullopt, ""};
+  PeriodicOcp& o = pr_.final_ocp();
+  if (pr_.full) o.nlp().autoscale_rows(read_warm_start(wf, o.nlp()).x);  // the wake rows, as in the homotopy
+  auto w = read_warm_start(wf, o.nlp());
+  if (fallback && (w.missing > 0 || !w.has_multipliers)) {
+    warm_report_->used = false;
+    warm_report_->note = w.missing > 0 ? fmt::format("{} variables of this problem are not in it", w.missing)
+                                       : std::string("its rows differ from this problem's (no multipliers for them)");
+    fmt::print("warm start from {} not used ({}); running the homotopy\n", wf.string(), warm_report_->note);
+    return false;
+  }
+  const std::vector<double> guess = x_;
+  x_ = std::move(w.x);
+  o.set_homotopy_controls_free(false);
+  o.fix_period(false, 0);
+  o.weights() = weights(1, 0, 0, 1);
+  if (!w.has_multipliers) o.lift_wake(x_);
+  if (w.objective_reference > 0) o.set_objective_reference_value(w.objective_reference);
+  else o.set_objective_reference(x_);
+  if (w.has_multipliers) {
+    warm_ = std::move(w.warm);
+    have_warm_ = true;
+  }
+  try {
+    solve(o, "warm_start");
+    warm_report_->used = true;
+    return true;
+  } catch (const RunError& e) {
+    if (!fallback) throw;
+    warm_report_->used = false;
+    warm_report_->note = "its solve failed; the homotopy ran instead";
+    fmt::print("warm start failed ({}); running the homotopy\n", e.what());
+    x_ = guess;
+    have_warm_ = false;
+    hold_period_if_asked();
+    return false;
+  }
+}
+
+void HomotopyRun::run_schedule() {
+  pr_.ni->set_objective_reference(x_);
+  for (const HomotopyStep& step : homotopy_schedule(pr_.settings, has_fictitious_)) {
+    if (step.enter_wake_nlp) enter_wake_nlp();
+    PeriodicOcp& ocp = step.wake_nlp ? *pr_.full : *pr_.ni;
+    if (step.homotopy_controls_free) ocp.set_homotopy_controls_free(*step.homotopy_controls_free);
+    if (step.period_fixed) {
+      if (*step.period_fixed) ocp.fix_period(true, ocp.nlp().variables()[ocp.period_index()].initial);
+      else ocp.fix_period(false, 0);
+    }
+    if (step.new_objective_reference) ocp.set_objective_reference(x_);
+    if (step.weights) {
+      const HomotopyWeights& w = *step.weights;
+      ocp.weights() = weights(w.power, w.tracking, w.fictitious, w.induction);
+    }
+    if (step.lift_wake) ocp.lift_wake(x_);
+    if (!step.solve) continue;
+    if (step.lift_wake)
+      fmt::print("induction factor {:g}: largest induced velocity at a wing {:.3g} m/s\n", step.weights->induction,
+                 ocp.max_induced_velocity(x_));
+    solve(ocp, step.name);
+  }
+}
+
+}  // namespace
+
+// Plan (components, NLPs, the warm-start file), run (warm start or the
+// homotopy), report (outputs and replay).
+void run_optimize(const Scenario& sc, const fs::path& out, Stage stage) {
+  const auto& section = sc.root.get_component("optimize");
+  if (!section.parameters) throw InputError(sc.file.string() + ": no 'optimize:' section");
+  OptimizeProblem pr = plan_problem(sc, section, stage);
+  const fs::path warm_file = pr.settings.warm_start;  // absolute: the loader resolves it against the scenario file
   if (stage == Stage::check) {
-    if (!warm_file.empty()) read_warm_start(warm_path, full ? full->nlp() : ni->nlp());
+    if (!warm_file.empty()) read_warm_start(warm_file, pr.final_ocp().nlp());
     return;
   }
   fs::create_directories(out);
-
-  const bool has_fictitious = [&] {
-    for (const auto& u : model->layout().controls)
-      if (u.homotopy) return true;
-    return false;
-  }();
-  const double reg = settings.regularization;
-  const double design_reg = settings.design_regularization;
-  auto weights = [&](double power, double tracking, double fictitious, double induction) {
-    return OcpWeights{power, tracking, fictitious, reg, induction, design_reg};
-  };
-  std::vector<double> x = ni->initial();
-  std::vector<StepReport> steps;
-  std::optional<RunWarmStart> warm_report;  // summary.json's warm_start
-  NlpWarmStart warm;
-  bool have_warm = false;
-  const double wake_barrier = settings.wake_barrier;
-  PeriodicOcp* final_ocp = full ? full.get() : ni.get();
-  auto solve = [&](PeriodicOcp& ocp, const std::string& name) {
-    ocp.set_initial(x);
-    fmt::print("---- homotopy step: {} ----\n", name);
-    ocp.nlp().reset_timing();
-    const auto w0 = std::chrono::steady_clock::now();
-    NlpResult r = solver->solve(ocp.nlp(), have_warm ? &warm : nullptr);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-    if (!r.x.empty()) x = ocp.nlp().to_si(r.x);
-    warm.lambda = r.lambda, warm.z_lower = r.z_lower, warm.z_upper = r.z_upper;
-    warm.barrier = &ocp == full.get() ? wake_barrier : 0.0;
-    have_warm = !r.lambda.empty();
-    fmt::print("step {}: {} ({}), {} iterations, {:.2f} s CPU, {:.2f} s wall\n", name, to_string(r.status),
-               r.solver_status, r.iterations, r.cpu_seconds, wall);
-    steps.push_back({name, r, wall, &ocp == final_ocp, ocp.nlp().timing()});
-    const auto& t = steps.back().timing;
-    fmt::print("  wall: Hessian {:.2f} s ({} evaluations), Jacobian {:.2f} s, constraints and objective {:.2f} s, "
-               "linear solver {}, other {:.2f} s\n",
-               t.hessian.seconds, t.hessian.calls, t.jacobian.seconds,
-               t.constraints.seconds + t.objective.seconds + t.gradient.seconds,
-               r.linear_solver_seconds >= 0 ? fmt::format("{:.2f} s", r.linear_solver_seconds) : std::string("?"),
-               std::max(0.0, wall - t.total() - std::max(0.0, r.linear_solver_seconds)));
-    std::fflush(stdout);
-    if (!converged(r.status)) {
-      const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      write_outputs(out, ocp, x, steps, total, to_string(r.status), warm_report);
-      throw RunError(fmt::format("optimize: homotopy step '{}' did not converge ({}: {}){}; the last iterate is in {}",
-                                 name, to_string(r.status), r.solver_status,
-                                 ocp.nlp().last_error.empty() ? "" : " - " + ocp.nlp().last_error, out.string()));
-    }
-  };
-  // Onto the wake NLP by name: variables, bound multipliers, row scales and
-  // constraint multipliers of the rows both have; the wake's own rows are
-  // scaled at the carried-over point and start with zero multipliers.
-  auto to_full = [&] {
-    std::vector<double> xf, zl, zu;
-    const auto vn = names_of(ni->nlp());
-    by_name(vn, x, full->nlp(), xf);
-    x = std::move(xf);
-    full->set_initial(x);
-    // The wake rows are velocities (m/s), the dynamics rows forces (up to
-    // 1e7 N): every row is scaled to a largest Jacobian entry of 1 here, or
-    // the solver chases force residuals at round-off. Multipliers follow:
-    // lambda_scaled = lambda_SI * scale.
-    full->nlp().autoscale_rows(x);
-    std::unordered_map<std::string, int> row;
-    const auto& nc = ni->nlp().constraints_info();
-    for (std::size_t r = 0; r < nc.size(); ++r) row[nc[r].name] = static_cast<int>(r);
-    auto& fc = full->nlp().constraints_info();
-    std::vector<double> lam(fc.size(), 0.0);
-    for (std::size_t r = 0; r < fc.size(); ++r)
-      if (auto it = row.find(fc[r].name); it != row.end() && have_warm)
-        lam[r] = warm.lambda[it->second] * fc[r].scale / nc[it->second].scale;
-    if (have_warm) {
-      std::vector<double> zl0 = warm.z_lower, zu0 = warm.z_upper;
-      by_name(vn, zl0, full->nlp(), zl);
-      by_name(vn, zu0, full->nlp(), zu);
-      const auto& fv = full->nlp().variables();
-      for (std::size_t i = 0; i < fv.size(); ++i)
-        if (std::find(vn.begin(), vn.end(), fv[i].name) == vn.end()) zl[i] = zu[i] = 0.0;
-      warm.lambda = lam, warm.z_lower = zl, warm.z_upper = zu;
-      warm.barrier = wake_barrier;
-    }
-  };
-
-  const bool hold_period = s.induction && settings.hold_period_for_wake;
-  if (hold_period && full) full->fix_period(true, full->nlp().variables()[full->period_index()].initial);
-  const bool fallback = settings.warm_start_fallback;
-  bool warm_started = false;
-  if (!warm_file.empty()) {
-    const fs::path& wf = warm_path;
-    warm_report = RunWarmStart{wf.string(), std::nullopt, ""};
-    PeriodicOcp& o = *final_ocp;
-    if (full) o.nlp().autoscale_rows(read_warm_start(wf, o.nlp()).x);  // the wake rows, as in the homotopy
-    auto w = read_warm_start(wf, o.nlp());
-    if (fallback && (w.missing > 0 || !w.has_multipliers)) {
-      warm_report->used = false;
-      warm_report->note = w.missing > 0 ? fmt::format("{} variables of this problem are not in it", w.missing)
-                                          : std::string("its rows differ from this problem's (no multipliers for them)");
-      fmt::print("warm start from {} not used ({}); running the homotopy\n", wf.string(),
-                 warm_report->note);
-    } else {
-      const std::vector<double> guess = x;
-      x = std::move(w.x);
-      o.set_homotopy_controls_free(false);
-      o.fix_period(false, 0);
-      o.weights() = weights(1, 0, 0, 1);
-      if (!w.has_multipliers) o.lift_wake(x);
-      if (w.objective_reference > 0) o.set_objective_reference_value(w.objective_reference);
-      else o.set_objective_reference(x);
-      if (w.has_multipliers) {
-        warm = std::move(w.warm);
-        have_warm = true;
-      }
-      try {
-        solve(o, "warm_start");
-        warm_started = true;
-        warm_report->used = true;
-      } catch (const RunError& e) {
-        if (!fallback) throw;
-        warm_report->used = false;
-        warm_report->note = "its solve failed; the homotopy ran instead";
-        fmt::print("warm start failed ({}); running the homotopy\n", e.what());
-        x = guess;
-        have_warm = false;
-        if (hold_period && full) full->fix_period(true, full->nlp().variables()[full->period_index()].initial);
-      }
-    }
-  }
-  if (!warm_started) {
-    ni->set_objective_reference(x);
-    // The homotopy (homotopy_schedule.hpp): each step's changes, in order, then its solve.
-    for (const HomotopyStep& step : homotopy_schedule(settings, has_fictitious)) {
-      if (step.enter_wake_nlp) to_full();
-      PeriodicOcp& ocp = step.wake_nlp ? *full : *ni;
-      if (step.homotopy_controls_free) ocp.set_homotopy_controls_free(*step.homotopy_controls_free);
-      if (step.period_fixed) {
-        if (*step.period_fixed) ocp.fix_period(true, ocp.nlp().variables()[ocp.period_index()].initial);
-        else ocp.fix_period(false, 0);
-      }
-      if (step.new_objective_reference) ocp.set_objective_reference(x);
-      if (step.weights) {
-        const HomotopyWeights& w = *step.weights;
-        ocp.weights() = weights(w.power, w.tracking, w.fictitious, w.induction);
-      }
-      if (step.lift_wake) ocp.lift_wake(x);
-      if (!step.solve) continue;
-      if (step.lift_wake)
-        fmt::print("induction factor {:g}: largest induced velocity at a wing {:.3g} m/s\n", step.weights->induction,
-                   ocp.max_induced_velocity(x));
-      solve(ocp, step.name);
-    }
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_outputs(out, *final_ocp, x, steps, wall, "solved", warm_report);
-  if (!write_replay(out, sc, *final_ocp, final_ocp->trajectory(x), s.induction))
-    fmt::print("no replay.yaml: role reversal on a model without a control symmetry\n");
+  HomotopyRun run(sc, pr, out);
+  run.hold_period_if_asked();
+  if (warm_file.empty() || !run.warm_start(warm_file)) run.run_schedule();
+  run.report();
 }
 
 }  // namespace kitewake
