@@ -103,17 +103,21 @@ struct Shedding {
   }
 };
 
+// x = (C_L, kappa_0) at paper T's equilibrium, or (C_L, kappa_0, lambda) at
+// an orbit's own wing speed ratio.
 struct SteadyFn {
   const SteadyWakeModel* model;
+  double parasitic_drag = 0.01;
   template <class S>
   std::vector<S> operator()(std::span<const S> x) const {
     SteadyOperatingPoint<S> op;
     op.lift_coefficient = x[0];
     op.inverse_turning_ratio = x[1];
     op.aspect_ratio = 10;
-    op.parasitic_drag = 0.01;
+    op.parasitic_drag = parasitic_drag;
+    if (x.size() > 2) op.wing_speed_ratio = x[2];
     const auto r = model->steady_induction(op);
-    return {r.axial_induction, r.radial_induction, r.glide_ratio, r.torsional_parameter};
+    return {r.axial_induction, r.radial_induction, r.glide_ratio, r.torsional_parameter, r.near_axial_induction};
   }
 };
 
@@ -170,6 +174,37 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
         for (int k = 0; k < 6; ++k) {
           const std::vector<double> x{0.5 + u(g), 0.05 + 0.25 * u(g)};
           expect_ok(check_derivatives(SteadyFn{m}, x), variant + ", operating point " + std::to_string(k));
+          const std::vector<double> xl{x[0], x[1], 2.0 + 4.0 * u(g)};
+          expect_ok(check_derivatives(SteadyFn{m}, xl),
+                    variant + ", operating point " + std::to_string(k) + " at lambda " + std::to_string(xl[2]));
+        }
+      });
+    });
+    // The equilibrium is one orbit among others: given its own wing speed
+    // ratio (lambda = G), a model must predict the equilibrium's induction.
+    // At moderate loading (C_D0 = 0.2, G about 4, a_z about 0.15): for a given
+    // lambda paper T's closure also has a highly loaded root (a_z near 1, the
+    // wake nearly at rest), which a model at a given lambda does not take
+    // (it continues the straight wake, lambda_0 = lambda / (1 - lambda C_L /
+    // (pi AR))), while the equilibrium iteration reaches it when C_D0 is small.
+    add_test(suite, "steady_induction_at_the_equilibrium_speed_ratio_is_the_equilibrium", [r, reg, name] {
+      for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& v) {
+        auto* m = dynamic_cast<const SteadyWakeModel*>(&c);
+        ASSERT_TRUE(m);
+        auto g = rng_for("steady_equilibrium");
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        for (int k = 0; k < 6; ++k) {
+          const std::vector<double> x{0.5 + u(g), 0.05 + 0.25 * u(g)};
+          const SteadyFn f{m, 0.2};
+          const auto eq = f(std::span<const double>(x));
+          const std::vector<double> xl{x[0], x[1], eq[2]};
+          const auto at = f(std::span<const double>(xl));
+          const char* names[5] = {"axial_induction", "radial_induction", "glide_ratio", "torsional_parameter",
+                                  "near_axial_induction"};
+          for (int i = 0; i < 5; ++i)
+            EXPECT_NEAR(at[i], eq[i], 1e-9 * std::max(1.0, std::abs(eq[i])))
+                << v.label << ": " << names[i] << " at C_L " << x[0] << ", kappa_0 " << x[1] << ", lambda = G = "
+                << eq[2];
         }
       });
     });

@@ -23,9 +23,12 @@ class GaunaaSteady final : public SteadyWakeModelT<GaunaaSteady> {
   }
   template <class S>
   SteadyInduction<S> induction(const SteadyOperatingPoint<S>& op) const {
-    const auto r = kernels::trevisi::gaunaa_model(op.lift_coefficient, op.inverse_turning_ratio, op.aspect_ratio,
-                                                  op.parasitic_drag, opt_);
-    return {r.a_z, r.a_r, r.glide_ratio, r.lambda0};
+    namespace t = kernels::trevisi;
+    const S& cl = op.lift_coefficient;
+    const auto r = value_of(op.wing_speed_ratio) > 0
+                       ? t::gaunaa_at_speed_ratio(cl, op.inverse_turning_ratio, op.aspect_ratio, op.wing_speed_ratio)
+                       : t::gaunaa_model(cl, op.inverse_turning_ratio, op.aspect_ratio, op.parasitic_drag, opt_);
+    return {r.a_z, r.a_r, r.glide_ratio, r.lambda0, r.glide_ratio * cl / (t::pi * op.aspect_ratio)};
   }
 
  private:

@@ -32,11 +32,15 @@ class TrevisiSteady final : public SteadyWakeModelT<TrevisiSteady> {
   template <class S>
   SteadyInduction<S> induction(const SteadyOperatingPoint<S>& op) const {
     namespace t = kernels::trevisi;
-    const auto r = implicit_ ? t::implicit_closure(op.lift_coefficient, op.inverse_turning_ratio, op.aspect_ratio,
-                                                   op.parasitic_drag, exact_, opt_)
-                             : t::explicit_closure(op.lift_coefficient, op.inverse_turning_ratio, op.aspect_ratio,
-                                                   op.parasitic_drag, exact_);
-    return {r.a_z, r.a_r, r.glide_ratio, r.lambda0};
+    const S& cl = op.lift_coefficient;
+    const S& k0 = op.inverse_turning_ratio;
+    t::SteadyResult<S> r;
+    if (value_of(op.wing_speed_ratio) > 0)
+      r = t::closure_at_speed_ratio(cl, k0, op.aspect_ratio, op.wing_speed_ratio, exact_, implicit_, opt_);
+    else
+      r = implicit_ ? t::implicit_closure(cl, k0, op.aspect_ratio, op.parasitic_drag, exact_, opt_)
+                    : t::explicit_closure(cl, k0, op.aspect_ratio, op.parasitic_drag, exact_);
+    return {r.a_z, r.a_r, r.glide_ratio, r.lambda0, r.glide_ratio * cl / (t::pi * op.aspect_ratio)};
   }
 
  private:

@@ -22,12 +22,14 @@ class StraightWing final : public SteadyWakeModelT<StraightWing> {
   SteadyInduction<S> induction(const SteadyOperatingPoint<S>& op) const {
     const S cl = op.lift_coefficient;
     const S near = cl / (std::numbers::pi * op.aspect_ratio);
-    const S g = 1.0 / (op.parasitic_drag / cl + near);
+    // The orbit's lambda, or the equilibrium's G.
+    const S g = value_of(op.wing_speed_ratio) > 0 ? op.wing_speed_ratio : S(1.0 / (op.parasitic_drag / cl + near));
     SteadyInduction<S> r;
     r.glide_ratio = g;
     r.torsional_parameter = g;
-    r.axial_induction = near * g / (1.0 + near * g);
+    r.axial_induction = near * g;  // all of it near wake
     r.radial_induction = S(0.0);
+    r.near_axial_induction = near * g;
     return r;
   }
 };

@@ -159,3 +159,45 @@ TEST(TrevisiClosures, AppendixBImplicitBelowGaunaa) {
           EXPECT_LT(implicit_closure(cl, k, ar, cd0, false).glide_ratio, gaunaa_model(cl, k, ar, cd0).glide_ratio)
               << "AR " << ar << " kappa0 " << k << " CD0 " << cd0 << " CL " << cl;
 }
+
+// At a given wing speed ratio (an orbit with its own force balance): the
+// equilibrium is the special case lambda = G (identity), the straight wake
+// the limit kappa_0 -> 0 (closed form), and the fixed point satisfies Eq. 45/51.
+TEST(TrevisiAtSpeedRatio, EquilibriumIsTheCaseLambdaEqualsG) {
+  const double ar = 20, cd0 = 0.1;  // paper T Fig. B1's case
+  for (double cl : {0.5, 1.0, 1.5})
+    for (double k0 : {0.05, 0.15, 0.3}) {
+      for (bool implicit : {false, true})
+        for (bool exact : {false, true}) {
+          const auto eq = implicit ? implicit_closure(cl, k0, ar, cd0, exact) : explicit_closure(cl, k0, ar, cd0, exact);
+          const auto at = closure_at_speed_ratio(cl, k0, ar, eq.glide_ratio, exact, implicit);
+          EXPECT_NEAR(at.lambda0, eq.lambda0, 1e-9 * eq.lambda0) << cl << " " << k0 << " " << implicit << exact;
+          EXPECT_NEAR(at.a_z, eq.a_z, 1e-11) << cl << " " << k0;
+          EXPECT_NEAR(at.a_r, eq.a_r, 1e-11) << cl << " " << k0;
+        }
+      const auto g = gaunaa_model(cl, k0, ar, cd0);
+      const auto ga = gaunaa_at_speed_ratio(cl, k0, ar, g.glide_ratio);
+      EXPECT_NEAR(ga.a_z, g.a_z, 1e-11);
+      EXPECT_NEAR(ga.lambda0, g.lambda0, 1e-9 * g.lambda0);
+      const auto m = momentum_model(cl, k0, ar, cd0);
+      const auto ma = momentum_at_speed_ratio(cl, k0, ar, m.glide_ratio);
+      EXPECT_NEAR(ma.a_z, m.a_z, 1e-12);
+      EXPECT_NEAR(ma.lambda0, m.lambda0, 1e-9 * m.lambda0);
+    }
+}
+
+TEST(TrevisiAtSpeedRatio, StraightWakeLimitAndFixedPoint) {
+  const double ar = 10, cl = 1.0, lambda = 5.0, c = cl / (pi * ar);
+  // kappa_0 -> 0: no far wake, a_z = lambda c, lambda_0 = lambda / (1 - lambda c).
+  const auto s = closure_at_speed_ratio(cl, 1e-6, ar, lambda, false, false);
+  EXPECT_NEAR(s.a_z, lambda * c, 1e-8);
+  EXPECT_NEAR(s.lambda0, lambda / (1 - lambda * c), 1e-6);
+  // kappa_0 = 0.2: the implicit root satisfies Eq. 51 with Eq. 46 and 52.
+  const auto r = closure_at_speed_ratio(cl, 0.2, ar, lambda, false, true);
+  const double az = lambda * c * (1 + far_axial_factor(0.2, r.lambda0, false));
+  const double arad = lambda * c * far_radial_factor(0.2, r.lambda0, false);
+  EXPECT_NEAR(r.lambda0, lambda / std::sqrt((1 - az) * (1 - az) + arad * arad), 1e-11 * r.lambda0);
+  EXPECT_GT(r.a_z, lambda * c);  // the far wake adds to the near wake's downwash
+  EXPECT_THROW(closure_at_speed_ratio(cl, 0.2, ar, -1.0, false, true), RunError);
+  EXPECT_THROW(momentum_at_speed_ratio(cl, 0.9, ar, 40.0), RunError);  // kappa_0 c lambda^2 >= 1
+}

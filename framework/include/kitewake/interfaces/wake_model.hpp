@@ -119,21 +119,33 @@ class ElementWakeModelT : public ElementWakeModel {
 };
 
 // The operating point of a wing on a steady circular orbit (paper T).
+// Two kinds: paper T's steady equilibrium (wing_speed_ratio 0: lambda = G
+// from the force balance with C_D0), or an orbit with its own force balance,
+// a simulated or optimized one, that gives its lambda = u_0 / v_r (then
+// parasitic_drag is not used): the wake follows from the kinematics.
 template <class S>
 struct SteadyOperatingPoint {
   S lift_coefficient{};       // C_L
   S inverse_turning_ratio{};  // kappa_0 = (b/2) / R_0 (paper T Eq. 22)
   double aspect_ratio = 0;    // AR
-  double parasitic_drag = 0;  // C_D0
+  double parasitic_drag = 0;  // C_D0 (equilibrium only)
+  S wing_speed_ratio{};       // lambda = u_0 / v_r of the orbit; 0: paper T's equilibrium
 };
 
-// The induction a steady model predicts at the wing.
+// The induction a steady model predicts at the wing, positive against the
+// wind (axial) and outwards (radial), over the wind speed along the axis.
 template <class S>
 struct SteadyInduction {
-  S axial_induction{};      // a_z: axial induced velocity / wind speed
-  S radial_induction{};     // a_r: radial induced velocity / wind speed
-  S glide_ratio{};          // G (paper T Eq. 42, 43)
+  S axial_induction{};      // a_z: near plus far wake (paper T Eq. 46)
+  S radial_induction{};     // a_r: radial induced velocity / wind speed (far wake only)
+  S glide_ratio{};          // G (paper T Eq. 42, 43); lambda for a given wing speed ratio
   S torsional_parameter{};  // lambda_0 (paper T Eq. 6)
+  // The part of a_z from the near wake, lambda C_L / (pi AR): the downwash of
+  // the straight wing, whose induced drag a 3D polar (C_D = C_D0 + C_L^2 /
+  // (pi AR e)) already contains. A consumer with such a polar adds only
+  // a_z - near_axial_induction (paper T Sect. 3.4, and Gaunaa et al. on
+  // counting the near wake twice).
+  S near_axial_induction{};
 };
 
 class KITEWAKE_API SteadyWakeModel : public WakeModel {

@@ -16,6 +16,7 @@
 #include <string>
 #include <type_traits>
 
+#include "kitewake/core/error.hpp"
 #include "kitewake/kernels/elliptic.hpp"
 #include "kitewake/kernels/half_ring.hpp"
 
@@ -307,6 +308,90 @@ SteadyResult<S> momentum_model(const S& cl, const S& kappa0, double ar, double c
   r.a_z = r.glide_ratio * c + a;
   r.a_r = S(0.0);
   r.lambda0 = r.glide_ratio / (1.0 - r.a_z);
+  return r;
+}
+
+// ---- at a given wing speed ratio: the orbit's own lambda ------------------
+//
+// The closures above assume the steady equilibrium of paper T (lambda = G,
+// the force balance of Fig. 7a with C_D0). A simulation or an optimization
+// has its own force balance (its dynamics and 3D polar) and so its own
+// lambda = u_0 / v_r; the wake then follows from the kinematics alone: the
+// same equations with G replaced by lambda and no C_D0. At lambda = G of the
+// equilibrium call each gives the equilibrium call's a_z, a_r and lambda_0
+// (tests/unit/trevisi_wake_test.cpp). glide_ratio is lambda.
+
+template <class S>
+void check_speed_ratio(const S& cl, const S& kappa0, double ar, const S& lambda) {
+  check_operating_point(cl, kappa0, ar, 1.0);
+  if (!(value_of(lambda) > 0))
+    throw RunError("steady wake: the wing speed ratio lambda = " + std::to_string(value_of(lambda)) +
+                   " must be positive");
+}
+
+// Paper T's closures at lambda: explicit, lambda_0 = lambda / (1 - a_z)
+// (Eq. 45); implicit, lambda_0 = lambda / sqrt((1 - a_z)^2 + a_r^2) (Eq. 51);
+// a_z and a_r from Eq. 46 and 52 with lambda.
+template <class S>
+SteadyResult<S> closure_at_speed_ratio(const S& cl, const S& kappa0, double ar, const S& lambda, bool exact,
+                                       bool implicit, const ClosureOptions& opt = {}) {
+  using std::sqrt;
+  check_speed_ratio(cl, kappa0, ar, lambda);
+  auto induction = [&](const auto& l0, auto& az, auto& arad) {
+    using D = std::decay_t<decltype(l0)>;
+    const D c = D(cl) / (pi * ar), k(kappa0), lam(lambda);
+    az = lam * c * (1.0 + far_axial_factor(k, l0, exact));
+    arad = lam * c * far_radial_factor(k, l0, exact);
+  };
+  SteadyResult<S> r;
+  r.lambda0 = solve_fixed_point(
+      implicit ? "implicit closure at the orbit's lambda (paper T Eq. 51)"
+               : "explicit closure at the orbit's lambda (paper T Eq. 45)",
+      [&](const auto& l0) {
+        using D = std::decay_t<decltype(l0)>;
+        D az, arad;
+        induction(l0, az, arad);
+        const D axial = 1.0 - az;
+        return D(D(lambda) / (implicit ? sqrt(axial * axial + arad * arad) : axial));
+      },
+      S(lambda / (1.0 - lambda * cl / (pi * ar))), opt, r.iterations, r.residual);
+  induction(r.lambda0, r.a_z, r.a_r);
+  r.glide_ratio = lambda;
+  return r;
+}
+
+// Gaunaa et al.'s far wake at lambda: a_z = lambda (c + far(lambda)).
+template <class S>
+SteadyResult<S> gaunaa_at_speed_ratio(const S& cl, const S& kappa0, double ar, const S& lambda) {
+  check_speed_ratio(cl, kappa0, ar, lambda);
+  const S c = cl / (pi * ar);
+  const S d = 1.0 - 4.0 * lambda * cl / (pi * pi * pi * ar);
+  const S far = c * kappa0 * kappa0 * lambda * lambda / (24.0 * d * d);
+  SteadyResult<S> r;
+  r.glide_ratio = lambda;
+  r.a_z = lambda * (c + far);
+  r.a_r = S(0.0);
+  r.lambda0 = lambda / (1.0 - r.a_z);
+  return r;
+}
+
+// Momentum at lambda: with G = lambda and C_L / C_D,k = lambda / (1 - a),
+// Eq. 54 becomes a (1 - a) = kappa_0 c lambda^2 / 4, the root below 1/2.
+template <class S>
+SteadyResult<S> momentum_at_speed_ratio(const S& cl, const S& kappa0, double ar, const S& lambda) {
+  using std::sqrt;
+  check_speed_ratio(cl, kappa0, ar, lambda);
+  const S c = cl / (pi * ar);
+  const S disc = 1.0 - kappa0 * c * lambda * lambda;
+  if (!(value_of(disc) > 0))
+    throw RunError("momentum model: no solution at lambda = " + std::to_string(value_of(lambda)) +
+                   " (kappa_0 C_L lambda^2 / (pi AR) = " + std::to_string(1 - value_of(disc)) + " >= 1)");
+  const S a = 0.5 * (1.0 - sqrt(disc));
+  SteadyResult<S> r;
+  r.glide_ratio = lambda;
+  r.a_z = lambda * c + a;
+  r.a_r = S(0.0);
+  r.lambda0 = lambda / (1.0 - r.a_z);
   return r;
 }
 
