@@ -41,6 +41,7 @@ add_library(kitewake_framework SHARED
   src/commands/command_table.cpp
   src/commands/homotopy_schedule.cpp
   src/commands/optimize.cpp
+  src/commands/scenario_components.cpp
   src/commands/optimize_warm_start.cpp
   src/commands/optimize_outputs.cpp
   src/commands/optimize_replay.cpp
@@ -66,6 +67,7 @@ add_library(kitewake_framework SHARED
   src/plugin/registry.cpp
   src/sim/dae_integrator.cpp
   src/sim/periodic_wake.cpp
+  src/sim/steady_orbit_wake.cpp
   src/sim/prescribed_trajectory.cpp
   src/sim/wake_marcher.cpp)
 add_library(kitewake::framework ALIAS kitewake_framework)

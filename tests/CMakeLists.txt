@@ -171,7 +171,13 @@ add_test(NAME cli.simulate_dual_kite_circle
 add_test(NAME cli.simulate_field_map
   COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && for f in field.vtk field.png summary.json; do test -s \"$3/$f\" || exit 1; done && grep -q 'DIMENSIONS 41 41 1' \"$3/field.vtk\" && test \"$(wc -l < \"$3/field.csv\")\" -eq 1682 && python3 \"$4/check_finite.py\" \"$3/field.csv\"" _
     ${_kw} ${_ex}/simulate_field_map.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_field ${_it})
-cli_test(simulate_reports_missing_keys 2 "simulate: missing required key 'period' .required when mode is periodic_orbit.*missing required key 'near_wake_cutoff'.*simulate: convection: required in mode periodic_orbit"
+# A steady wake on a prescribed circle (periodic_orbit): the loop's operating
+# point and Gaunaa's far-wake induction against the closed form; we get 1.6e-6
+# (the periodic spline's derivative of 64 samples, in lambda).
+add_test(NAME cli.simulate_steady_wake_on_a_circle
+  COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && test -s \"$3/loads.png\" && python3 \"$4/check_simulate.py\" steady \"$3\" 5e-6" _
+    ${_kw} ${_cfg}/simulate_steady_circle.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_steady ${_it})
+cli_test(simulate_reports_missing_keys 2 "simulate: missing required key 'period' .required when mode is periodic_orbit.*missing required key 'near_wake_cutoff'.*simulate: convection: required for simulate mode periodic_orbit with the element wake .vortex_loop."
   ${_kw} simulate ${_cfg}/simulate_bad.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 # The wake marched from a vortex-free start against the periodic wake over the
 # last of 6.5 periods (we get 0.00102 |u_inf|).
@@ -288,6 +294,21 @@ add_test(NAME cli.optimize_single_kite_hybrid_wake_costs_force
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3/wake\" && sed 's/  induction: true/  induction: false/' \"$2\" > \"$3/ni.yaml\" && \"$1\" optimize \"$3/ni.yaml\" --out \"$3/ni\" && python3 -c \"import json,sys; w=json.load(open(sys.argv[1]))['avg_tether_force_N']; n=json.load(open(sys.argv[2]))['avg_tether_force_N']; print(w, n, (w-n)/n); sys.exit(0 if -0.035 < (w-n)/n < -0.015 else 1)\" \"$3/wake/summary.json\" \"$3/ni/summary.json\"" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/single_kite_hybrid.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite)
 set_tests_properties(cli.optimize_single_kite_hybrid_wake_costs_force PROPERTIES FIXTURES_SETUP optimized_single_kite)
+
+# The steady wake (paper T's Gaunaa far wake at the loop's operating point)
+# costs force against the same kite without induction, and the optimizer
+# widens the loop against it (T from the 4 s bound of NI to about 4.5 s:
+# paper T's trade of radius against induction); we get -7.99 % and 4.52 s.
+add_test(NAME cli.optimize_single_kite_steady_wake_costs_force_and_widens_the_loop
+  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3/steady\" && python3 -c \"import json,sys; w=json.load(open(sys.argv[1])); n=json.load(open(sys.argv[2])); r=(w['avg_tether_force_N']-n['avg_tether_force_N'])/n['avg_tether_force_N']; print(r, w['period_s'], n['period_s']); sys.exit(0 if -0.10 < r < -0.05 and w['period_s'] > n['period_s'] + 0.2 else 1)\" \"$3/steady/summary.json\" \"$3/ni/summary.json\"" _
+    ${_kw} ${PROJECT_SOURCE_DIR}/models/single_kite_trevisi.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite)
+set_tests_properties(cli.optimize_single_kite_steady_wake_costs_force_and_widens_the_loop PROPERTIES FIXTURES_REQUIRED optimized_single_kite)
+# A steady wake where a command needs elements, and a convection law beside
+# a steady wake: check names the key, its line and what the command needs.
+cli_test(check_steady_wake_in_field_map 2 "simulate_steady_field_map.yaml:2:7: wake: 'gaunaa' is a steady wake model .*simulate mode field_map needs an element wake"
+  ${_kw} check ${_cfg}/simulate_steady_field_map.yaml)
+cli_test(check_convection_beside_a_steady_wake 2 "optimize_steady_with_convection.yaml:3:13: convection: not used with the steady wake model 'gaunaa'"
+  ${_kw} check ${_cfg}/optimize_steady_with_convection.yaml)
 
 # The same optimization on one thread and on three (more than the cores of a
 # 2-core machine, a different partition of the blocks) gives bit for bit what

@@ -17,6 +17,7 @@ per wing and wake step, and the largest tether-length drift at most BOUND (m).
 
 Every number read must be finite; a missing file or key fails.
 """
+import csv
 import json
 import math
 import os
@@ -75,11 +76,33 @@ def marching(out_dir, bound, duration):
     return 0 if s["status"] == "ok" and reached and s["elements"] == expected and drift <= bound else 1
 
 
+def steady(out_dir, bound):
+    """The circle of configs/simulate_steady_circle.yaml (R 100 m, T 10 s,
+    wind 12 m/s along the axis, C_L 1, AR 10, S 200 m^2) with Gaunaa's far
+    wake at the orbit's lambda, in closed form (paper T Eq. 53 with G = lambda):
+    the operating point, a_far = lambda c kappa_0^2 lambda^2 / (24 d^2) and
+    the induced velocity -a_far v_r along the axis at every sample."""
+    s = load(out_dir)["steady_wake"]
+    span, radius, wind = math.sqrt(200 * 10), 100.0, 12.0
+    kappa0, lam, c = span / 2 / radius, 2 * math.pi * radius / 10 / wind, 1 / (math.pi * 10)
+    d = 1 - 4 * lam / (math.pi ** 3 * 10)
+    far = lam * c * kappa0 ** 2 * lam ** 2 / (24 * d * d)
+    expected = {"kappa0": kappa0, "wing_speed_ratio": lam, "radius_m": radius, "wind_along_axis_mps": wind,
+                "near_axial_induction": lam * c, "far_axial_induction": far}
+    worst = max(abs(finite(k, s[k]) - v) / abs(v) for k, v in expected.items())
+    with open(f"{out_dir}/timeseries.csv") as f:
+        rows = list(csv.DictReader(f))
+    worst_u = max(abs(float(r["u_x_1"]) + far * wind) / (far * wind) for r in rows)
+    print(f"steady wake on the circle: largest relative error {worst:.3g} (operating point and a_far), "
+          f"{worst_u:.3g} (u_x over the loop), bound {bound}")
+    return 0 if worst <= bound and worst_u <= bound else 1
+
+
 def main():
     check, out_dir, bound = sys.argv[1], sys.argv[2], float(sys.argv[3])
     if check == "marching":
         return marching(out_dir, bound, float(sys.argv[4]))
-    return {"symmetry": symmetry, "buildup": buildup}[check](out_dir, bound)
+    return {"symmetry": symmetry, "buildup": buildup, "steady": steady}[check](out_dir, bound)
 
 
 if __name__ == "__main__":

@@ -149,6 +149,38 @@ TEST(PeriodicOcp, HybridWakeJacobianAndHessianMatchFiniteDifferences) {
   EXPECT_LT(he, 2.5e-4);
 }
 
+// A steady wake (paper T's model at the loop's operating point, lifted loop
+// averages): the single kite with each of the three steady models; the
+// Gaunaa model is algebraic, trevisi_steady's closure a Newton iteration in
+// dual numbers (its derivatives exact through the fixed point).
+TEST(PeriodicOcp, SteadyWakeJacobianAndHessianMatchFiniteDifferences) {
+  for (const char* wake : {"gaunaa", "{type: trevisi_steady, closure: implicit}", "momentum"}) {
+    kitewake::testing::YamlComponents c(std::string("wake: ") + wake +
+                                        "\ndynamics: {type: single_kite, fictitious_forces: true}\n");
+    OcpSettings s;
+    s.intervals = 2, s.degree = 2, s.phase_fix = "dq.z", s.induction = true, s.role_reversal = false;
+    s.window_intervals = 2, s.window_neighbours = 0;
+    PeriodicOcp ocp(c.make<KiteDynamics>("dynamics", ComponentKind::dynamics),
+                    c.make<WakeModel>("wake", ComponentKind::wake), nullptr, s);
+    EXPECT_EQ(ocp.wake_blocks(), 4u);  // one induced-velocity block per node
+    double je = 0, he = 0;
+    check_derivatives(ocp, je, he);
+    std::printf("steady wake %s: Jacobian %.2e, Hessian %.2e against central differences\n", wake, je, he);
+    EXPECT_LT(je, 1e-7) << wake;  // we measured 0.9-2.6e-8
+    EXPECT_LT(he, 1e-7) << wake;  // we measured 0.2-1.7e-8
+  }
+}
+
+// A steady wake describes one wing: the dual kite is refused, not approximated.
+TEST(PeriodicOcp, SteadyWakeOnTwoWingsIsAnInputError) {
+  kitewake::testing::YamlComponents c("wake: gaunaa\ndynamics: {type: dual_kite, fictitious_forces: true}\n");
+  OcpSettings s;
+  s.induction = true;
+  EXPECT_THROW(PeriodicOcp(c.make<KiteDynamics>("dynamics", ComponentKind::dynamics),
+                           c.make<WakeModel>("wake", ComponentKind::wake), nullptr, s),
+               InputError);
+}
+
 TEST(PeriodicOcp, InvalidWakeDiscretizationIsAnInputError) {
   Components c;
   auto model = c.make<KiteDynamics>("dynamics", ComponentKind::dynamics);

@@ -74,7 +74,7 @@ const std::vector<CommandEntry>& command_table() {
       {"optimize",
        "Wake-aware periodic optimal control (paper B Sect. 5-6): summary.json, trajectory.csv, solution.json, "
        "orbit.csv (simulate input), orbit.png, induced_velocity.png",
-       "Scenario YAML file with an 'optimize:' section", optimize_spec, nullptr, false, "Output directory", {},
+       "Scenario YAML file with an 'optimize:' section", optimize_spec, optimize_scenario_rules, false, "Output directory", {},
        run_optimize_call, check_optimize},
       {"sweep",
        "Runs `optimize` over variations of a scenario (resumable, parallel, MPI-aware): results.csv/json, "

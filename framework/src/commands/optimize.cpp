@@ -21,6 +21,7 @@
 #include "homotopy_schedule.hpp"
 #include "optimize_outputs.hpp"
 #include "optimize_warm_start.hpp"
+#include "scenario_components.hpp"
 #include "run_summary.hpp"
 
 namespace fs = std::filesystem;
@@ -123,6 +124,14 @@ const BoundSpec<OptimizeSettings>& binding() {
 
 ParameterSpec optimize_spec() { return binding().spec(); }
 
+void optimize_scenario_rules(ParameterSpec& scenario) {
+  add_wake_rules(scenario, "optimize", [](const Parameters& root) -> std::optional<WakeNeeds> {
+    const auto& section = root.get_component("optimize");
+    if (!section.parameters || !binding().read(*section.parameters).ocp.induction) return std::nullopt;
+    return WakeNeeds{{WakeFace::element, WakeFace::steady}, "optimize"};
+  });
+}
+
 OptimizeSettings read_optimize_settings(const Parameters& section) { return binding().read(section); }
 
 namespace {
@@ -162,16 +171,14 @@ OptimizeProblem plan_problem(const Scenario& sc, const ComponentConfig& section,
   pr.solver = sc.registry->create_as<NlpBackend>(sc.root.get_component("solver"), ComponentKind::solver, "NLP backend");
   pr.settings = read_optimize_settings(*section.parameters);
   const OcpSettings& s = pr.settings.ocp;
-  std::shared_ptr<const ElementWakeModel> wake;
+  std::shared_ptr<const WakeModel> wake;
   std::shared_ptr<const ConvectionLaw> conv;
   if (s.induction) {
     if (!sc.has("wake")) throw InputError(located(sc, section, "optimize.induction: true needs a `wake:` component"));
-    if (!sc.has("convection"))
-      throw InputError(located(sc, section, "optimize.induction: true needs a `convection:` component"));
-    wake = sc.registry->create_as<ElementWakeModel>(sc.root.get_component("wake"), ComponentKind::wake,
-                                                     "element wake (vortex loops or dipoles)");
-    conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
-                                                 "convection law");
+    // Either face serves: an element wake with its convection law, or a
+    // steady one at the loop's operating point (which transports its own wake).
+    wake = create_wake(sc, {WakeFace::element, WakeFace::steady}, "optimize");
+    conv = create_convection(sc, *wake);
   }
   auto build = [&](bool induction) {
     OcpSettings si = s;

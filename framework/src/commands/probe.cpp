@@ -10,6 +10,7 @@
 #include "kitewake/kernels/vortex_dipole.hpp"
 #include "kitewake/kernels/vortex_loop.hpp"
 #include "kitewake/params/bound_spec.hpp"
+#include "scenario_components.hpp"
 #include "kitewake/sim/periodic_wake.hpp"
 
 namespace fs = std::filesystem;
@@ -110,6 +111,11 @@ const BoundSpec<ProbeSettings>& binding() {
 ParameterSpec probe_spec() { return binding().spec(); }
 
 void probe_scenario_rules(ParameterSpec& scenario) {
+  add_wake_rules(scenario, "probe", [](const Parameters& root) -> std::optional<WakeNeeds> {
+    const auto& section = root.get_component("probe");
+    if (!section.parameters || binding().read(*section.parameters).trajectory.empty()) return std::nullopt;
+    return WakeNeeds{{WakeFace::element}, "probe with a trajectory", false};  // convection: the rule below
+  });
   for (const char* slot : {"wake", "convection"})
     scenario.rule({"probe"}, [slot = std::string(slot)](const Parameters& root) -> std::optional<std::string> {
       const auto& section = root.get_component("probe");
@@ -170,8 +176,7 @@ std::vector<Vec3<double>> from_trajectory(const Scenario& sc, const ProbeSetting
                                           Stage stage) {
   // Its keys and components are required by the spec (probe_spec's rules, probe_scenario_rules).
 
-  auto wake = sc.registry->create_as<ElementWakeModel>(sc.root.get_component("wake"), ComponentKind::wake,
-                                                        "element wake (vortex loops or dipoles)");
+  auto wake = create_element_wake(sc, "probe");
   auto conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
                                                     "convection law");
   PeriodicWakeSettings s;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "kitewake/core/atomic_file.hpp"
@@ -14,7 +15,9 @@
 #include "kitewake/io/vtk.hpp"
 #include "kitewake/kernels/wing_aerodynamics.hpp"
 #include "kitewake/sim/periodic_wake.hpp"
+#include "kitewake/sim/steady_orbit_wake.hpp"
 #include "kitewake/sim/wake_marcher.hpp"
+#include "scenario_components.hpp"
 #include "simulate_settings.hpp"
 
 namespace fs = std::filesystem;
@@ -24,6 +27,12 @@ namespace kitewake {
 namespace {
 
 Vec3<double> vec(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
+// "file:line:col: simulate.KEY" (the section's place for a default).
+std::string located_key(const Scenario& sc, const Parameters& p, const std::string& key) {
+  const SourceLocation& at = p.given(key) ? p.location(key) : SourceLocation{};
+  return (at.file.empty() ? sc.file.string() : at.to_string()) + ": simulate." + key;
+}
 
 std::vector<PeriodicWing> read_orbit(const SimulateSettings& p, const WingInfo& info) {
   const int n = p.wings;
@@ -125,18 +134,23 @@ struct OrbitRun {
   const fs::path& out;
   kernels::WingProperties wp;
   WingInfo info;
-  std::shared_ptr<ElementWakeModel> wake;
-  std::shared_ptr<ConvectionLaw> conv;
+  std::shared_ptr<const ElementWakeModel> wake;
+  std::shared_ptr<const ConvectionLaw> conv;
   PeriodicWakeSettings s;
   double period, wind_speed, t_snap;
-  const PeriodicWake& w;
+  const PeriodicWake* w;  // the element wake's, or null with a steady wake
+  const std::vector<PeriodicWing>& wings;
+  // The induced velocity at a point, at time t, as wing `observer` sees it;
+  // with a steady wake only at the wing itself (paper T's model has no field).
+  std::function<Vec3<double>(const Vec3<double>&, double, int)> induced;
   std::chrono::steady_clock::time_point t0;
 };
 
 // wake_buildup: the wake marched from a vortex-free start beside the periodic
 // wake (paper B Fig. 6): buildup.csv, buildup.png.
 void write_wake_buildup(const OrbitRun& run, nlohmann::json& summary) {
-  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w, t0] = run;
+  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, pw, wings, induced, t0] = run;
+  const PeriodicWake& w = *pw;
   const int steps = p.steps_per_period;
   const double dt = period / steps;
   const int total = static_cast<int>(std::ceil(p.periods * steps));
@@ -192,7 +206,8 @@ void write_wake_buildup(const OrbitRun& run, nlohmann::json& summary) {
 
 // field_map: induction factors on a plane at one instant: field.csv, field.vtk, field.png.
 void write_field_map(const OrbitRun& run, nlohmann::json& summary) {
-  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w, t0] = run;
+  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, pw, wings, induced, t0] = run;
+  const PeriodicWake& w = *pw;
   const Vec3<double> o = vec(p.plane_origin), du = vec(p.plane_u), dv = vec(p.plane_v);
   const int nu = p.resolution_u, nv = p.resolution_v;
   std::vector<Vec3<double>> pts, a;
@@ -226,11 +241,11 @@ void write_field_map(const OrbitRun& run, nlohmann::json& summary) {
 // periodic_orbit: induced velocities at the wings and pitot probes and the
 // loads over one period: timeseries.csv, wake.vtk, induced_velocity.png, loads.png.
 void write_periodic_orbit(const OrbitRun& run, nlohmann::json& summary) {
-  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w, t0] = run;
+  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, pw, wings, induced, t0] = run;
   const int n = p.samples;
   const double lp = p.pitot_length * wp.span(), rho = p.air_density;
   std::vector<std::string> cols{"t"};
-  for (int i = 1; i <= w.wings(); ++i)
+  for (int i = 1; i <= static_cast<int>(wings.size()); ++i)
     for (const char* c : {"u_x", "u_y", "u_z", "pitot_u_x", "pitot_u_y", "pitot_u_z", "F_x", "F_y", "F_z", "airspeed"})
       cols.push_back(fmt::format("{}_{}", c, i));
   std::vector<std::vector<double>> rows;
@@ -238,14 +253,14 @@ void write_periodic_orbit(const OrbitRun& run, nlohmann::json& summary) {
   for (int k = 0; k < n; ++k) {
     const double t = period * k / n;
     std::vector<double> row{t};
-    for (int i = 0; i < w.wings(); ++i) {
-      const auto& tr = w.wing(i).trajectory;
+    for (int i = 0; i < static_cast<int>(wings.size()); ++i) {
+      const auto& tr = wings[i].trajectory;
       const Vec3<double> q = tr.position(t);
-      const Vec3<double> u = w.induced_velocity(q, t, i);
+      const Vec3<double> u = induced(q, t, i);
       // Pitot probe l_p ahead of the wing along the chord (Eq. 34): the body's
       // forward chord axis is against the kinematic apparent wind.
       const Vec3<double> ua0 = s.wind - tr.velocity(t);
-      const Vec3<double> up = w.induced_velocity(q - ua0 * (lp / norm(ua0)), t, i);
+      const Vec3<double> up = induced(q - ua0 * (lp / norm(ua0)), t, i);
       const Vec3<double> r = q - tr.anchor(t);
       const auto aero = kernels::wing_aerodynamics(wp, rho, s.wind, u, tr.velocity(t), r / norm(r),
                                                    tr.lift_coefficient(t), tr.roll(t));
@@ -256,9 +271,9 @@ void write_periodic_orbit(const OrbitRun& run, nlohmann::json& summary) {
     progress.update(k + 1, n);
   }
   write_csv(out / "timeseries.csv", cols, rows);
-  write_wake_vtk(out / "wake.vtk", w, t_snap);
+  if (pw) write_wake_vtk(out / "wake.vtk", *pw, t_snap);  // a steady wake has no elements
   const std::size_t per = 10;
-  for (int i = 0; i < w.wings(); ++i) {
+  for (int i = 0; i < static_cast<int>(wings.size()); ++i) {
     nlohmann::json wing;
     for (int c = 0; c < 10; ++c) {
       double mean = 0;
@@ -287,7 +302,7 @@ void write_periodic_orbit(const OrbitRun& run, nlohmann::json& summary) {
   const char* comp[3] = {"x", "y", "z"};
   for (int c = 0; c < 3; ++c) {
     PlotPanel a{fmt::format("u_{} / |u_inf|", comp[c]), {}}, f{fmt::format("F_{} [kN]", comp[c]), {}};
-    for (int i = 0; i < w.wings(); ++i) {
+    for (int i = 0; i < static_cast<int>(wings.size()); ++i) {
       a.series.push_back({fmt::format("wing {} at the wing", i + 1), column(0), scaled(1 + per * i + c, 1 / wind_speed), "line"});
       a.series.push_back({fmt::format("wing {} at the pitot probe", i + 1), column(0), scaled(4 + per * i + c, 1 / wind_speed), "dashed"});
       f.series.push_back({fmt::format("wing {}", i + 1), column(0), scaled(7 + per * i + c, 1e-3), "line"});
@@ -318,10 +333,14 @@ void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
   wp.span_efficiency = p.span_efficiency;
   wp.cd0 = p.cd0;
   const WingInfo info{"wing", wp.span(), wp.aspect_ratio, wp.span_efficiency};
-  auto wake = sc.registry->create_as<ElementWakeModel>(sc.root.get_component("wake"), ComponentKind::wake,
-                                                        "element wake (vortex loops or dipoles)");
-  auto conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
-                                                    "convection law");
+  // periodic_orbit takes a wake of either face; the other modes need elements.
+  const bool either = p.mode == "periodic_orbit";
+  const auto any_wake = create_wake(sc, either ? std::vector<WakeFace>{WakeFace::element, WakeFace::steady}
+                                               : std::vector<WakeFace>{WakeFace::element},
+                                    "simulate mode " + p.mode);
+  const auto wake = std::dynamic_pointer_cast<const ElementWakeModel>(any_wake);
+  const auto steady = std::dynamic_pointer_cast<const SteadyWakeModel>(any_wake);
+  const auto conv = create_convection(sc, *any_wake);
   const double period = p.period;
   PeriodicWakeSettings s;
   s.wind = vec(p.wind);
@@ -330,24 +349,49 @@ void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
   s.quadrature.abs_tol = p.tolerance;
   s.quadrature.rel_tol = 1e-9;
   s.fixed_point_tolerance = 10 * p.tolerance;
-  if (stage == Stage::check) {
-    read_orbit(p, info);
-    return;
-  }
+  const std::vector<PeriodicWing> wings = read_orbit(p, info);
+  if (steady && wings.size() != 1)
+    throw InputError(located_key(sc, *section.parameters, "wings") +
+                     ": a steady wake model (paper T) describes one wing on its loop; use an element wake for two");
+  if (stage == Stage::check) return;
   const auto t0 = std::chrono::steady_clock::now();
-  const PeriodicWake w(read_orbit(p, info), wake, conv, s);
   const double wind_speed = norm(s.wind);
   const double t_snap = p.time;
   nlohmann::json summary;
   summary["mode"] = p.mode;
-  summary["wings"] = w.wings();
+  summary["wings"] = wings.size();
   summary["period_s"] = period;
-  summary["history_s"] = s.history;
-  summary["fixed_point_iterations"] = w.fixed_point_iterations();
   summary["wake"] = sc.root.get_component("wake").type;
-  summary["convection"] = sc.root.get_component("convection").type;
+  std::unique_ptr<PeriodicWake> w;
+  std::unique_ptr<SteadyOrbitWake> sw;
+  std::function<Vec3<double>(const Vec3<double>&, double, int)> induced;
+  if (steady) {
+    // The loop's operating point from the samples (kernels/steady_orbit.hpp);
+    // the far wake's velocity at the wing, also used at the pitot probe
+    // (the model gives no field around the wing).
+    sw = std::make_unique<SteadyOrbitWake>(wings[0], *steady, s.wind, std::max(p.samples, 64));
+    induced = [&sw](const Vec3<double>&, double t, int) { return sw->induced_velocity(t); };
+    const auto& op = sw->operating_point();
+    const auto& in = sw->induction();
+    summary["steady_wake"] = {{"kappa0", op.inverse_turning_ratio},
+                              {"radius_m", sw->averages().radius},
+                              {"mean_CL", op.lift_coefficient},
+                              {"wing_speed_ratio", op.wing_speed_ratio},
+                              {"wind_along_axis_mps", sw->averages().wind_along_axis},
+                              {"axial_induction", in.axial_induction},
+                              {"near_axial_induction", in.near_axial_induction},
+                              {"far_axial_induction", in.axial_induction - in.near_axial_induction},
+                              {"radial_induction", in.radial_induction},
+                              {"torsional_parameter", in.torsional_parameter}};
+  } else {
+    w = std::make_unique<PeriodicWake>(wings, wake, conv, s);
+    induced = [&w](const Vec3<double>& q, double t, int i) { return w->induced_velocity(q, t, i); };
+    summary["history_s"] = s.history;
+    summary["fixed_point_iterations"] = w->fixed_point_iterations();
+    summary["convection"] = sc.root.get_component("convection").type;
+  }
 
-  const OrbitRun run{p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w, t0};
+  const OrbitRun run{p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w.get(), wings, induced, t0};
   const std::string& mode = p.mode;
   if (mode == "wake_buildup") write_wake_buildup(run, summary);
   else if (mode == "field_map") write_field_map(run, summary);

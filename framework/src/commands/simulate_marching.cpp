@@ -20,6 +20,7 @@
 #include "kitewake/io/plot.hpp"
 #include "kitewake/sim/dae_integrator.hpp"
 #include "kitewake/sim/wake_marcher.hpp"
+#include "scenario_components.hpp"
 #include "simulate_settings.hpp"
 
 namespace fs = std::filesystem;
@@ -80,10 +81,10 @@ void run_time_marching(const Scenario& sc, const SimulateSettings& p, const Para
   auto model = sc.registry->create_as<KiteDynamics>(sc.root.get_component("dynamics"), ComponentKind::dynamics,
                                                     "kite dynamics");
   const DaeLayout& L = model->layout();
-  std::shared_ptr<ElementWakeModel> wake;
-  std::shared_ptr<ConvectionLaw> conv;
+  std::shared_ptr<const ElementWakeModel> wake;
+  std::shared_ptr<const ConvectionLaw> conv;
   if (coupled) {
-    wake = sc.registry->create_as<ElementWakeModel>(sc.root.get_component("wake"), ComponentKind::wake, "element wake");
+    wake = create_element_wake(sc, "simulate mode time_marching (it sheds the wake element by element)");
     conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
                                                  "convection law");
   }

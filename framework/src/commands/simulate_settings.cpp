@@ -1,6 +1,7 @@
 #include "simulate_settings.hpp"
 
 #include "kitewake/commands/simulate.hpp"
+#include "scenario_components.hpp"
 
 namespace kitewake {
 
@@ -107,7 +108,7 @@ const BoundSpec<SimulateSettings>& simulate_binding() {
 
 ParameterSpec simulate_spec() { return simulate_binding().spec(); }
 
-// The components a mode needs: the orbit's modes a wake and a convection law;
+// The components a mode needs: the orbit's modes a wake;
 // time_marching the dynamics, and a wake with its convection law or neither
 // (then with a near-wake cut-off, as the orbit's modes).
 void simulate_scenario_rules(ParameterSpec& scenario) {
@@ -118,16 +119,26 @@ void simulate_scenario_rules(ParameterSpec& scenario) {
     return simulate_binding().read(*section.parameters);
   };
   auto has = [](const Parameters& root, const char* slot) { return !root.get_component(slot).type.empty(); };
-  for (const char* slot : {"wake", "convection"})
-    scenario.rule({"simulate"}, [=, slot = std::string(slot)](const Parameters& root) -> Why {
-      const auto s = settings(root);
-      if (!s || !s->orbit_mode() || has(root, slot.c_str())) return std::nullopt;
-      return slot + ": required in mode " + s->mode + (slot == "wake" ? " (e.g. {type: hybrid})" : " (free, far or near)");
-    });
+  // (An element wake's convection law: scenario_components.cpp, once the
+  // wake's face is known.)
+  scenario.rule({"simulate"}, [=](const Parameters& root) -> Why {
+    const auto s = settings(root);
+    if (!s || !s->orbit_mode() || has(root, "wake")) return std::nullopt;
+    return "wake: required in mode " + s->mode + " (e.g. {type: hybrid})";
+  });
+  // The wake's face: periodic_orbit takes either, the other modes elements.
+  add_wake_rules(scenario, "simulate", [=](const Parameters& root) -> std::optional<WakeNeeds> {
+    const auto s = settings(root);
+    if (!s) return std::nullopt;
+    if (s->mode == "periodic_orbit") return WakeNeeds{{WakeFace::element, WakeFace::steady}, "simulate mode periodic_orbit"};
+    if (s->orbit_mode()) return WakeNeeds{{WakeFace::element}, "simulate mode " + s->mode};
+    return WakeNeeds{{WakeFace::element}, "simulate mode time_marching (it sheds the wake element by element)", false};
+  });
   scenario.rule({"simulate"}, [=](const Parameters& root) -> Why {
     const auto s = settings(root);
     if (!s || s->orbit_mode()) return std::nullopt;
     if (!has(root, "dynamics")) return "dynamics: required in mode time_marching (e.g. {type: single_kite})";
+    if (root.get_component("wake").interface_name == to_string(WakeFace::steady)) return std::nullopt;  // above
     if (has(root, "wake") != has(root, "convection"))
       return "time_marching with a wake needs both `wake:` and `convection:` (or neither, for the DAE alone)";
     if (has(root, "wake") && !(s->near_wake_cutoff > 0))

@@ -376,7 +376,7 @@ class Validator {
         if (!sub) return std::nullopt;
         auto params = std::make_shared<Parameters>();
         map(body, *sub, path, *params, true);
-        return Value{ComponentConfig{type, params, where(n), path}};
+        return Value{ComponentConfig{type, params, where(n), path, registry_.find(type)->descriptor.interface_name}};
       }
     }
     return std::nullopt;

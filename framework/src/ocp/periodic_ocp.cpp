@@ -8,6 +8,7 @@
 
 #include "kitewake/core/error.hpp"
 #include "ocp_blocks.hpp"
+#include "steady_wake_blocks.hpp"
 
 namespace kitewake {
 
@@ -57,9 +58,13 @@ std::vector<OcpSettingsProblem> settings_problems(const OcpSettings& s) {
   return out;
 }
 
-PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_ptr<const ElementWakeModel> wake,
+PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_ptr<const WakeModel> wake,
                          std::shared_ptr<const ConvectionLaw> convection, OcpSettings settings)
-    : model_(std::move(model)), wake_(std::move(wake)), conv_(std::move(convection)), s_(std::move(settings)),
+    : model_(std::move(model)),
+      wake_(std::dynamic_pointer_cast<const ElementWakeModel>(wake)),
+      steady_wake_(std::dynamic_pointer_cast<const SteadyWakeModel>(wake)),
+      conv_(std::move(convection)),
+      s_(std::move(settings)),
       weights_(std::make_shared<OcpWeights>()), objective_ref_(std::make_shared<double>(1.0)) {
   const DaeLayout& L = model_->layout();
   const int N = s_.intervals, d = s_.degree;
@@ -76,8 +81,13 @@ PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_
     throw InputError("optimize.periodicity: role_reversal is for two wings");
   objective_output_ = output_index(s_.objective_output);
   if (s_.induction) {
-    if (!wake_) throw InputError("optimize.induction: true needs a `wake:` component with element form");
-    if (!conv_) throw InputError("optimize.induction: true needs a `convection:` component");
+    if (!wake_ && !steady_wake_) throw InputError("optimize.induction: true needs a `wake:` component");
+    if (wake_ && !conv_) throw InputError("optimize.induction: true needs a `convection:` component");
+    if (steady_wake_ && nwings_ != 1)
+      throw InputError(fmt::format("optimize.induction: a steady wake model (paper T) describes one wing on its "
+                                   "loop; this model has {} wings (use an element wake: vortex_loop, "
+                                   "vortex_dipole or hybrid)",
+                                   nwings_));
     for (const auto& w : L.wings)
       if (w.position_index < 0 || w.position_index + 3 > nx_)
         throw InputError("optimize.induction: the model does not declare where wing " + w.name +
@@ -222,7 +232,7 @@ PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_
     V[X_[0][0][c]].lower = V[X_[0][0][c]].upper = 0.0;
     V[X_[0][0][c]].initial = 0.0;
   }
-  if (s_.induction) build_wake();
+  if (s_.induction) steady_wake_ ? build_steady_wake() : build_wake();
 
   // Probe the sparsity with every weight on, then start from the NI tracking step.
   *weights_ = OcpWeights{1, 1, 1, 1, 1, 1};
@@ -370,6 +380,68 @@ void PeriodicOcp::build_wake() {
     }
 }
 
+void PeriodicOcp::build_steady_wake() {
+  const DaeLayout& L = model_->layout();
+  const WingInfo& wing = L.wings.front();
+  const int N = s_.intervals, d = s_.degree;
+  auto& V = nlp_.variables();
+  NodeSizes ns{nx_, nu_, nz_, nth_, nw_, nwings_};
+  auto ident = std::make_shared<LinearBlock>(std::vector<double>{1.0});
+  // The globals, each with its row  g - f(...) = 0.
+  const char* names[kSteadyGlobals] = {"centre.x", "centre.y", "centre.z", "anchor.x", "anchor.y", "anchor.z",
+                                       "C_L",      "speed",    "radius",   "wind_along_axis", "axial_far",
+                                       "radial"};
+  const double scales[kSteadyGlobals] = {100, 100, 100, 100, 100, 100, 1, 10, 100, 10, 0.01, 0.01};
+  std::vector<int> G(kSteadyGlobals), rows(kSteadyGlobals);
+  lift_steady_.assign(3, {});
+  for (int g = 0; g < kSteadyGlobals; ++g) {
+    NlpVariable v;
+    v.name = std::string("steady wake ") + names[g];
+    v.scale = scales[g];
+    // A valid operating point before the first lift (lift_wake): a wide,
+    // slow loop, C_L = 1, no induction.
+    const double start[kSteadyGlobals] = {1000, 0, 0, 0, 0, 0, 1, 1, 1000, 1, 0, 0};
+    v.initial = start[g];
+    G[g] = nlp_.add_variable(v);
+    rows[g] = nlp_.add_constraint({v.name, 0, 0, scales[g]});
+    nlp_.add_block(ident, {G[g]}, {rows[g]});
+    // The speed with the radius and the wind (level 1): lambda = u_0 / v_r stays at its start until both are lifted.
+    const int level = g < kSpeed ? 0 : g < kAxialFar ? 1 : 2;
+    lift_steady_[level].push_back({G[g], rows[g]});
+  }
+  // Loop averages: every node adds its weighted sample (Radau weights b_j / N).
+  const std::vector<int> averages(rows.begin(), rows.begin() + kAverages);
+  const std::vector<int> centre_anchor(G.begin(), G.begin() + 6);
+  for (int j = 1; j <= d; ++j) {
+    auto sample = std::make_shared<OrbitSampleBlock>(model_, ns, rc_.weights[j - 1] / N);
+    for (int k = 0; k < N; ++k) {
+      std::vector<int> in = node_inputs(k, j);
+      in.insert(in.end(), centre_anchor.begin(), centre_anchor.end());
+      nlp_.add_block(sample, in, averages);
+    }
+  }
+  nlp_.add_block(std::make_shared<SteadyInductionBlock>(steady_wake_, wing.span, wing.aspect_ratio),
+                 {G[kLiftCoefficient], G[kSpeed], G[kRadius], G[kWindAlongAxis]}, {rows[kAxialFar], rows[kRadial]});
+  // The induced velocity at the wing at every node.
+  auto velocity = std::make_shared<SteadyWakeVelocityBlock>(weights_);
+  const int pos = wing.position_index;
+  for (int k = 0; k < N; ++k)
+    for (int j = 1; j <= d; ++j) {
+      std::vector<int> wrows;
+      for (int c = 0; c < 3; ++c) {
+        const int var = W_[k][j - 1][c];
+        wrows.push_back(nlp_.add_constraint({node_name(V[var].name.substr(V[var].name.find(' ') + 1), k, j), 0, 0, 1}));
+        nlp_.add_block(ident, {var}, {wrows.back()});
+        lift_w_.push_back({var, wrows.back()});
+      }
+      std::vector<int> in{X_[k][j][pos], X_[k][j][pos + 1], X_[k][j][pos + 2]};
+      in.insert(in.end(), G.begin(), G.begin() + 6);
+      in.insert(in.end(), {G[kWindAlongAxis], G[kAxialFar], G[kRadial]});
+      nlp_.add_block(velocity, in, wrows);
+      ++wake_blocks_;
+    }
+}
+
 void PeriodicOcp::lift_wake(std::vector<double>& x) const {
   if (!s_.induction) return;
   std::vector<double> g;
@@ -379,6 +451,18 @@ void PeriodicOcp::lift_wake(std::vector<double>& x) const {
     nlp_.evaluate_si(x, g);
     for (const auto& [v, r] : pairs) x[v] = -g[r];
   };
+  if (steady_wake_) {
+    // Each level from the levels before it, in place (v -= its row): every
+    // block is evaluated on the way, so the globals never pass through zero
+    // (the model refuses C_L = 0 or kappa_0 >= 1).
+    auto update = [&](const std::vector<std::pair<int, int>>& pairs) {
+      nlp_.evaluate_si(x, g);
+      for (const auto& [v, r] : pairs) x[v] -= g[r];
+    };
+    for (const auto& level : lift_steady_) update(level);
+    update(lift_w_);
+    return;
+  }
   for (int it = 0; it < 4; ++it) {  // the far-wake convection couples w and the elements
     lift(lift_interp_);
     lift(lift_element_);

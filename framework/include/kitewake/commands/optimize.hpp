@@ -38,6 +38,9 @@ struct OptimizeSettings {
 
 // Its spec, each key bound to its field (defaults from OptimizeSettings).
 KITEWAKE_API ParameterSpec optimize_spec();
+// The wake an optimization with induction can use (either face) and its
+// convection law, as rules of the scenario spec.
+KITEWAKE_API void optimize_scenario_rules(ParameterSpec& scenario);
 KITEWAKE_API OptimizeSettings read_optimize_settings(const Parameters& section);
 
 // Stage::check returns once the settings are read, the components created,

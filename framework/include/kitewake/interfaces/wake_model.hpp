@@ -73,6 +73,10 @@ struct SheddingInput {
 };
 
 enum class WakeFace { element, steady };
+// The face as the registry records it (PluginDescriptor::interface_name,
+// ComponentConfig::interface_name), so the scenario's rules can check it
+// before anything is constructed.
+inline const char* to_string(WakeFace f) { return f == WakeFace::element ? "element wake" : "steady wake"; }
 
 class KITEWAKE_API WakeModel : public Component {
  public:

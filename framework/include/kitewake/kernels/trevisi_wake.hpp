@@ -344,9 +344,12 @@ SteadyResult<S> closure_at_speed_ratio(const S& cl, const S& kappa0, double ar, 
     arad = lam * c * far_radial_factor(k, l0, exact);
   };
   SteadyResult<S> r;
+  const std::string what = std::string(implicit ? "implicit closure at the orbit's lambda (paper T Eq. 51)"
+                                                : "explicit closure at the orbit's lambda (paper T Eq. 45)") +
+                           " at C_L " + std::to_string(value_of(cl)) + ", kappa_0 " +
+                           std::to_string(value_of(kappa0)) + ", lambda " + std::to_string(value_of(lambda));
   r.lambda0 = solve_fixed_point(
-      implicit ? "implicit closure at the orbit's lambda (paper T Eq. 51)"
-               : "explicit closure at the orbit's lambda (paper T Eq. 45)",
+      what.c_str(),
       [&](const auto& l0) {
         using D = std::decay_t<decltype(l0)>;
         D az, arad;

@@ -6,6 +6,9 @@
 // average of a model output as objective (Eq. 35), the model's path
 // constraints (Eq. 36) and variable bounds (Table 2).
 //
+// With a steady wake model (paper T), its far-wake induction at the loop's
+// operating point instead (kernels/steady_orbit.hpp, src/ocp/steady_wake_blocks.hpp).
+//
 // With induction, the wake of Sect. 5.2-5.3: M elements per wing per period
 // shed at uniformly spaced times, each lifted as 13 NLP variables fixed by
 // the shedding law at its interpolated state; the induced velocity at every
@@ -85,7 +88,9 @@ struct OcpTrajectory {
 
 class KITEWAKE_API PeriodicOcp {
  public:
-  PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_ptr<const ElementWakeModel> wake,
+  // `wake` of either face: an element wake (with `convection`) or a steady
+  // one (paper T at the loop's operating point; single-wing models only).
+  PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_ptr<const WakeModel> wake,
               std::shared_ptr<const ConvectionLaw> convection, OcpSettings settings);
 
   BlockNlp& nlp() { return nlp_; }
@@ -122,9 +127,11 @@ class KITEWAKE_API PeriodicOcp {
   void add_variables(std::vector<int>& idx, const std::vector<VariableInfo>& info, const std::string& prefix,
                      double scale_factor = 1.0);
   void build_wake();
+  void build_steady_wake();
 
   std::shared_ptr<const KiteDynamics> model_;
   std::shared_ptr<const ElementWakeModel> wake_;
+  std::shared_ptr<const SteadyWakeModel> steady_wake_;
   std::shared_ptr<const ConvectionLaw> conv_;
   OcpSettings s_;
   RadauCollocation rc_;
@@ -145,6 +152,9 @@ class KITEWAKE_API PeriodicOcp {
   std::vector<double> shed_time_;                  // sigma_s in units of T
   std::vector<std::pair<int, int>> lift_interp_;   // (variable, row): row = var - f(others)
   std::vector<std::pair<int, int>> lift_element_, lift_w_;
+  // steady wake: the loop averages, then the quantities computed from them
+  // and from the averages (radius, wind along the axis), then the inductions
+  std::vector<std::vector<std::pair<int, int>>> lift_steady_;
   std::size_t wake_blocks_ = 0;
 };
 

@@ -30,6 +30,7 @@ struct ComponentConfig {
   std::shared_ptr<const Parameters> parameters;  // validated against the plugin's spec
   SourceLocation location;
   std::string slot;  // the key path it was given under, e.g. "wake" or "hybrid.inner"
+  std::string interface_name;  // the plugin's PluginDescriptor::interface_name (a wake's face)
 };
 
 using OptionValue = std::variant<bool, std::int64_t, double, std::string>;

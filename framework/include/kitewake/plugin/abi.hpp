@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 
 #include "kitewake/core/scalar.hpp"
@@ -54,6 +56,20 @@ struct kitewake_abi_handshake {
 // without an ABI bump, or a different compiler option that moves a member,
 // changes it. (Sizes, not member offsets: a reordering of equal-size members
 // is what kAbiVersion is for.)
+// One plugin as its library registers it (plugin/registration.hpp): it
+// crosses the library boundary, so its layout is part of the handshake.
+struct PluginDescriptor {
+  ComponentKind kind;
+  std::string name;
+  std::string version;
+  std::string summary;
+  ParameterSpec spec;
+  std::function<std::unique_ptr<Component>(const Parameters&)> factory;
+  // For wake plugins the face they provide ("element wake", "steady wake",
+  // interfaces/wake_model.hpp); empty for the other kinds.
+  std::string interface_name;
+};
+
 template <class... T>
 constexpr std::uint64_t layout_hash() {
   std::uint64_t h = 1469598103934665603ull;
@@ -68,7 +84,7 @@ constexpr std::uint64_t layout_signature() {
                      WakeElement<Dual2>, WakeElement<Adjoint1>, ElementTag, SheddingInput<double>,
                      SheddingInput<Dual2>, SteadyOperatingPoint<Dual2>, SteadyInduction<Dual2>,
                      ConvectionInput<double>, ConvectionInput<Dual2>, SparsityPattern, IterationInfo, NlpResult,
-                     NlpWarmStart>();
+                     NlpWarmStart, PluginDescriptor>();
 }
 
 // The handshake as compiled into the translation unit that includes this

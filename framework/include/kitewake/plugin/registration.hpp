@@ -26,15 +26,6 @@
 
 namespace kitewake {
 
-struct PluginDescriptor {
-  ComponentKind kind;
-  std::string name;
-  std::string version;
-  std::string summary;
-  ParameterSpec spec;
-  std::function<std::unique_ptr<Component>(const Parameters&)> factory;
-};
-
 template <class T>
 constexpr ComponentKind kind_of() {
   if constexpr (std::is_base_of_v<KiteDynamics, T>) return ComponentKind::dynamics;
@@ -47,6 +38,13 @@ constexpr ComponentKind kind_of() {
   }
 }
 
+template <class T>
+std::string interface_of() {
+  if constexpr (std::is_base_of_v<ElementWakeModel, T>) return to_string(WakeFace::element);
+  else if constexpr (std::is_base_of_v<SteadyWakeModel, T>) return to_string(WakeFace::steady);
+  else return {};
+}
+
 class PluginRegistrar {
  public:
   template <class T>
@@ -55,7 +53,8 @@ class PluginRegistrar {
                   "a plugin needs a constructor T(const kitewake::Parameters&)");
     plugins_.push_back(PluginDescriptor{
         kind_of<T>(), std::move(name), std::move(version), std::move(summary), T::parameters(),
-        [](const Parameters& p) -> std::unique_ptr<Component> { return std::make_unique<T>(p); }});
+        [](const Parameters& p) -> std::unique_ptr<Component> { return std::make_unique<T>(p); },
+        interface_of<T>()});
   }
   const std::vector<PluginDescriptor>& plugins() const { return plugins_; }
 
