@@ -49,6 +49,7 @@ add_library(kitewake_framework SHARED
   src/commands/probe.cpp
   src/commands/simulate.cpp
   src/commands/simulate_settings.cpp
+  src/commands/wake_series.cpp
   src/commands/simulate_marching.cpp
   src/commands/steady.cpp
   src/commands/sweep.cpp

@@ -182,12 +182,12 @@ cli_test(simulate_reports_missing_keys 2 "simulate: missing required key 'period
 # The wake marched from a vortex-free start against the periodic wake over the
 # last of 6.5 periods (we get 0.00102 |u_inf|).
 add_test(NAME cli.simulate_wake_buildup
-  COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && test -s \"$3/buildup.png\" && python3 \"$4/check_finite.py\" \"$3/buildup.csv\" && python3 \"$4/check_simulate.py\" buildup \"$3\" 0.002" _
+  COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && test -s \"$3/buildup.png\" && python3 \"$4/check_finite.py\" \"$3/buildup.csv\" && python3 \"$4/check_simulate.py\" buildup \"$3\" 0.002 && python3 \"$4/check_simulate.py\" series \"$3\" 40" _
     ${_kw} ${_ex}/simulate_wake_buildup.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_buildup ${_it})
 # 20 s of the DAE with its wake: one element per wake step (20 / 0.02 = 1000),
 # to the end time, and the tether-length drift at round-off (we get 4.5e-13 m).
 add_test(NAME cli.simulate_time_marching
-  COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && test -s \"$3/timeseries.png\" && python3 \"$4/check_finite.py\" \"$3/timeseries.csv\" && python3 \"$4/check_simulate.py\" marching \"$3\" 1e-12 20" _
+  COMMAND sh -c "\"$1\" simulate \"$2\" --out \"$3\" && test -s \"$3/timeseries.png\" && python3 \"$4/check_finite.py\" \"$3/timeseries.csv\" && python3 \"$4/check_simulate.py\" marching \"$3\" 1e-12 20 && python3 \"$4/check_simulate.py\" series \"$3\" 40" _
     ${_kw} ${_ex}/single_kite_marching.yaml ${CMAKE_CURRENT_BINARY_DIR}/simulate_marching ${_it})
 cli_test(simulate_inconsistent_initial_state 2 "simulate.initial_state: the initial state violates length_error by"
   ${_kw} simulate ${_cfg}/simulate_inconsistent.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/never)

@@ -98,10 +98,29 @@ def steady(out_dir, bound):
     return 0 if worst <= bound and worst_u <= bound else 1
 
 
+def series(out_dir, count):
+    """wake.pvd lists `count` snapshots at increasing times, every file is
+    there, and the last holds every element of the run (summary.json)."""
+    import re
+    with open(f"{out_dir}/wake.pvd") as f:
+        entries = re.findall(r'timestep="([^"]+)" part="0" file="([^"]+)"', f.read())
+    times = [float(t) for t, _ in entries]
+    with open(os.path.join(out_dir, entries[-1][1])) as f:
+        points = int(re.search(r"POINTS (\d+) double", f.read()).group(1))
+    elements = load(out_dir)["elements"]
+    ok = (len(entries) == count and all(b > a for a, b in zip(times, times[1:]))
+          and all(os.path.exists(os.path.join(out_dir, e)) for _, e in entries) and points == elements)
+    print(f"wake series: {len(entries)} snapshots (expected {count}), t {times[0]:.4g} .. {times[-1]:.4g} s, "
+          f"last with {points} points ({elements} elements)")
+    return 0 if ok else 1
+
+
 def main():
     check, out_dir, bound = sys.argv[1], sys.argv[2], float(sys.argv[3])
     if check == "marching":
         return marching(out_dir, bound, float(sys.argv[4]))
+    if check == "series":
+        return series(out_dir, int(bound))
     return {"symmetry": symmetry, "buildup": buildup, "steady": steady}[check](out_dir, bound)
 
 

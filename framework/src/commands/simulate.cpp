@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <cstdio>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,7 @@
 #include "kitewake/sim/steady_orbit_wake.hpp"
 #include "kitewake/sim/wake_marcher.hpp"
 #include "scenario_components.hpp"
+#include "wake_series.hpp"
 #include "simulate_settings.hpp"
 
 namespace fs = std::filesystem;
@@ -163,8 +165,11 @@ void write_wake_buildup(const OrbitRun& run, nlohmann::json& summary) {
   std::vector<std::vector<double>> rows;
   Progress progress("wake build-up");
   double last_period_diff = 0;
+  std::optional<WakeSeries> series;
+  if (p.vtk_snapshots > 0) series.emplace(out, p.vtk_snapshots, total);
   for (int k = 1; k <= total; ++k) {
     m.step();
+    if (series) series->after_step(k, m.wake());
     progress.update(k, total);
     if (k % every != 0) continue;
     const double t = m.time();
@@ -179,6 +184,7 @@ void write_wake_buildup(const OrbitRun& run, nlohmann::json& summary) {
   }
   write_csv(out / "buildup.csv", cols, rows);
   summary["steps_per_period"] = steps;
+  if (series) summary["vtk_snapshots"] = series->written();
   summary["elements"] = m.elements();
   summary["last_period_max_difference_mps"] = last_period_diff;
   summary["last_period_max_difference_over_wind"] = last_period_diff / wind_speed;

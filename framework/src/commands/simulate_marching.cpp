@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "kitewake/commands/simulate.hpp"
@@ -22,6 +23,7 @@
 #include "kitewake/sim/wake_marcher.hpp"
 #include "scenario_components.hpp"
 #include "simulate_settings.hpp"
+#include "wake_series.hpp"
 
 namespace fs = std::filesystem;
 
@@ -228,6 +230,9 @@ void run_time_marching(const Scenario& sc, const SimulateSettings& p, const Para
       // periodic wake of mode periodic_orbit and the optimizer).
       // Step ends k wake_step (not summed, so the run ends at `duration`).
       const double eps = 1e-7 * std::max(1.0, duration);
+      const long wake_steps = std::max(1L, static_cast<long>(std::ceil((duration - eps) / wake_step)));
+      std::optional<WakeSeries> series;
+      if (p.vtk_snapshots > 0) series.emplace(out, p.vtk_snapshots, wake_steps);
       for (long k = 1; t < duration - eps; ++k) {
         double t_end = std::min(duration, static_cast<double>(k) * wake_step);
         if (duration - t_end < eps) t_end = duration;
@@ -241,7 +246,9 @@ void run_time_marching(const Scenario& sc, const SimulateSettings& p, const Para
         integrate_to(t_end);
         t = t_end;
         marched->step(dt, ws, L.wings);
+        if (series) series->after_step(k, *marched);
       }
+      if (series) series->at_end(*marched);
       update_induction(t);
     }
     record(t);

@@ -48,6 +48,11 @@ const BoundSpec<SimulateSettings>& simulate_binding() {
     b.integer("steps_per_period", &S::steps_per_period, "Time steps per period (one element shed per wing and step).")
         .at_least(8)
         .only_when("mode", {"wake_buildup"});
+    b.integer("vtk_snapshots", &S::vtk_snapshots,
+              "Snapshots of the marched wake, evenly spread over the run, written as a VTK series "
+              "(wake_series/wake_NNNN.vtk and wake.pvd, which ParaView plays); 0: none.")
+        .at_least(0)
+        .only_when("mode", {"wake_buildup", "time_marching"});
     b.string("trajectory", &S::trajectory,
              "CSV of one period of the orbit (header: see `kitewake simulate --help`), relative to this file.")
         .relative_to_file()

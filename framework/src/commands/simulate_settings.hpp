@@ -26,6 +26,7 @@ struct SimulateSettings {
   int steps_per_period = 200;
   std::vector<double> plane_origin{0, 0, 0}, plane_u{0, 1, 0}, plane_v{0, 0, 1};
   int resolution_u = 41, resolution_v = 41;
+  int vtk_snapshots = 40;  // wake_buildup, time_marching with a wake
   // The DAE in time (time_marching).
   double duration = 0, output_interval = 0.05;
   std::string controls, controls_interpolation = "linear";

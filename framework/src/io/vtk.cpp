@@ -58,4 +58,12 @@ void write_vtk_grid(const std::filesystem::path& file, const std::string& title,
   write_file_atomically(file, s);
 }
 
+void write_pvd_collection(const std::filesystem::path& file, const std::vector<VtkSeriesEntry>& entries) {
+  std::string s = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+  for (const auto& e : entries)
+    s += fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", e.time, e.file);
+  s += "  </Collection>\n</VTKFile>\n";
+  write_file_atomically(file, s);
+}
+
 }  // namespace kitewake

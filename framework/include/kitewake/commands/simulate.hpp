@@ -8,9 +8,12 @@
 //    induced_velocity.png, loads.png, wake.vtk (the wake at t = time).
 //  - field_map: the induction factors a = u / |u_inf| of the whole wake on a
 //    plane grid at t = time (Fig. 7). DIR/field.csv, field.vtk, field.png.
+//    With a steady wake (paper T) instead: its far-wake induction at the
+//    loop's operating point (sim/steady_orbit_wake.hpp), no wake.vtk.
 //  - wake_buildup: the wake marched from a vortex-free start (sim/wake_marcher.hpp)
 //    beside the periodic wake, as DUST's build-up in Fig. 6. DIR/buildup.csv,
-//    buildup.png, summary.json (with the last period's largest difference).
+//    buildup.png, summary.json (with the last period's largest difference),
+//    and the wake over time as a VTK series (wake.pvd, wake_series/).
 // The trajectory CSV has the header t,x1,y1,z1,CL1,psi1[,x2,y2,z2,CL2,psi2]
 // and, with `anchor: moving`, xa,ya,za (the point each tether direction e_r
 // points away from, e.g. the dual kite's junction node).

@@ -27,4 +27,12 @@ KITEWAKE_API void write_vtk_polylines(const std::filesystem::path& file, const s
 KITEWAKE_API void write_vtk_grid(const std::filesystem::path& file, const std::string& title, int nu, int nv,
                                  const std::vector<Vec3<double>>& points, const std::vector<VtkPointData>& data);
 
+// A ParaView collection (.pvd) of files at instants: ParaView plays it as a
+// time series. `files` relative to the .pvd's directory.
+struct VtkSeriesEntry {
+  double time = 0;
+  std::string file;
+};
+KITEWAKE_API void write_pvd_collection(const std::filesystem::path& file, const std::vector<VtkSeriesEntry>& entries);
+
 }  // namespace kitewake

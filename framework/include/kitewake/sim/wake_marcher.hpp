@@ -69,6 +69,7 @@ class KITEWAKE_API WakeMarcher {
     return wake_.induced_velocity(point, observer);
   }
   std::size_t elements() const { return wake_.elements().size(); }
+  const MarchedWake& wake() const { return wake_; }
 
  private:
   std::vector<PeriodicWing> wings_;
