@@ -28,7 +28,7 @@ target_link_libraries(command_unit_tests PRIVATE nlohmann_json::nlohmann_json)
 # the simulation commands' engines, the optimal-control transcription.
 kitewake_test(plugin_loader_tests integration/plugin_loader_test.cpp)
 kitewake_test(plugin_physics_tests integration/wake_plugins_test.cpp integration/dynamics_test.cpp)
-kitewake_test(simulation_tests integration/probe_test.cpp integration/simulate_test.cpp)
+kitewake_test(simulation_tests integration/probe_test.cpp integration/simulate_test.cpp integration/steady_vs_element_wake_test.cpp)
 kitewake_test(ocp_tests integration/ocp_test.cpp)
 
 add_executable(conformance_tests conformance/conformance_tests.cpp)
@@ -303,6 +303,14 @@ add_test(NAME cli.optimize_single_kite_steady_wake_costs_force_and_widens_the_lo
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3/steady\" && python3 -c \"import json,sys; w=json.load(open(sys.argv[1])); n=json.load(open(sys.argv[2])); r=(w['avg_tether_force_N']-n['avg_tether_force_N'])/n['avg_tether_force_N']; print(r, w['period_s'], n['period_s']); sys.exit(0 if -0.10 < r < -0.05 and w['period_s'] > n['period_s'] + 0.2 else 1)\" \"$3/steady/summary.json\" \"$3/ni/summary.json\"" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/single_kite_trevisi.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite)
 set_tests_properties(cli.optimize_single_kite_steady_wake_costs_force_and_widens_the_loop PROPERTIES FIXTURES_REQUIRED optimized_single_kite)
+# paper B Fig. 11 for the single kite with the other wake kinds as points of
+# the trade-off (a paired sweep: another wake model with its own settings):
+# every case solves, the hybrid's discretization cases stay within 3 % of
+# the reference while the steady wake is the farthest (we get E 9.9 %, the
+# finest hybrid N_d 8 0.6 %, no induction 3.5 %), and tradeoff.png is drawn.
+add_test(NAME cli.sweep_single_kite_tradeoff_with_the_steady_wake
+  COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3\" > /dev/null && test -s \"$3/tradeoff.png\" && python3 -c \"import json,sys; r={c['label']: c for c in json.load(open(sys.argv[1]))}; [print(k, c['status'], c['E']) for k, c in r.items()]; e={k: c['E'] for k, c in r.items()}; ok=all(c['status']=='solved' for c in r.values()) and all(e[k] < 0.03 for k in ['N_d 0', 'N_d 1', 'N_d 8', 'M 8', 'N_f 1']) and e['steady (Gaunaa)'] > max(v for k, v in e.items() if k != 'steady (Gaunaa)'); sys.exit(0 if ok else 1)\" \"$3/results.json\"" _
+    ${_kw} ${PROJECT_SOURCE_DIR}/models/sensitivity_single_kite.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_single_kite)
 # A steady wake where a command needs elements, and a convection law beside
 # a steady wake: check names the key, its line and what the command needs.
 cli_test(check_steady_wake_in_field_map 2 "simulate_steady_field_map.yaml:2:7: wake: 'gaunaa' is a steady wake model .*simulate mode field_map needs an element wake"

@@ -71,3 +71,31 @@ TEST(SweepPlan, OneAtATimeFansOutFromTheBaseValue) {
   kitewake::assign_neighbours(cases, s);
   EXPECT_EQ(parents(cases), (std::vector<int>{-1, 0, 1, 0, 3}));
 }
+
+// Paired: case k takes the k-th value of every key (after the base), with
+// its label; ~ is kept as the text that removes the key; every case starts
+// from the base. Lists of different lengths, and labels that do not match
+// the cases, are errors at their line.
+TEST(SweepPlan, PairedCasesTakeTheKthValueOfEveryKey) {
+  const auto s = kitewake::read_sweep(write("paired.yaml", "base: b.yaml\nmode: paired\nlabels: [one, two]\nvary:\n"
+                                                           "  wake: [hybrid, gaunaa]\n  convection: [far, ~]\n"));
+  auto cases = kitewake::make_cases(s);
+  ASSERT_EQ(cases.size(), 3u);
+  EXPECT_EQ(cases[0].label, "base");
+  EXPECT_EQ(cases[2].label, "two");
+  ASSERT_EQ(cases[2].changes.size(), 2u);
+  EXPECT_EQ(cases[2].changes[0].value, "gaunaa");
+  EXPECT_EQ(cases[2].changes[1].value, "~");
+  kitewake::assign_neighbours(cases, s);
+  EXPECT_EQ(parents(cases), (std::vector<int>{-1, 0, 0}));
+  try {
+    kitewake::read_sweep(write("paired_bad.yaml", "base: b.yaml\nmode: paired\nlabels: [one]\nvary:\n"
+                                                  "  a: [1, 2]\n  b: [1]\n"));
+    FAIL() << "lists of different lengths passed";
+  } catch (const kitewake::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("paired: every key needs as many values (a has 2, b has 1)"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("paired_bad.yaml:3:9: labels: 1 labels for 2 cases"), std::string::npos)
+        << e.what();
+  }
+}

@@ -93,7 +93,12 @@ bool write_replay(const fs::path& out, const Scenario& sc, const PeriodicOcp& oc
                                     "integrated in time\n# with the optimal controls (controls.csv, held per "
                                     "interval) from the optimal state at t = 0{}.\n# Written by kitewake optimize; "
                                     "run: kitewake simulate replay.yaml --out replay\n{}\n",
-                                    kReplayLoops, loop, root["wake"] ? ", with the wake it sheds from a vortex-free start" : "",
+                                    kReplayLoops, loop,
+                                    root["wake"] ? ", with the wake it sheds from a vortex-free start"
+                                    : with_wake && sc.root.get_component("wake").interface_name == to_string(WakeFace::steady)
+                                        ? ", without the steady wake\n# of the optimization (time marching needs an "
+                                          "element wake: it sheds one)"
+                                        : "",
                                     e.c_str()));
   return true;
 }

@@ -59,7 +59,9 @@ std::string case_yaml(const Scenario& base, const Case& c, const fs::path& warm 
       }
       chain.push_back(chain.back()[parts[i]]);
     }
-    chain.back()[parts.back()] = YAML::Load(ch.value);
+    const YAML::Node value = YAML::Load(ch.value);
+    if (value.IsNull()) chain.back().remove(parts.back());  // `~`: the case without the key
+    else chain.back()[parts.back()] = value;
   }
   YAML::Emitter e;
   e << root;
@@ -202,7 +204,7 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
     r.update(metrics(case_dir(out, c)));
     res.push_back(std::move(r));
   }
-  const bool has_base = s.mode == "one_at_a_time" && s.include_base && res[0].value("status", "") == "solved";
+  const bool has_base = s.mode != "cartesian" && s.include_base && res[0].value("status", "") == "solved";
   std::vector<std::string> keys;
   for (const auto& [k, v] : s.vary) keys.push_back(k);
   const std::vector<std::string> metrics{"status", "exit_code", "warm_start", "iterations", "final_nlp_iterations", "cpu_s",
@@ -293,6 +295,11 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
         p.x.push_back(table[i].value("cpu_per_iter_s", 0.0)), p.y.push_back(100 * table[i]["E"].get<double>());
     if (!p.x.empty()) f.series.push_back(p);
   }
+  // Paired cases change several keys at once: one point each, by its label.
+  for (std::size_t i = 1; i < cases.size(); ++i)
+    if (cases[i].changes.size() > 1 && table[i]["E"].is_number())
+      f.series.push_back({cases[i].label, {table[i].value("cpu_per_iter_s", 0.0)}, {100 * table[i]["E"].get<double>()},
+                          "markers"});
   try {
     write_plot_png(out / "tradeoff.png", f);
   } catch (const RunError& e) {

@@ -60,19 +60,40 @@ const ParameterSpec& sweep_spec() {
     base.type = ParamType::string;
     base.doc = "The scenario file to vary (relative to this file).";
     s.add(std::move(base)).with_example(std::string("scenario.yaml")).relative_to_file();
-    s.enumeration("mode", {"one_at_a_time", "cartesian"}, "one_at_a_time",
+    s.enumeration("mode", {"one_at_a_time", "cartesian", "paired"}, "one_at_a_time",
                   "one_at_a_time: each value of each key alone, the others at the base's; cartesian: every "
-                  "combination (the last key varying fastest).");
-    s.boolean("include_base", true, "one_at_a_time: run the base scenario itself as case 0.");
+                  "combination (the last key varying fastest); paired: case k takes the k-th value of every key "
+                  "(lists of one length; e.g. another wake model with its own settings).");
+    s.boolean("include_base", true, "one_at_a_time, paired: run the base scenario itself as case 0.");
+    s.string_vector("labels", {}, "paired: a short name per case for the tables and plots (default: its changes).");
     s.integer("workers", 0, "Local worker processes (0: the cores, divided among MPI ranks; --workers overrides).")
         .at_least(0);
     s.enumeration("warm_start", {"neighbour", "none"}, "neighbour",
                   "neighbour: start each case from its neighbouring case's solution (with the homotopy as the "
                   "fallback); none: every case from the homotopy.");
     s.required_value_lists("vary",
-                           "Dotted scenario keys (e.g. dynamics.wind_speed, optimize.intervals), each with a list "
-                           "of values or a range {from, to, count} / {from, to, step}.",
+                           "Dotted scenario keys (e.g. dynamics.wind_speed, optimize.intervals, wake), each with a list "
+                           "of values or a range {from, to, count} / {from, to, step}; a value ~ removes the key "
+                           "from the case (e.g. convection beside a steady wake).",
                            ValueLists{{"dynamics.wind_speed", {"10", "12"}}});
+    s.rule({"vary", "mode"}, [](const Parameters& p) -> std::optional<std::string> {
+      if (p.get_string("mode") != "paired") return std::nullopt;
+      const auto& v = p.get_value_lists("vary");
+      for (const auto& [k, vals] : v)
+        if (vals.size() != v.front().second.size())
+          return fmt::format("paired: every key needs as many values ({} has {}, {} has {})", v.front().first,
+                             v.front().second.size(), k, vals.size());
+      return std::nullopt;
+    });
+    s.rule({"labels", "vary"}, [](const Parameters& p) -> std::optional<std::string> {
+      const auto& l = p.get_string_vector("labels");
+      if (l.empty()) return std::nullopt;
+      if (p.get_string("mode") != "paired") return "only with mode: paired";
+      const auto& v = p.get_value_lists("vary");
+      if (l.size() != v.front().second.size())
+        return fmt::format("{} labels for {} cases", l.size(), v.front().second.size());
+      return std::nullopt;
+    });
     return s;
   }();
   return spec;
@@ -89,6 +110,7 @@ SweepFile read_sweep(const fs::path& file) {
   s.workers = static_cast<int>(p.get_int("workers"));
   s.warm_start = p.get_string("warm_start") == "neighbour";
   s.vary = p.get_value_lists("vary");
+  s.labels = p.get_string_vector("labels");
   return s;
 }
 
@@ -103,6 +125,14 @@ std::vector<Case> make_cases(const SweepFile& s) {
     if (s.include_base) cases.push_back({0, {}, "base"});
     for (const auto& [k, vals] : s.vary)
       for (const auto& v : vals) cases.push_back({0, {{k, v}}, ""});
+  } else if (s.mode == "paired") {
+    if (s.include_base) cases.push_back({0, {}, "base"});
+    for (std::size_t i = 0; i < s.vary.front().second.size(); ++i) {
+      Case c;
+      for (const auto& [k, vals] : s.vary) c.changes.push_back({k, vals[i]});
+      if (!s.labels.empty()) c.label = s.labels[i];
+      cases.push_back(std::move(c));
+    }
   } else {
     std::vector<std::vector<Change>> acc{{}};
     for (const auto& [k, vals] : s.vary) {
@@ -151,6 +181,11 @@ void assign_neighbours(std::vector<Case>& cases, const SweepFile& s) {
       for (std::size_t k = 0; k < radix.size(); ++k) p = p * radix[k] + digit[k];
       c.parent = static_cast<int>(p);
     }
+    return;
+  }
+  if (s.mode == "paired") {  // each case from the base, or from the case before it
+    for (auto& c : cases)
+      if (c.index > 0) c.parent = s.include_base ? 0 : c.index - 1;
     return;
   }
   const Scenario base = load_scenario(s.base);

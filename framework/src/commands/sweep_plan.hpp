@@ -32,13 +32,15 @@ struct SweepFile {
   int workers = 0;
   bool warm_start = true;  // from the case's neighbour
   std::vector<std::pair<std::string, std::vector<std::string>>> vary;
+  std::vector<std::string> labels;  // paired: one per case
 };
 
 // Reads and validates a sweep file against sweep_spec() (commands/sweep.hpp;
 // InputError with file:line:col); `base` comes back absolute.
 KITEWAKE_API SweepFile read_sweep(const std::filesystem::path& file);
-// The cases, in order: one at a time (the base first if included), or the
-// cartesian grid with the last key varying fastest.
+// The cases, in order: one at a time (the base first if included), the
+// cartesian grid with the last key varying fastest, or paired (case k the
+// k-th value of every key, after the base if included).
 KITEWAKE_API std::vector<Case> make_cases(const SweepFile& sweep);
 // Each case's neighbour (Case::parent), fixed before anything runs. One at a
 // time reads the base scenario for the base values of the varied keys.

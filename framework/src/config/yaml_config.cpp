@@ -224,8 +224,12 @@ class Validator {
     std::vector<std::string> v;
     if (n.IsSequence()) {
       for (std::size_t i = 0; i < n.size(); ++i) {
+        if (n[i].IsNull()) {  // `~`: kept as its text (a sweep removes the key)
+          v.push_back("~");
+          continue;
+        }
         if (!n[i].IsScalar()) {
-          error(where(n[i]), fmt::format("{}[{}]", path, i), "values must be scalars");
+          error(where(n[i]), fmt::format("{}[{}]", path, i), "values must be scalars (or ~)");
           return std::nullopt;
         }
         v.push_back(n[i].Scalar());
