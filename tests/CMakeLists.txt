@@ -311,6 +311,9 @@ set_tests_properties(cli.optimize_single_kite_steady_wake_costs_force_and_widens
 add_test(NAME cli.sweep_single_kite_tradeoff_with_the_steady_wake
   COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3\" > /dev/null && test -s \"$3/tradeoff.png\" && python3 -c \"import json,sys; r={c['label']: c for c in json.load(open(sys.argv[1]))}; [print(k, c['status'], c['E']) for k, c in r.items()]; e={k: c['E'] for k, c in r.items()}; ok=all(c['status']=='solved' for c in r.values()) and all(e[k] < 0.03 for k in ['N_d 0', 'N_d 1', 'N_d 8', 'M 8', 'N_f 1']) and e['steady (Gaunaa)'] > max(v for k, v in e.items() if k != 'steady (Gaunaa)'); sys.exit(0 if ok else 1)\" \"$3/results.json\"" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/sensitivity_single_kite.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_single_kite)
+add_test(NAME cli.optimize_steady_wake_without_a_root_keeps_the_last_step
+  COMMAND sh -c "rm -rf \"$3\"; \"$1\" optimize \"$2\" --out \"$3\" > \"$3.log\" 2>&1; rc=$?; tail -1 \"$3.log\"; test $rc -eq 1 && grep -q 'closure has no root' \"$3.log\" && grep -q '\"status\": \"failed\"' \"$3/summary.json\"" _
+    ${_kw} ${_cfg}/optimize_trevisi_no_root.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_trevisi_no_root)
 # A steady wake where a command needs elements, and a convection law beside
 # a steady wake: check names the key, its line and what the command needs.
 cli_test(check_steady_wake_in_field_map 2 "simulate_steady_field_map.yaml:2:7: wake: 'gaunaa' is a steady wake model .*simulate mode field_map needs an element wake"

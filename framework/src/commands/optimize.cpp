@@ -234,6 +234,7 @@ class HomotopyRun {
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
   void solve(PeriodicOcp& ocp, const std::string& name);
   void enter_wake_nlp();
+  void run_steps();
 
   const Scenario& sc_;
   OptimizeProblem& pr_;
@@ -243,7 +244,9 @@ class HomotopyRun {
   std::vector<StepReport> steps_;
   std::optional<RunWarmStart> warm_report_;  // summary.json's warm_start
   NlpWarmStart warm_;
-  bool have_warm_ = false, has_fictitious_ = false;
+  bool have_warm_ = false, has_fictitious_ = false, failed_solve_written_ = false;
+  const PeriodicOcp* last_solved_ = nullptr;  // the NLP of the last converged step, and its solution
+  std::vector<double> last_x_;
 };
 
 void HomotopyRun::solve(PeriodicOcp& ocp, const std::string& name) {
@@ -270,10 +273,13 @@ void HomotopyRun::solve(PeriodicOcp& ocp, const std::string& name) {
   std::fflush(stdout);
   if (!converged(r.status)) {
     write_outputs(out_, ocp, x_, steps_, elapsed(), to_string(r.status), warm_report_);
+    failed_solve_written_ = true;
     throw RunError(fmt::format("optimize: homotopy step '{}' did not converge ({}: {}){}; the last iterate is in {}",
                                name, to_string(r.status), r.solver_status,
                                ocp.nlp().last_error.empty() ? "" : " - " + ocp.nlp().last_error, out_.string()));
   }
+  last_solved_ = &ocp;
+  last_x_ = x_;
 }
 
 // Onto the wake NLP by name: variables, bound multipliers, row scales and
@@ -353,6 +359,18 @@ bool HomotopyRun::warm_start(const fs::path& wf) {
 }
 
 void HomotopyRun::run_schedule() {
+  try {
+    run_steps();
+  } catch (const RunError& e) {
+    // A failure between solves (a wake model that cannot be evaluated at the
+    // carried-over point): the last solved step's results are kept.
+    if (!last_solved_ || failed_solve_written_) throw;  // a solve that failed wrote its own iterate
+    write_outputs(out_, *last_solved_, last_x_, steps_, elapsed(), "failed", warm_report_);
+    throw RunError(fmt::format("{}; the last solved step's results are in {}", e.what(), out_.string()));
+  }
+}
+
+void HomotopyRun::run_steps() {
   pr_.ni->set_objective_reference(x_);
   for (const HomotopyStep& step : homotopy_schedule(pr_.settings, has_fictitious_)) {
     if (step.enter_wake_nlp) enter_wake_nlp();

@@ -348,16 +348,24 @@ SteadyResult<S> closure_at_speed_ratio(const S& cl, const S& kappa0, double ar, 
                                                 : "explicit closure at the orbit's lambda (paper T Eq. 45)") +
                            " at C_L " + std::to_string(value_of(cl)) + ", kappa_0 " +
                            std::to_string(value_of(kappa0)) + ", lambda " + std::to_string(value_of(lambda));
-  r.lambda0 = solve_fixed_point(
-      what.c_str(),
-      [&](const auto& l0) {
-        using D = std::decay_t<decltype(l0)>;
-        D az, arad;
-        induction(l0, az, arad);
-        const D axial = 1.0 - az;
-        return D(D(lambda) / (implicit ? sqrt(axial * axial + arad * arad) : axial));
-      },
-      S(lambda / (1.0 - lambda * cl / (pi * ar))), opt, r.iterations, r.residual);
+  try {
+    r.lambda0 = solve_fixed_point(
+        what.c_str(),
+        [&](const auto& l0) {
+          using D = std::decay_t<decltype(l0)>;
+          D az, arad;
+          induction(l0, az, arad);
+          const D axial = 1.0 - az;
+          return D(D(lambda) / (implicit ? sqrt(axial * axial + arad * arad) : axial));
+        },
+        S(lambda / (1.0 - lambda * cl / (pi * ar))), opt, r.iterations, r.residual);
+  } catch (const RunError& e) {
+    throw RunError(std::string(e.what()) +
+                   "; at this loading the closure has no root: the far wake's induction drives a_z to 1 (the "
+                   "wake would come to rest), outside paper T's assumptions (the near wake's downwash alone is "
+                   "lambda C_L / (pi AR) = " +
+                   std::to_string(value_of(lambda * cl / (pi * ar))) + ")");
+  }
   induction(r.lambda0, r.a_z, r.a_r);
   r.glide_ratio = lambda;
   return r;
