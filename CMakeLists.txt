@@ -45,6 +45,13 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
+# SuiteSparse's UMFPACK (Debian's libsuitesparse-dev: no CMake or pkg-config
+# files in this version): the KKT factorization of the post-optimal sensitivities.
+find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+add_library(SuiteSparse::UMFPACK UNKNOWN IMPORTED)
+set_target_properties(SuiteSparse::UMFPACK PROPERTIES IMPORTED_LOCATION ${UMFPACK_LIBRARY}
+  INTERFACE_INCLUDE_DIRECTORIES ${UMFPACK_INCLUDE_DIR})
 
 include(framework/cmake/KitewakePlugin.cmake)
 

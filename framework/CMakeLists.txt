@@ -62,6 +62,7 @@ add_library(kitewake_framework SHARED
   src/io/plot.cpp
   src/io/vtk.cpp
   src/ocp/block_nlp.cpp
+  src/ocp/nlp_sensitivity.cpp
   src/ocp/periodic_ocp.cpp
   src/ocp/radau.cpp
   src/plugin/describe.cpp
@@ -82,7 +83,8 @@ set_target_properties(kitewake_framework PROPERTIES
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(kitewake_framework
   PUBLIC kitewake::sdk
-  PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS} kitewake_warnings)
+  PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX SuiteSparse::UMFPACK ${CMAKE_DL_LIBS}
+          kitewake_warnings)
 
 add_executable(kitewake
   cli/main.cpp

@@ -358,7 +358,7 @@ class Validator {
         if (!n.IsMap()) return bad("a map");
         auto params = std::make_shared<Parameters>();
         map(n, *d.section_spec, path, *params, false);
-        return Value{ComponentConfig{"", params, where(n), path}};
+        return Value{ComponentConfig{"", params, where(n), path, ""}};
       }
       case ParamType::component: {
         std::string type;
