@@ -43,6 +43,7 @@ add_library(kitewake_framework SHARED
   src/commands/optimize.cpp
   src/commands/scenario_components.cpp
   src/commands/optimize_warm_start.cpp
+  src/commands/optimize_sensitivities.cpp
   src/commands/optimize_outputs.cpp
   src/commands/optimize_replay.cpp
   src/commands/run_summary.cpp

@@ -314,6 +314,17 @@ add_test(NAME cli.sweep_single_kite_tradeoff_with_the_steady_wake
 add_test(NAME cli.optimize_steady_wake_without_a_root_keeps_the_last_step
   COMMAND sh -c "rm -rf \"$3\"; \"$1\" optimize \"$2\" --out \"$3\" > \"$3.log\" 2>&1; rc=$?; tail -1 \"$3.log\"; test $rc -eq 1 && grep -q 'closure has no root' \"$3.log\" && grep -q '\"status\": \"failed\"' \"$3/summary.json\"" _
     ${_kw} ${_cfg}/optimize_trevisi_no_root.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_trevisi_no_root)
+# Post-optimal sensitivities (optimize.sensitivities) of the single kite
+# without induction against re-solved optima at p +- h (warm started):
+# the central differences converge to them with h^2; at the middle steps we
+# get 1.7e-6 (wind speed), 7.4e-5 (wing mass), 1.4e-6 (tether density), and
+# the envelope theorem holds to 3.4e-7 (the solver's tolerance).
+add_test(NAME cli.optimize_sensitivities_agree_with_re_solved_optima
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_sensitivities.py ${_kw}
+          ${_cfg}/optimize_sensitivities_single_kite.yaml ${CMAKE_CURRENT_BINARY_DIR}/sensitivities 1e-3
+          dynamics.wind_speed=0.2,0.05,0.0125 dynamics.wing_mass=1,0.25,0.0625 dynamics.tether_density=20,5,1.25)
+cli_test(optimize_sensitivity_to_an_unknown_setting 2 "optimize.sensitivities: 'dynamics.wind_sped' is not a setting the dynamics carries as a parameter .it carries: dynamics.wind_speed, dynamics.wing_mass, dynamics.tether_density."
+  ${_kw} check ${_cfg}/optimize_sensitivity_unknown.yaml)
 # A steady wake where a command needs elements, and a convection law beside
 # a steady wake: check names the key, its line and what the command needs.
 cli_test(check_steady_wake_in_field_map 2 "simulate_steady_field_map.yaml:2:7: wake: 'gaunaa' is a steady wake model .*simulate mode field_map needs an element wake"

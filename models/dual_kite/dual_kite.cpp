@@ -1,6 +1,7 @@
 #include "dual_kite.hpp"
 
 #include <cmath>
+#include <tuple>
 #include <numbers>
 
 #include "kite_physics/tether_drag.hpp"
@@ -105,6 +106,14 @@ DualKite::DualKite(const Parameters& p)
                   var("lambda2", "N/m", 6.6081e5, 6.6081e5, 0)};
   L.parameters = {var("l_t", "m", lt, lt, 10, 700), var("l_s", "m", ls, ls, 0.01, 1000),
                   var("d_t", "m", 0.02, 0.02, 1e-4, 0.1), var("d_s", "m", 0.01, 0.01, 1e-4, 0.1)};
+  // Settings carried as parameters (VariableInfo::setting, theta[kSettings..]):
+  // held at their value by the optimizer, which can differentiate by them.
+  for (const auto& [name, unit, value, scale] :
+       {std::tuple{"wind_speed", "m/s", wind_.speed, 10.0}, std::tuple{"wing_mass", "kg", k_.wing.mass, 1000.0},
+        std::tuple{"tether_density", "kg/m^3", k_.tether_density, 1000.0}}) {
+    L.parameters.push_back(var(name, unit, value, scale, value, value));
+    L.parameters.back().setting = name;
+  }
   for (const char* group : {"kinematics", "momentum"})
     for (const char* n : {"q0", "q1", "q2"})
       for (int c = 0; c < 3; ++c) L.residuals.push_back(dotted(dotted(group, n), xyz[c]));
@@ -173,15 +182,16 @@ DualKite::Forces<S> DualKite::forces(const DaeArguments<S>& a) const {
   Forces<S> f;
   const Vec3<S> q0 = vec(a.x, kQ0), v0 = vec(a.x, kDq0), zero{};
   const S dt = a.theta[2], ds = a.theta[3];
+  const WindAtSpeed<S> wind{wind_, a.theta[kSettings]};
   // Main tether: ground (fixed) to node 0; its lower share goes to the ground.
-  f.node0 += lumped_tether_drag(zero, zero, q0, v0, dt, k_.tether_drag_coefficient, k_.air_density, k_.tether_drag_elements, wind_).upper;
+  f.node0 += lumped_tether_drag(zero, zero, q0, v0, dt, k_.tether_drag_coefficient, k_.air_density, k_.tether_drag_elements, wind).upper;
   for (int i = 0; i < 2; ++i) {
     const int o = wing_offset(i);
     const Vec3<S> qi = vec(a.x, o), vi = vec(a.x, o + 3);
-    const auto td = lumped_tether_drag(q0, v0, qi, vi, ds, k_.tether_drag_coefficient, k_.air_density, k_.tether_drag_elements, wind_);
+    const auto td = lumped_tether_drag(q0, v0, qi, vi, ds, k_.tether_drag_coefficient, k_.air_density, k_.tether_drag_elements, wind);
     f.node0 += td.lower;
     const Vec3<S> er = (qi - q0) / norm(qi - q0);  // Eq. 13
-    f.aero[i] = wing_aerodynamics(k_.wing, k_.air_density, wind_.at(qi), a.induced[i], vi, er, a.x[o + 6], a.x[o + 7]);
+    f.aero[i] = wing_aerodynamics(k_.wing, k_.air_density, wind.at(qi), a.induced[i], vi, er, a.x[o + 6], a.x[o + 7]);
     f.wing[i] = f.aero[i].force + td.upper;
     if (fictitious_) f.wing[i] += vec(a.u, 4 + 3 * i);
   }
@@ -195,8 +205,9 @@ void DualKite::dae_residual(const DaeArguments<S>& a, std::span<S> r) const {
   const Vec3<S> q0 = vec(a.x, kQ0), v0 = vec(a.x, kDq0), a0 = vec(a.xdot, kDq0);
   const Vec3<S> ez{S(0.0), S(0.0), S(1.0)};
   // Tether inertia (Eq. 8): M_t = mu_t l_t / 3, M_s = mu_s l_s / 3, mu = rho_t pi d^2 / 4.
-  const S Mt = k_.tether_density * kPi / 4 * dt * dt * lt / 3.0;
-  const S Ms = k_.tether_density * kPi / 4 * ds * ds * ls / 3.0;
+  const S wing_mass = a.theta[kSettings + 1], density = a.theta[kSettings + 2];
+  const S Mt = density * kPi / 4 * dt * dt * lt / 3.0;
+  const S Ms = density * kPi / 4 * ds * ds * ls / 3.0;
   const auto f = forces(a);
   Vec3<S> q[2], v[2], acc[2];
   for (int i = 0; i < 2; ++i) {
@@ -215,7 +226,7 @@ void DualKite::dae_residual(const DaeArguments<S>& a, std::span<S> r) const {
   for (int c = 0; c < 3; ++c) r[9 + c] = m0[c];
   for (int i = 0; i < 2; ++i) {
     const Vec3<S> ri = i == 0 ? r1 : r2;
-    const Vec3<S> mi = a0 * (0.5 * Ms) + acc[i] * (Ms + k_.wing.mass) - f.wing[i] + ez * (k_.gravity * (k_.wing.mass + 1.5 * Ms)) +
+    const Vec3<S> mi = a0 * (0.5 * Ms) + acc[i] * (Ms + wing_mass) - f.wing[i] + ez * (k_.gravity * (wing_mass + 1.5 * Ms)) +
                        ri * a.z[1 + i];
     for (int c = 0; c < 3; ++c) r[12 + 3 * i + c] = mi[c];
   }
@@ -271,7 +282,7 @@ void DualKite::dae_wing_states(const DaeArguments<S>& a, std::span<WingState<S>>
     w[i].velocity = vec(a.x, o + 3);
     w[i].apparent_wind = f.aero[i].apparent_wind;
     w[i].lift_direction = f.aero[i].lift_direction;
-    w[i].wind = wind_.at(w[i].position);
+    w[i].wind = wind_.at(w[i].position, a.theta[kSettings]);
     w[i].lift_coefficient = a.x[o + 6];
   }
 }

@@ -43,22 +43,37 @@ struct WindProfile {
 
   template <class S>
   Vec3<S> at(const Vec3<S>& q) const {
+    return at(q, S(speed));
+  }
+  // With the reference speed as an input (a model parameter the optimizer
+  // can differentiate by).
+  template <class S>
+  Vec3<S> at(const Vec3<S>& q, const S& u_ref) const {
     using std::log;
     using std::pow;
     switch (kind) {
-      case Kind::uniform: return {S(speed), S(0.0), S(0.0)};
+      case Kind::uniform: return {u_ref, S(0.0), S(0.0)};
       case Kind::log: {
         // Below the roughness length the log law has no meaning: hold it at zero.
         const S z = value_of(q.z) > roughness ? q.z : S(roughness);
-        return {speed * log(z / roughness) / std::log(reference_height / roughness), S(0.0), S(0.0)};
+        return {u_ref * log(z / roughness) / std::log(reference_height / roughness), S(0.0), S(0.0)};
       }
       case Kind::power: {
         const S z = value_of(q.z) > 1e-3 ? q.z : S(1e-3);
-        return {speed * pow(z / reference_height, exponent), S(0.0), S(0.0)};
+        return {u_ref * pow(z / reference_height, exponent), S(0.0), S(0.0)};
       }
     }
     return {};
   }
+};
+
+// The profile at a given reference speed, for functions that take a wind
+// (e.g. lumped_tether_drag).
+template <class S>
+struct WindAtSpeed {
+  const WindProfile& profile;
+  S speed;
+  Vec3<S> at(const Vec3<S>& q) const { return profile.at(q, speed); }
 };
 
 }  // namespace kitewake::models

@@ -13,6 +13,7 @@
 // Algebraic z: lambda (tension per unit length). Parameters theta: l (fixed only), d.
 
 #include <cmath>
+#include <tuple>
 #include <numbers>
 
 #include "kite_physics/kite_parameters.hpp"
@@ -60,6 +61,15 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
       L.parameters.push_back(var("l", "m", l, l, 10, 2000));
     }
     L.parameters.push_back(var("d", "m", 0.01, 0.01, 1e-4, 0.1));
+    // Settings carried as parameters (VariableInfo::setting): held at their
+    // value by the optimizer, which can differentiate its optimum by them.
+    settings_ = static_cast<int>(L.parameters.size());
+    for (const auto& [name, unit, value, scale] :
+         {std::tuple{"wind_speed", "m/s", wind_.speed, 10.0}, std::tuple{"wing_mass", "kg", k_.wing.mass, 10.0},
+          std::tuple{"tether_density", "kg/m^3", k_.tether_density, 1000.0}}) {
+      L.parameters.push_back(var(name, unit, value, scale, value, value));
+      L.parameters.back().setting = name;
+    }
     if (fictitious_)
       for (const char* n : {"f.x", "f.y", "f.z"}) {
         L.controls.push_back(var(n, "N", 0, 1e4));
@@ -110,6 +120,7 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
   struct State {
     Vec3<S> q, v, a;
     S l, dl, ddl, d;
+    S wind_speed, wing_mass, tether_density;  // the settings carried as parameters
   };
   template <class S>
   State<S> state(const DaeArguments<S>& a) const {
@@ -122,19 +133,23 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
     } else {
       s.l = a.theta[0], s.dl = S(0.0), s.ddl = S(0.0), s.d = a.theta[1];
     }
+    s.wind_speed = a.theta[settings_], s.wing_mass = a.theta[settings_ + 1], s.tether_density = a.theta[settings_ + 2];
     return s;
   }
   template <class S>
   WingAero<S> aero(const DaeArguments<S>& a, const State<S>& s) const {
-    return wing_aerodynamics(k_.wing, k_.air_density, wind_.at(s.q), a.induced[0], s.v, s.q / norm(s.q), a.x[6], a.x[7]);
+    return wing_aerodynamics(k_.wing, k_.air_density, wind_.at(s.q, s.wind_speed), a.induced[0], s.v, s.q / norm(s.q),
+                             a.x[6], a.x[7]);
   }
 
   template <class S>
   void dae_residual(const DaeArguments<S>& a, std::span<S> r) const {
     const State<S> s = state(a);
-    const S mt = k_.tether_density * kPi / 4 * s.d * s.d * s.l;
+    const S mt = s.tether_density * kPi / 4 * s.d * s.d * s.l;
     const Vec3<S> zero{};
-    Vec3<S> f = aero(a, s).force + lumped_tether_drag(zero, zero, s.q, s.v, s.d, k_.tether_drag_coefficient, k_.air_density, k_.tether_drag_elements, wind_).upper;
+    Vec3<S> f = aero(a, s).force + lumped_tether_drag(zero, zero, s.q, s.v, s.d, k_.tether_drag_coefficient, k_.air_density,
+                                                      k_.tether_drag_elements, WindAtSpeed<S>{wind_, s.wind_speed})
+                                       .upper;
     if (fictitious_) {
       const int k = reeling_ ? 3 : 2;
       f += Vec3<S>{a.u[k], a.u[k + 1], a.u[k + 2]};
@@ -142,7 +157,7 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
     const Vec3<S> ez{S(0.0), S(0.0), S(1.0)};
     const S lambda = a.z[0];
     for (int c = 0; c < 3; ++c) r[c] = a.xdot[c] - a.x[3 + c];
-    const Vec3<S> m = s.a * (k_.wing.mass + mt / 3.0) - f + ez * (k_.gravity * (k_.wing.mass + 0.5 * mt)) + s.q * lambda;
+    const Vec3<S> m = s.a * (s.wing_mass + mt / 3.0) - f + ez * (k_.gravity * (s.wing_mass + 0.5 * mt)) + s.q * lambda;
     for (int c = 0; c < 3; ++c) r[3 + c] = m[c];
     const S c = 0.5 * (dot(s.q, s.q) - s.l * s.l);
     const S cdot = dot(s.q, s.v) - s.l * s.dl;
@@ -175,7 +190,7 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
     w[0].velocity = s.v;
     w[0].apparent_wind = ae.apparent_wind;
     w[0].lift_direction = ae.lift_direction;
-    w[0].wind = wind_.at(s.q);
+    w[0].wind = wind_.at(s.q, s.wind_speed);
     w[0].lift_coefficient = a.x[6];
   }
 
@@ -183,6 +198,7 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
   KiteParameters k_;
   WindProfile wind_;
   bool reeling_, fictitious_;
+  int settings_ = 0;  // the first of the settings in theta
   DaeLayout layout_;
 };
 

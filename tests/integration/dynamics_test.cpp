@@ -23,10 +23,18 @@ struct Model {
     const Parameters p = load_yaml_text("dynamics: " + yaml, "test.yaml", slot, registry);
     m = registry.create_as<KiteDynamics>(p.get_component("dynamics"), ComponentKind::dynamics, "kite dynamics");
   }
+  // The design parameters given, then the settings the model carries as
+  // parameters (VariableInfo::setting) at their values.
+  std::vector<double> with_settings(std::vector<double> theta) const {
+    const auto& P = m->layout().parameters;
+    for (std::size_t k = theta.size(); k < P.size(); ++k) theta.push_back(P[k].nominal);
+    return theta;
+  }
   std::vector<double> residual(const std::vector<double>& xdot, const std::vector<double>& x,
                                const std::vector<double>& u, const std::vector<double>& z,
-                               const std::vector<double>& theta) const {
+                               const std::vector<double>& design) const {
     const std::vector<V> w(m->layout().wings.size());
+    const std::vector<double> theta = with_settings(design);
     DaeArguments<double> a;
     a.xdot = xdot, a.x = x, a.u = u, a.z = z, a.theta = theta, a.induced = w;
     std::vector<double> r(m->layout().residuals.size());
@@ -85,7 +93,8 @@ TEST(DualKite, HangingStaticWeightsFollowPaperBEq9) {
   DaeArguments<double> args;
   const std::vector<double> xd = dual_rates({}, {}, a, v), u{0, 0, 0, 0}, z{l0, li, li}, th{lt, ls, dt, ds};
   const std::vector<V> w{{1e-9, 0, 0}, {1e-9, 0, 0}};
-  args.xdot = xd, args.x = x, args.u = u, args.z = z, args.theta = th, args.induced = w;
+  const auto thf = M.with_settings(th);
+  args.xdot = xd, args.x = x, args.u = u, args.z = z, args.theta = thf, args.induced = w;
   std::vector<double> r(M.m->layout().residuals.size());
   M.m->residual(args, r);
   expect_zero(r, *M.m, 1e-6);
@@ -154,7 +163,7 @@ TEST(SingleKite, ReelingOutAtConstantSpeedKeepsTheConstraintRowsZero) {
   std::vector<double> xd{dl * er[0], 0, dl * er[2], 0, 0, 0, 0, 0, dl, 0};
   const std::vector<V> w{{0, 1e-6, 0}};
   DaeArguments<double> a;
-  const std::vector<double> u{0, 0, 0}, z{0}, th{0.01};
+  const std::vector<double> u{0, 0, 0}, z{0}, th = M.with_settings({0.01});
   a.xdot = xd, a.x = x, a.u = u, a.z = z, a.theta = th, a.induced = w;
   std::vector<double> r(M.m->layout().residuals.size());
   M.m->residual(a, r);
@@ -216,7 +225,8 @@ TEST(WindProfile, LogAndPowerLawValuesAtTheWing) {
   const Model powm("{type: single_kite, wind_profile: power, wind_speed: 10, wind_reference_height: 100, "
                    "wind_exponent: 0.2}");
   auto wind_at = [](const Model& M, double z) {
-    const std::vector<double> x{30, 0, z, 0, 5, 0, 1.0, 0.0}, xd(8, 0.0), u{0, 0}, zz{100.0}, th{std::hypot(30.0, z), 0.01};
+    const std::vector<double> x{30, 0, z, 0, 5, 0, 1.0, 0.0}, xd(8, 0.0), u{0, 0}, zz{100.0},
+        th = M.with_settings({std::hypot(30.0, z), 0.01});
     const std::vector<V> w(1);
     DaeArguments<double> a;
     a.xdot = xd, a.x = x, a.u = u, a.z = zz, a.theta = th, a.induced = w;
@@ -247,7 +257,7 @@ TEST(PathConstraints, EachIsActiveAtAStateBuiltOnItsBound) {
   const double half = dmin / 2, off = std::sqrt(ls * ls - half * half);
   const V q[2] = {q0 + V{0, half, off}, q0 + V{0, -half, off}}, vel[2] = {V{0, 0, 0}, V{0, 0, 0}};
   const auto x = dual_state(q0, {}, q, vel, 0.5);
-  const std::vector<double> xd(22, 0.0), u{0, 0, 0, 0}, th{lt, ls, dt, ds};
+  const std::vector<double> xd(22, 0.0), u{0, 0, 0, 0}, th = M.with_settings({lt, ls, dt, ds});
   auto h = [&](const std::vector<double>& z) {
     const std::vector<V> w(2);
     DaeArguments<double> a;
@@ -269,7 +279,7 @@ TEST(PathConstraints, EachIsActiveAtAStateBuiltOnItsBound) {
   const Model S("{type: single_kite, min_height: 50}");
   const double l = 200, d = 0.01;
   const std::vector<double> xs{120, 0, 160, 0, 0, 0, 1.0, 0.0}, xds(8, 0.0), us{0, 0},
-      zs{sigma * std::numbers::pi * d * d / 4 / l}, ths{l, d};
+      zs{sigma * std::numbers::pi * d * d / 4 / l}, ths = S.with_settings({l, d});
   const std::vector<V> w(1);
   DaeArguments<double> a;
   a.xdot = xds, a.x = xs, a.u = us, a.z = zs, a.theta = ths, a.induced = w;
@@ -288,7 +298,7 @@ DaeIntegrator integrator(const Model& M, std::vector<double> theta, DaeIntegrato
   const std::size_t nu = M.m->layout().controls.size(), nw = M.m->layout().wings.size();
   in.controls = [nu](double, std::span<double> u) { std::fill(u.begin(), u.end(), 0.0); (void)nu; };
   in.induced = [nw](double) { return std::vector<V>(nw); };
-  in.theta = std::move(theta);
+  in.theta = M.with_settings(std::move(theta));
   return DaeIntegrator(*M.m, in, opt);
 }
 }  // namespace

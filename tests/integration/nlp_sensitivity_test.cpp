@@ -77,10 +77,13 @@ TEST(NlpSensitivity, ActiveInequalityInClosedForm) {
   // At p = 1 the constraint is active: x* = ((1 - p)/2, (1 + p)/2), f* =
   // (1 - 3p)^2 / 2, d f*/d p = 9p - 3 = 6, its multiplier 3p - 1 reaches
   // zero at p = 1/3: the active set holds for p down to 1/3 (2/3 below 1).
+  // p as a variable fixed by its bounds, and as a parameter (no columns).
+  for (bool parameter : {false, true}) {
+  SCOPED_TRACE(parameter ? "parameter" : "fixed variable");
   BlockNlp nlp;
   const int x1 = nlp.add_variable({"x1", -1e20, 1e20, 1, 0.3});
   const int x2 = nlp.add_variable({"x2", -1e20, 1e20, 2, 0.2});  // scaled, to check the units
-  const int p = nlp.add_variable({"p", 1, 1, 1, 1});
+  const int p = nlp.add_variable({"p", 1, 1, 1.5, 1, parameter});
   const int row = nlp.add_constraint({"sum", -1e20, 1, 1});
   nlp.add_block(std::make_shared<Distance>(), {x1, x2, p}, {BlockNlp::kObjective});
   nlp.add_block(std::make_shared<Sum>(), {x1, x2}, {row});
@@ -100,6 +103,7 @@ TEST(NlpSensitivity, ActiveInequalityInClosedForm) {
   EXPECT_NEAR(d.valid_down, 2.0 / 3.0, 1e-6);
   EXPECT_EQ(d.limit_down, "sum (multiplier)");
   EXPECT_TRUE(std::isinf(d.valid_up));
+  }
 }
 
 TEST(NlpSensitivity, ActiveBoundAndNonlinearEqualityInClosedForm) {

@@ -71,7 +71,10 @@ void check_derivatives(PeriodicOcp& ocp, double& jac_err, double& hes_err) {
   // 0.01), KITEWAKE_FD_ALL_COLUMNS (every column instead of about 150) and
   // KITEWAKE_FD_STEP (the difference step) for a wider check.
   const double spread = std::getenv("KITEWAKE_FD_SPREAD") ? std::atof(std::getenv("KITEWAKE_FD_SPREAD")) : 0.01;
-  for (auto& v : y) v *= 1 + spread * u(rng);
+  // (Parameter variables stay at their values and draw no number, so the
+  // point is the same with or without them.)
+  for (std::size_t i = 0; i < y.size(); ++i)
+    if (!nlp.variables()[i].parameter) y[i] *= 1 + spread * u(rng);
   const int n = nlp.num_variables(), m = nlp.num_constraints();
   std::vector<double> lambda(m);
   for (auto& l : lambda) l = u(rng);
@@ -92,25 +95,45 @@ void check_derivatives(PeriodicOcp& ocp, double& jac_err, double& hes_err) {
   };
   jac_err = hes_err = 0;
   const double h = std::getenv("KITEWAKE_FD_STEP") ? std::atof(std::getenv("KITEWAKE_FD_STEP")) : 1e-4;
-  for (int col = 0; col < n; col += std::getenv("KITEWAKE_FD_ALL_COLUMNS") ? 1 : std::max(1, n / 150)) {
+  // The columns: every k-th of the solver's variables (k from their count, so
+  // the sample is the same with or without parameter variables), then every
+  // parameter variable (a setting the model carries: parameter_columns).
+  std::vector<int> columns, variables;
+  for (int i = 0; i < n; ++i)
+    if (!nlp.variables()[i].parameter) variables.push_back(i);
+  const int stride = std::getenv("KITEWAKE_FD_ALL_COLUMNS") ? 1 : std::max(1, static_cast<int>(variables.size()) / 150);
+  for (std::size_t k = 0; k < variables.size(); k += stride) columns.push_back(variables[k]);
+  for (int i = 0; i < n; ++i)
+    if (nlp.variables()[i].parameter) columns.push_back(i);
+  for (int col : columns) {
     std::vector<double> yp = y, ym = y, gp(m), gm(m);
     yp[col] += h, ym[col] -= h;
     ASSERT_TRUE(nlp.constraints(yp, gp));
     ASSERT_TRUE(nlp.constraints(ym, gm));
+    // A parameter variable (a setting the model carries) has no column in
+    // the patterns: its columns come from parameter_columns, checked here too.
+    const bool parameter = nlp.variables()[col].parameter;
+    const auto pc = parameter ? nlp.parameter_columns(nlp.to_si(y), col, sigma, lambda) : BlockNlp::ParameterColumns{};
     std::vector<double> exact(m, 0.0);
+    if (parameter) exact = pc.jacobian;
     for (std::size_t k = 0; k < J.nnz(); ++k)
       if (J.cols[k] == col) exact[J.rows[k]] += jv[k];
     for (int r = 0; r < m; ++r) {
       const double fd = (gp[r] - gm[r]) / (2 * h);
-      jac_err = std::max(jac_err, std::abs(fd - exact[r]) / std::max(1.0, std::abs(exact[r])));
+      const double e = std::abs(fd - exact[r]) / std::max(1.0, std::abs(exact[r]));
+      if (e > 1e-7 && std::getenv("KITEWAKE_DEBUG_JACOBIAN"))
+        std::printf("J[%s, %s]: exact %g fd %g\n", nlp.constraints_info()[r].name.c_str(),
+                    nlp.variables()[col].name.c_str(), exact[r], fd);
+      jac_err = std::max(jac_err, e);
     }
     const auto lp = lagrangian_gradient(yp), lm = lagrangian_gradient(ym);
-    std::vector<double> hcol(n, 0.0);
+    std::vector<double> hcol = parameter ? pc.hessian : std::vector<double>(n, 0.0);
     for (std::size_t k = 0; k < H.nnz(); ++k) {
       if (H.cols[k] == col) hcol[H.rows[k]] += hv[k];
       else if (H.rows[k] == col) hcol[H.cols[k]] += hv[k];
     }
     for (int r = 0; r < n; ++r) {
+      if (nlp.variables()[r].parameter) continue;  // no gradient component in the solver's problem
       const double fd = (lp[r] - lm[r]) / (2 * h);
       const double err = std::abs(fd - hcol[r]) / std::max(1.0, std::abs(hcol[r]));
       if (err > 1e-4 && std::getenv("KITEWAKE_DEBUG_HESSIAN"))

@@ -20,6 +20,7 @@
 #include "optimize_replay.hpp"
 #include "homotopy_schedule.hpp"
 #include "optimize_outputs.hpp"
+#include "optimize_sensitivities.hpp"
 #include "optimize_warm_start.hpp"
 #include "scenario_components.hpp"
 #include "run_summary.hpp"
@@ -98,6 +99,10 @@ const BoundSpec<OptimizeSettings>& binding() {
               "If the warm start does not cover every variable with its multipliers (a different discretization), "
               "or its solve fails, run the homotopy instead (what `kitewake sweep` asks for when it starts a case "
               "from its neighbour).");
+    b.string_vector("sensitivities", &S::sensitivities,
+                    "Settings of the dynamics to differentiate the optimum by (e.g. [dynamics.wind_speed, "
+                    "dynamics.wing_mass]: those the model carries as parameters, see its page): "
+                    "sensitivities.json and .csv, from the KKT system at the solution (SuiteSparse UMFPACK).");
     // Rules across settings, each placed at its own key.
     for (const char* key : {"intervals", "degree", "period_max", "period_initial", "wake_elements", "window_intervals",
                             "window_neighbours", "duplicates"})
@@ -159,6 +164,7 @@ struct OptimizeProblem {
   std::shared_ptr<const KiteDynamics> model;
   std::shared_ptr<NlpBackend> solver;
   std::unique_ptr<PeriodicOcp> ni, full;  // full: with the wake (null without induction)
+  std::vector<int> sensitivity_theta;     // the theta entries of optimize.sensitivities
   PeriodicOcp& final_ocp() const { return full ? *full : *ni; }
 };
 
@@ -171,6 +177,11 @@ OptimizeProblem plan_problem(const Scenario& sc, const ComponentConfig& section,
   pr.solver = sc.registry->create_as<NlpBackend>(sc.root.get_component("solver"), ComponentKind::solver, "NLP backend");
   pr.settings = read_optimize_settings(*section.parameters);
   const OcpSettings& s = pr.settings.ocp;
+  try {
+    pr.sensitivity_theta = sensitivity_parameters(*pr.model, pr.settings.sensitivities);
+  } catch (const InputError& e) {
+    throw InputError(located(sc, section, e.what()));
+  }
   std::shared_ptr<const WakeModel> wake;
   std::shared_ptr<const ConvectionLaw> conv;
   if (s.induction) {
@@ -217,6 +228,9 @@ class HomotopyRun {
   void run_schedule();
   void report() const {
     write_outputs(out_, pr_.final_ocp(), x_, steps_, elapsed(), "solved", warm_report_);
+    if (!pr_.sensitivity_theta.empty())
+      write_sensitivities(out_, pr_.final_ocp(), x_, steps_.back().result, pr_.settings.sensitivities,
+                          pr_.sensitivity_theta);
     if (!write_replay(out_, sc_, pr_.final_ocp(), pr_.final_ocp().trajectory(x_), pr_.settings.ocp.induction))
       fmt::print("no replay.yaml: role reversal on a model without a control symmetry\n");
   }

@@ -116,7 +116,8 @@ void write_summary_json(const fs::path& out, const PeriodicOcp& ocp, const std::
     if (w.airspeed_output >= 0) airspeed += averages[w.airspeed_output], ++nair;
   if (nair > 0) rs.avg_airspeed_mps = airspeed / nair;
   (ocp.settings().role_reversal ? rs.half_period_s : rs.period_s) = t.period;
-  for (std::size_t k = 0; k < L.parameters.size(); ++k) rs.parameters[L.parameters[k].name] = t.theta[k];
+  for (std::size_t k = 0; k < L.parameters.size(); ++k)  // the design parameters (settings are the scenario's)
+    if (L.parameters[k].setting.empty()) rs.parameters[L.parameters[k].name] = t.theta[k];
 
   nlohmann::json summary;
   write_run_summary(rs, summary);
@@ -131,7 +132,7 @@ void write_summary_json(const fs::path& out, const PeriodicOcp& ocp, const std::
   summary["max_violation_si"] = v.si;
   summary["averages"] = avg;
   for (std::size_t k = 0; k < L.parameters.size(); ++k)
-    summary[L.parameters[k].name + "_" + L.parameters[k].unit] = t.theta[k];
+    if (L.parameters[k].setting.empty()) summary[L.parameters[k].name + "_" + L.parameters[k].unit] = t.theta[k];
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
 
 }

@@ -62,7 +62,8 @@ bool write_replay(const fs::path& out, const Scenario& sc, const PeriodicOcp& oc
   sim["atol"] = 1e-8;
   YAML::Node init(YAML::NodeType::Map);
   for (std::size_t k = 0; k < L.states.size(); ++k) init[L.states[k].name] = t.x0[k];
-  for (std::size_t k = 0; k < L.parameters.size(); ++k) init[L.parameters[k].name] = t.theta[k];
+  for (std::size_t k = 0; k < L.parameters.size(); ++k)  // a setting comes from the dynamics' own key
+    if (L.parameters[k].setting.empty()) init[L.parameters[k].name] = t.theta[k];
   sim["initial_state"] = init;
   if (with_wake && sc.has("wake") && sc.has("convection")) {
     // The OCP reads element ages in periods (AgeUnit::periods), simulate in

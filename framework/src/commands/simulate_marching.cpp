@@ -102,8 +102,13 @@ void run_time_marching(const Scenario& sc, const SimulateSettings& p, const Para
     bool found = false;
     for (std::size_t k = 0; k < L.states.size(); ++k)
       if (L.states[k].name == name) x[k] = v, found = true;
-    for (std::size_t k = 0; k < L.parameters.size(); ++k)
-      if (L.parameters[k].name == name) theta[k] = v, found = true;
+    for (std::size_t k = 0; k < L.parameters.size(); ++k) {
+      if (L.parameters[k].name != name) continue;
+      if (!L.parameters[k].setting.empty())
+        throw InputError(key("initial_state") + ": '" + name + "' is the setting dynamics." + L.parameters[k].setting +
+                         "; give it there");
+      theta[k] = v, found = true;
+    }
     if (!found) throw InputError(key("initial_state") + ": '" + name + "' is neither a state nor a parameter of " +
                                  sc.root.get_component("dynamics").type);
   }

@@ -173,9 +173,13 @@ void BlockNlp::finalize(unsigned seed) {
   if (finalized_) return;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::unordered_map<const NlpBlock*, BlockShape*> by_block;
+  // One shape per block object and set of parameter inputs (which get no
+  // derivative structure: the problem is the one with them as constants).
+  std::map<std::pair<const NlpBlock*, std::vector<bool>>, BlockShape*> by_block;
   for (auto& inst : instances_) {
-    auto it = by_block.find(inst.block.get());
+    std::vector<bool> fixed(inst.inputs.size());
+    for (std::size_t i = 0; i < inst.inputs.size(); ++i) fixed[i] = vars_[inst.inputs[i]].parameter;
+    auto it = by_block.find({inst.block.get(), fixed});
     if (it != by_block.end()) {
       inst.shape = it->second;
       continue;
@@ -195,7 +199,7 @@ void BlockNlp::finalize(unsigned seed) {
       for (int c0 = 0; c0 < n; c0 += K) {
         for (int i = 0; i < n; ++i) {
           in1[i] = Dual1(x[i]);
-          if (i >= c0 && i < c0 + K) in1[i].d[i - c0] = 1.0;
+          if (i >= c0 && i < c0 + K && !fixed[i]) in1[i].d[i - c0] = 1.0;
         }
         b.evaluate(std::span<const Dual1>(in1), std::span<Dual1>(out1));
         for (int o = 0; o < m; ++o)
@@ -208,6 +212,7 @@ void BlockNlp::finalize(unsigned seed) {
         for (int cb = ca; cb < n; cb += K) {
           for (int i = 0; i < n; ++i) {
             in2[i] = Dual2(Dual1(x[i]));
+            if (fixed[i]) continue;
             if (i >= ca && i < ca + K) in2[i].v.d[i - ca] = 1.0;
             if (i >= cb && i < cb + K) in2[i].d[i - cb] = Dual1(1.0);
           }
@@ -241,7 +246,7 @@ void BlockNlp::finalize(unsigned seed) {
     shape->nonlinear = nonlinear;
     shape->hes_sweeps = hessian_sweeps(nonlinear, hes_nz, n);
     inst.shape = shape.get();
-    by_block.emplace(inst.block.get(), shape.get());
+    by_block.emplace(std::pair{inst.block.get(), fixed}, shape.get());
     shapes_.push_back(std::move(shape));
   }
   // Global patterns, merging entries that several blocks share.
@@ -540,6 +545,51 @@ bool BlockNlp::hessian(std::span<const double> y, double sigma, std::span<const 
     for (std::size_t k = 0; k < values.size(); ++k)
       if (!std::isfinite(values[k])) throw RunError("Hessian entry is not finite");
   });
+}
+
+BlockNlp::ParameterColumns BlockNlp::parameter_columns(std::span<const double> x, int p, double sigma,
+                                                       std::span<const double> lambda) const {
+  ParameterColumns c;
+  c.jacobian.assign(cons_.size(), 0.0);
+  c.hessian.assign(vars_.size(), 0.0);
+  std::vector<double> local;
+  AdjointTape<Dual1> tape;
+  for (const Instance& inst : instances_) {
+    const auto at = std::find(inst.inputs.begin(), inst.inputs.end(), p);
+    if (at == inst.inputs.end()) continue;
+    const int ip = static_cast<int>(at - inst.inputs.begin());
+    const int n = static_cast<int>(inst.inputs.size()), m = static_cast<int>(inst.rows.size());
+    gather(inst, x, local);
+    // First derivatives: one Dual1 pass seeded on p.
+    std::vector<Dual1> in1(n), out1(m);
+    for (int i = 0; i < n; ++i) in1[i] = Dual1(local[i]);
+    in1[ip].d[0] = 1.0;
+    inst.block->evaluate(std::span<const Dual1>(in1), std::span<Dual1>(out1));
+    for (int o = 0; o < m; ++o) {
+      const int r = inst.rows[o];
+      const double d = out1[o].d[0] * vars_[p].scale;
+      if (r == kObjective) c.gradient += d;
+      else c.jacobian[r] += d / cons_[r].scale;
+    }
+    // Second derivatives: the reverse sweep of sigma f + lambda^T g over every
+    // input, in Dual1 along p (the Hessian's column p).
+    tape.clear();
+    std::vector<Adjoint1> in(n), out(m);
+    for (int i = 0; i < n; ++i) in[i] = Adjoint1(Dual1(local[i]), &tape, tape.variable());
+    in[ip].v.d[0] = 1.0;
+    inst.block->evaluate(std::span<const Adjoint1>(in), std::span<Adjoint1>(out));
+    std::vector<Dual1> adjoint(tape.size(), Dual1(0.0));
+    std::vector<char> live(tape.size(), 0);
+    for (int o = 0; o < m; ++o) {
+      const int r = inst.rows[o];
+      const double w = r == kObjective ? sigma : lambda[r] / cons_[r].scale;
+      if (out[o].recorded() && out[o].tape == &tape) adjoint[out[o].id] += Dual1(w), live[out[o].id] = 1;
+    }
+    tape.reverse(adjoint, live);
+    for (int i = 0; i < n; ++i)
+      c.hessian[inst.inputs[i]] += adjoint[in[i].id].d[0] * vars_[inst.inputs[i]].scale * vars_[p].scale;
+  }
+  return c;
 }
 
 bool BlockNlp::on_iteration(const IterationInfo& info) {

@@ -69,8 +69,6 @@ class Lu {
   void* numeric_ = nullptr;
 };
 
-bool at(double v, double bound, double tol) { return std::abs(v - bound) <= tol * std::max(1.0, std::abs(bound)); }
-
 }  // namespace
 
 NlpSensitivity nlp_sensitivity(BlockNlp& nlp, std::span<const double> x, const NlpResult& r,
@@ -98,36 +96,54 @@ NlpSensitivity nlp_sensitivity(BlockNlp& nlp, std::span<const double> x, const N
                                    p >= 0 && p < n ? V[p].name : std::to_string(p)));
 
   NlpSensitivity out;
+  // Which bounds and rows are active. At an interior-point solution every
+  // inequality has slack * |multiplier| about mu, so neither alone decides:
+  // an inequality is active when its slack is small against its multiplier
+  // in the same units, slack < |lambda| |J_row|^2 (invariant to the row's
+  // scaling), inactive when it is large, and weakly active in between
+  // (a factor kWeak either way), where the two are of one size.
+  const double kWeak = opt.weak_factor;
+  std::vector<double> row_norm2(m, 0.0);
+  for (std::size_t e = 0; e < jp.nnz(); ++e) row_norm2[jp.rows[e]] += jv[e] * jv[e];
+  enum class Status { inactive, weak, active };
+  auto status = [&](double slack, double multiplier, double norm2) {
+    const double ratio = slack / std::max(std::abs(multiplier) * norm2, 1e-300);
+    return ratio < 1 / kWeak ? Status::active : ratio > kWeak ? Status::inactive : Status::weak;
+  };
   // Variables: free (index in the KKT system), or held (parameters, fixed,
-  // at an active bound: strongly, or weakly with a near-zero multiplier).
+  // at an active bound, strongly or weakly).
   enum class Var { free, parameter, held };
   std::vector<Var> kind(n, Var::free);
   std::vector<int> col(n, -1);
+  std::vector<char> lower_held(n, 0);
   int nf = 0;
   for (int i = 0; i < n; ++i) {
     if (params.count(i)) kind[i] = Var::parameter;
     else if (yl[i] == yu[i]) kind[i] = Var::held;
-    else if (at(y[i], yl[i], opt.bound_tolerance) || at(y[i], yu[i], opt.bound_tolerance)) {
-      kind[i] = Var::held;
-      const double z = at(y[i], yl[i], opt.bound_tolerance) ? r.z_lower[i] : r.z_upper[i];
-      if (std::abs(z) <= opt.multiplier_tolerance) ++out.weakly_active;
+    else {
+      const bool lower = y[i] - yl[i] < yu[i] - y[i];
+      const Status st = lower ? status(y[i] - yl[i], r.z_lower[i], 1.0) : status(yu[i] - y[i], r.z_upper[i], 1.0);
+      if (st != Status::inactive) kind[i] = Var::held, lower_held[i] = lower;
+      if (st == Status::weak) ++out.weakly_active;
     }
     if (kind[i] == Var::free) col[i] = nf++;
-    else ++out.fixed_variables;
+    else if (kind[i] == Var::held) ++out.fixed_variables;
   }
-  out.fixed_variables -= static_cast<int>(params.size());
   out.free_variables = nf;
   // Rows: active (equalities, inequalities at a bound) get a multiplier row.
   std::vector<int> arow(m, -1);
   std::vector<char> upper_row(m, 0);
   int na = 0;
   for (int k = 0; k < m; ++k) {
-    const bool eq = gl[k] == gu[k];
-    const bool lo = at(g[k], gl[k], opt.bound_tolerance), up = at(g[k], gu[k], opt.bound_tolerance);
-    if (!eq && !lo && !up) continue;
+    Status st = Status::active;
+    if (gl[k] != gu[k]) {
+      const bool lower = g[k] - gl[k] < gu[k] - g[k];
+      st = status(lower ? g[k] - gl[k] : gu[k] - g[k], r.lambda[k], row_norm2[k]);
+      upper_row[k] = !lower;
+      if (st == Status::weak) ++out.weakly_active;
+    }
+    if (st == Status::inactive) continue;
     arow[k] = nf + na++;
-    upper_row[k] = up && !lo;
-    if (!eq && std::abs(r.lambda[k]) <= opt.multiplier_tolerance) ++out.weakly_active;
   }
   out.active_rows = na;
 
@@ -135,12 +151,10 @@ NlpSensitivity nlp_sensitivity(BlockNlp& nlp, std::span<const double> x, const N
   // the parameters in H and J for the right-hand sides.
   std::vector<int> ri, ci;
   std::vector<double> vv;
-  std::vector<std::vector<std::pair<int, double>>> pcol(n);  // parameter variable -> (KKT row, entry)
   auto add = [&](int a, int b, double v) { ri.push_back(a), ci.push_back(b), vv.push_back(v); };
   // The Hessian's pattern holds one triangle: each entry stands for (a, b) and (b, a).
   auto hessian_entry = [&](int u, int w, double v) {
     if (col[u] >= 0 && col[w] >= 0) add(col[u], col[w], v);
-    else if (col[u] >= 0 && kind[w] == Var::parameter) pcol[w].push_back({col[u], v});
   };
   for (std::size_t e = 0; e < hp.nnz(); ++e) {
     hessian_entry(hp.rows[e], hp.cols[e], hv[e]);
@@ -150,12 +164,13 @@ NlpSensitivity nlp_sensitivity(BlockNlp& nlp, std::span<const double> x, const N
     const int k = jp.rows[e], i = jp.cols[e];
     if (arow[k] < 0) continue;
     if (col[i] >= 0) add(arow[k], col[i], jv[e]), add(col[i], arow[k], jv[e]);
-    else if (kind[i] == Var::parameter) pcol[i].push_back({arow[k], jv[e]});
   }
   const int dim = nf + na;
-  // Every row and column of the KKT matrix needs an entry for UMFPACK's
-  // structure: a zero on the diagonal of the multiplier block.
-  for (int k = nf; k < dim; ++k) add(k, k, 0.0);
+  // -delta on the diagonal of the multiplier block (Ipopt's delta_c): the
+  // OCPs' equality rows are dependent where an invariant and periodicity
+  // meet, which leaves the multipliers undetermined but not the step; a tiny
+  // delta picks one of them and moves dx by O(delta).
+  for (int k = nf; k < dim; ++k) add(k, k, -opt.constraint_regularization);
   const Csc K = compress(dim, ri, ci, vv);
   const Lu lu(K);
 
@@ -163,8 +178,14 @@ NlpSensitivity nlp_sensitivity(BlockNlp& nlp, std::span<const double> x, const N
     ParameterSensitivity s;
     s.variable = p;
     const double dyp = 1.0 / V[p].scale;  // a unit SI change of p
+    // The parameter's columns of H, J and grad f (BlockNlp::parameter_columns:
+    // a parameter variable has none in the patterns).
+    const BlockNlp::ParameterColumns pc = nlp.parameter_columns(x, p, 1.0, r.lambda);
     std::vector<double> b(dim, 0.0);
-    for (const auto& [k, v] : pcol[p]) b[k] -= v * dyp;
+    for (int i = 0; i < n; ++i)
+      if (col[i] >= 0) b[col[i]] -= pc.hessian[i] * dyp;
+    for (int k = 0; k < m; ++k)
+      if (arow[k] >= 0) b[arow[k]] -= pc.jacobian[k] * dyp;
     const std::vector<double> sol = lu.solve(b);
     // Residual of the solve, K sol - b.
     std::vector<double> res(dim, 0.0);
@@ -178,23 +199,28 @@ NlpSensitivity nlp_sensitivity(BlockNlp& nlp, std::span<const double> x, const N
     s.dx.resize(n);
     for (int i = 0; i < n; ++i) s.dx[i] = dy[i] * V[i].scale;
     // The envelope theorem: d f*/d p = d L / d p = (grad f + J^T lambda)_p.
-    double dl = grad[p];
-    for (std::size_t e = 0; e < jp.nnz(); ++e)
-      if (jp.cols[e] == p) dl += jv[e] * r.lambda[jp.rows[e]];
+    double dl = pc.gradient;
+    for (int k = 0; k < m; ++k) dl += pc.jacobian[k] * r.lambda[k];
     s.objective = dl * dyp;
-    for (int i = 0; i < n; ++i) s.objective_direct += grad[i] * dy[i];
+    for (int i = 0; i < n; ++i)
+      if (!params.count(i)) s.objective_direct += grad[i] * dy[i];
+    s.objective_direct += pc.gradient * dyp;
     // Where the active set changes, up and down in p: inactive rows and
     // bounds reach their bound at dp = slack / rate; an active row's or held
     // variable's multiplier reaches zero at dp = multiplier / rate.
     std::vector<double> dg(m, 0.0), dz(n, 0.0);
-    for (std::size_t e = 0; e < jp.nnz(); ++e) dg[jp.rows[e]] += jv[e] * dy[jp.cols[e]];
+    for (std::size_t e = 0; e < jp.nnz(); ++e)
+      if (!params.count(jp.cols[e])) dg[jp.rows[e]] += jv[e] * dy[jp.cols[e]];
+    for (int k = 0; k < m; ++k) dg[k] += pc.jacobian[k] * dyp;
     // d(grad L) for the held variables: H dy + J^T dlambda (their multipliers'
     // rates; the rates dy and dlambda are per unit SI p, like dg).
     for (std::size_t e = 0; e < hp.nnz(); ++e) {
       const int a = hp.rows[e], c = hp.cols[e];
+      if (params.count(a) || params.count(c)) continue;
       dz[a] += hv[e] * dy[c];
       if (a != c) dz[c] += hv[e] * dy[a];
     }
+    for (int i = 0; i < n; ++i) dz[i] += pc.hessian[i] * dyp;
     for (std::size_t e = 0; e < jp.nnz(); ++e)
       if (arow[jp.rows[e]] >= 0) dz[jp.cols[e]] += jv[e] * sol[arow[jp.rows[e]]];
     s.valid_up = s.valid_down = std::numeric_limits<double>::infinity();
@@ -221,7 +247,7 @@ NlpSensitivity nlp_sensitivity(BlockNlp& nlp, std::span<const double> x, const N
         if (yu[i] < 1e19) limit(dy[i], yu[i] - y[i], true, V[i].name);
         if (yl[i] > -1e19) limit(dy[i], y[i] - yl[i], false, V[i].name);
       } else if (kind[i] == Var::held && yl[i] != yu[i]) {
-        const bool lower = at(y[i], yl[i], opt.bound_tolerance);
+        const bool lower = lower_held[i];
         const double z = lower ? r.z_lower[i] : r.z_upper[i];
         // At a lower bound z_L = (grad L)_i >= 0; it leaves when that falls to zero.
         limit(dz[i], std::abs(z), !lower, V[i].name + " (bound multiplier)");

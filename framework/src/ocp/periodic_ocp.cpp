@@ -28,6 +28,7 @@ void PeriodicOcp::add_variables(std::vector<int>& idx, const std::vector<Variabl
     n.upper = std::isfinite(v.upper) ? v.upper : 1e20;
     n.scale = v.scale * scale_factor;
     n.initial = v.nominal;
+    n.parameter = !v.setting.empty();  // a setting carried as a parameter: a constant of the NLP
     idx.push_back(nlp_.add_variable(std::move(n)));
   }
 }
@@ -549,6 +550,29 @@ double PeriodicOcp::max_induced_velocity(std::span<const double> x) const {
       for (std::size_t c = 0; c + 2 < j.size(); c += 3)
         m = std::max(m, std::sqrt(x[j[c]] * x[j[c]] + x[j[c + 1]] * x[j[c + 1]] + x[j[c + 2]] * x[j[c + 2]]));
   return m;
+}
+
+double PeriodicOcp::average_output_derivative(std::span<const double> x, std::span<const double> dx,
+                                              int output) const {
+  // Forward mode along dx: each node's output in Dual1 seeded with dx, the
+  // same quadrature as average_output.
+  const DaeLayout& L = model_->layout();
+  NodeSizes ns{nx_, nu_, nz_, nth_, nw_, nwings_};
+  std::vector<Dual1> o(L.outputs.size());
+  double s = 0;
+  for (int k = 0; k < s_.intervals; ++k)
+    for (int j = 1; j <= s_.degree; ++j) {
+      std::vector<Dual1> in;
+      for (int i : node_inputs(k, j)) {
+        Dual1 v(x[i]);
+        v.d[0] = dx[i];
+        in.push_back(v);
+      }
+      NodeArguments<Dual1> na(ns, in);
+      model_->outputs(na.a, o);
+      s += rc_.weights[j - 1] * o[output].d[0];
+    }
+  return s / s_.intervals;
 }
 
 double PeriodicOcp::average_output(std::span<const double> x, int output) const {

@@ -34,6 +34,9 @@ struct OptimizeSettings {
   double fictitious_penalty = 1000;
   std::string warm_start;
   bool warm_start_fallback = false;
+  // Settings of the dynamics carried as parameters (VariableInfo::setting),
+  // e.g. "dynamics.wind_speed": the optimum's sensitivities to them.
+  std::vector<std::string> sensitivities;
 };
 
 // Its spec, each key bound to its field (defaults from OptimizeSettings).

@@ -30,6 +30,11 @@ struct VariableInfo {
   // A homotopy-only variable (e.g. a fictitious force): the optimizer uses it
   // to reach a first feasible point and then fixes it at zero.
   bool homotopy = false;
+  // For a parameter (theta): the plugin setting it carries (e.g. "wind_speed"),
+  // with lower = upper = nominal = the setting's value. The optimizer holds it
+  // there, and `optimize.sensitivities: [dynamics.wind_speed]` differentiates
+  // the optimum by it; it is not a design parameter. Empty: a design parameter.
+  std::string setting;
 };
 
 // Geometry and aerodynamics of one wing, as the wake needs them.

@@ -50,6 +50,10 @@ struct NlpVariable {
   double lower = -1e20, upper = 1e20;  // SI; +-1e20 is "none" for the backends
   double scale = 1;
   double initial = 0;  // SI
+  // A parameter: a constant of the problem (keep lower = upper = initial).
+  // It has no Jacobian or Hessian column, so the solver's problem is the one
+  // without it; parameter_columns() gives its columns for the sensitivities.
+  bool parameter = false;
 };
 
 struct NlpConstraint {
@@ -113,6 +117,19 @@ class KITEWAKE_API BlockNlp final : public NlpProblem {
     std::string where;  // its name ("" if nothing is violated)
   };
   Violation max_violation(std::span<const double> x) const;
+
+  // The columns of a parameter variable p at SI point x, in the solver's
+  // scaled units (d/d y_p, y = x / scale): the constraints' (`jacobian`, one
+  // per row), the objective's (`gradient`), and the Lagrangian Hessian's
+  // (sigma f + lambda^T g, lambda for the scaled rows as the solver returns
+  // it; `hessian`, one per variable). Exact: Dual1 and forward-over-reverse
+  // passes of the blocks that take p.
+  struct ParameterColumns {
+    std::vector<double> jacobian, hessian;
+    double gradient = 0;
+  };
+  ParameterColumns parameter_columns(std::span<const double> x, int p, double sigma,
+                                     std::span<const double> lambda) const;
 
   // NlpProblem (scaled space)
   int num_variables() const override { return static_cast<int>(vars_.size()); }

@@ -27,8 +27,10 @@
 namespace kitewake {
 
 struct SensitivityOptions {
-  double bound_tolerance = 1e-7;       // scaled distance to a bound that counts as at it
-  double multiplier_tolerance = 1e-9;  // below this (scaled), an active bound or row is weakly active
+  // An inequality is active when slack < |multiplier| |J_row|^2 / weak_factor,
+  // inactive when slack > weak_factor times that, weakly active between.
+  double weak_factor = 100;
+  double constraint_regularization = 1e-10;  // -delta on the multipliers' diagonal (dependent equality rows)
 };
 
 struct ParameterSensitivity {

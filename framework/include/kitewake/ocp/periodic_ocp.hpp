@@ -112,6 +112,8 @@ class KITEWAKE_API PeriodicOcp {
 
   OcpTrajectory trajectory(std::span<const double> x) const;
   double average_output(std::span<const double> x, int output) const;
+  // Its derivative along dx (exact: forward mode through the model's outputs).
+  double average_output_derivative(std::span<const double> x, std::span<const double> dx, int output) const;
   int output_index(const std::string& name) const;
   int period_index() const { return T_; }
   const std::vector<int>& theta_indices() const { return TH_; }

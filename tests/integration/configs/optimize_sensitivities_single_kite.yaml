@@ -1,0 +1,34 @@
+# The single kite without induction (single_kite_hybrid.yaml with induction off) and the
+# optimum's sensitivities to three settings its model carries as parameters.
+dynamics:
+  type: single_kite
+  fictitious_forces: true
+  min_height: 50        # keep the loop clear of the ground
+wake:
+  type: hybrid
+  near_wake_time: 0.5
+  own_loop_time: 0.5
+  core_radius: 1.4      # 0.1 b
+convection: far
+solver:
+  type: ipopt
+  max_iter: 1000
+  print_level: 5
+optimize:
+  periodicity: periodic
+  intervals: 8
+  degree: 4
+  period_min: 4
+  period_max: 60
+  phase_fix: dq.z
+  induction: false
+  sensitivities: [dynamics.wind_speed, dynamics.wing_mass, dynamics.tether_density]
+  wake_elements: 16
+  duplicates: 2
+  window_intervals: 8
+  window_neighbours: 2
+  induction_steps: [0.1, 0.3, 0.6, 1.0]
+  # With one wing the power step converges with T free (it falls to its lower
+  # bound) and the weak own wake is added there; holding T at the guess's
+  # 16 s, as the dual kite needs, did not converge in the power step.
+  hold_period_for_wake: false
