@@ -325,6 +325,11 @@ add_test(NAME cli.optimize_sensitivities_agree_with_re_solved_optima
           dynamics.wind_speed=0.2,0.05,0.0125 dynamics.wing_mass=1,0.25,0.0625 dynamics.tether_density=20,5,1.25)
 cli_test(optimize_sensitivity_to_an_unknown_setting 2 "optimize.sensitivities: 'dynamics.wind_sped' is not a setting the dynamics carries as a parameter .it carries: dynamics.wind_speed, dynamics.wing_mass, dynamics.tether_density."
   ${_kw} check ${_cfg}/optimize_sensitivity_unknown.yaml)
+# The tangent predictor (warm_start: tangent) reaches the same optima as the
+# plain neighbour warm start, and says it was used (results.json `predictor`).
+add_test(NAME cli.sweep_tangent_predictor_reaches_the_same_optima
+  COMMAND sh -c "rm -rf \"$3\" && mkdir -p \"$3\" && sed -e 's/warm_start: tangent/warm_start: neighbour/' -e \"s|^base: |base: $4/|\" \"$2\" > \"$3/sweep_neighbour.yaml\" && \"$1\" sweep \"$2\" --out \"$3/tangent\" > /dev/null && \"$1\" sweep \"$3/sweep_neighbour.yaml\" --out \"$3/neighbour\" > /dev/null && grep -q 'tangent of case 0 along dynamics.wind_speed' \"$3/tangent/results.json\" && python3 ${_it}/compare_sweeps.py \"$3/tangent/results.csv\" \"$3/neighbour/results.csv\"" _
+    ${_kw} ${_cfg}/sweep_tangent.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_tangent ${_cfg})
 # A steady wake where a command needs elements, and a convection law beside
 # a steady wake: check names the key, its line and what the command needs.
 cli_test(check_steady_wake_in_field_map 2 "simulate_steady_field_map.yaml:2:7: wake: 'gaunaa' is a steady wake model .*simulate mode field_map needs an element wake"

@@ -99,3 +99,18 @@ TEST(SweepPlan, PairedCasesTakeTheKthValueOfEveryKey) {
         << e.what();
   }
 }
+
+// The step between neighbouring cases for the tangent predictor: one numeric
+// key that differs (the other keys equal, numbers or not), else none.
+TEST(SweepPlan, SingleStepBetweenNeighbours) {
+  const kitewake::Parameters base;  // no base values: every key is given by the cases
+  const Case a{0, {{"dynamics.wind_speed", "8"}, {"optimize.induction", "false"}}, "", -1};
+  const Case b{1, {{"dynamics.wind_speed", "9.5"}, {"optimize.induction", "false"}}, "", 0};
+  const Case c{2, {{"dynamics.wind_speed", "9.5"}, {"optimize.induction", "true"}}, "", 0};
+  const auto s = kitewake::single_step(a, b, base);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->first, "dynamics.wind_speed");
+  EXPECT_DOUBLE_EQ(s->second, 1.5);
+  EXPECT_FALSE(kitewake::single_step(a, c, base).has_value());  // two keys differ, one not a number
+  EXPECT_FALSE(kitewake::single_step(b, c, base).has_value());  // the one that differs is not a number
+}

@@ -38,7 +38,16 @@ void write_sensitivities(const std::filesystem::path& out, PeriodicOcp& ocp, con
   std::vector<int> vars;
   for (int k : theta) vars.push_back(ocp.theta_indices()[k]);
   const auto t0 = std::chrono::steady_clock::now();
-  const NlpSensitivity s = nlp_sensitivity(ocp.nlp(), x, r, vars);
+  NlpSensitivity s;
+  try {
+    s = nlp_sensitivity(ocp.nlp(), x, r, vars);
+  } catch (const RunError& e) {
+    // The optimum stands; only its derivatives are missing (e.g. a degenerate
+    // active set): said in the file and on the console, not a failed run.
+    fmt::print("sensitivities not computed: {}\n", e.what());
+    write_file_atomically(out / "sensitivities.json", nlohmann::json{{"error", e.what()}}.dump(2) + "\n");
+    return;
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j;
   j["kkt"] = {{"free_variables", s.free_variables}, {"variables_at_bounds", s.fixed_variables},
@@ -90,6 +99,17 @@ void write_sensitivities(const std::filesystem::path& out, PeriodicOcp& ocp, con
   }
   write_file_atomically(out / "sensitivities.json", j.dump(2) + "\n");
   write_file_atomically(out / "sensitivities.csv", csv);
+  // The directions d x*/d p of every variable (by name, as solution.json):
+  // a first-order predictor of the optimum at another value of the setting
+  // (kitewake sweep's warm starts).
+  nlohmann::json t;
+  t["names"] = nlohmann::json::array();
+  for (const auto& v : ocp.nlp().variables()) t["names"].push_back(v.name);
+  for (std::size_t i = 0; i < theta.size(); ++i) {
+    t["tangents"][names[i]] = s.parameters[i].dx;
+    t["valid"][names[i]] = {-s.parameters[i].valid_down, s.parameters[i].valid_up};  // steps that keep the active set
+  }
+  write_file_atomically(out / "tangents.json", t.dump() + "\n");
 }
 
 }  // namespace kitewake

@@ -5,7 +5,10 @@
 // sensitivities.json and sensitivities.csv with the average outputs, the
 // period and the design parameters per unit of each setting, the
 // objective's derivative two ways (the envelope theorem and grad f . dx),
-// and the range over which the active set holds. Private to the commands.
+// and the range over which the active set holds; tangents.json, every
+// variable's d x*/d p by name (a predictor for warm starts). A KKT system
+// that cannot be solved is reported in sensitivities.json, not a failed run.
+// Private to the commands.
 
 #include <filesystem>
 #include <string>

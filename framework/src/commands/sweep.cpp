@@ -9,11 +9,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <unordered_map>
 #include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -36,13 +38,21 @@ namespace kitewake {
 namespace {
 
 // The base scenario with the case's changes, relative paths made absolute,
-// and the warm start from `warm` (a solution.json) if given.
-std::string case_yaml(const Scenario& base, const Case& c, const fs::path& warm = {}) {
+// the warm start from `warm` (a solution.json) if given, and the settings
+// whose tangents the case's neighbours start from (optimize.sensitivities).
+std::string case_yaml(const Scenario& base, const Case& c, const fs::path& warm = {},
+                      const std::vector<std::string>& tangents = {}) {
   YAML::Node root = scenario_node(base, scenario_spec());
-  if (!warm.empty()) {
+  if (!warm.empty() || !tangents.empty())
     if (!root["optimize"] || !root["optimize"].IsMap()) root["optimize"] = YAML::Node(YAML::NodeType::Map);
+  if (!warm.empty()) {
     root["optimize"]["warm_start"] = warm.string();
     root["optimize"]["warm_start_fallback"] = true;
+  }
+  if (!tangents.empty()) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const auto& t : tangents) list.push_back(t);
+    root["optimize"]["sensitivities"] = list;
   }
   for (const auto& ch : c.changes) {
     std::vector<std::string> parts;
@@ -166,6 +176,7 @@ void record(const fs::path& out, const Case& c, int code, double wall) {
   } else {
     r["warm_start"] = c.parent >= 0 ? fmt::format("homotopy (no warm start from case {})", c.parent) : "homotopy";
   }
+  if (fs::exists(d / "predictor.txt")) r["predictor"] = read_input_file(d / "predictor.txt");
   write_file_atomically(d / "result.json", r.dump(2) + "\n");
   fs::remove(d / "claim");
 }
@@ -364,6 +375,18 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
   // Validate every case's scenario before running any (bad keys: exit 2 now).
   validate_cases(file, s, cases, out);
   const Scenario base = load_scenario(s.base);
+  // The varied keys that are settings the dynamics carries as parameters:
+  // each case computes its optimum's tangents along them, and a neighbour one
+  // step away along such a key starts from the solution plus the first-order
+  // step (a tangent predictor).
+  std::vector<std::string> tangent_keys;
+  if (s.tangent && base.has("dynamics")) {
+    const auto model = base.registry->create_as<KiteDynamics>(base.root.get_component("dynamics"),
+                                                              ComponentKind::dynamics, "kite dynamics");
+    for (const auto& v : model->layout().parameters)
+      for (const auto& [k, vals] : s.vary)
+        if (!v.setting.empty() && k == "dynamics." + v.setting) tangent_keys.push_back(k);
+  }
   const int rank = std::max(0, env_int("OMPI_COMM_WORLD_RANK", "PMI_RANK"));
   const int size = std::max(1, env_int("OMPI_COMM_WORLD_SIZE", "PMI_SIZE"));
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -394,11 +417,40 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
     const fs::path d = case_dir(out, c);
     // Warm start from the neighbour if it solved (its solution.json), with the
     // homotopy as the fallback; otherwise the scenario as validated.
-    if (solved(c.parent))
-      write_file_atomically(d / "scenario.yaml",
-                            case_yaml(base, c, fs::absolute(case_dir(out, cases[c.parent]) / "out" / "solution.json")));
-    else
-      write_file_atomically(d / "scenario.yaml", case_yaml(base, c));
+    fs::remove(d / "predictor.txt");
+    if (solved(c.parent)) {
+      const fs::path from = fs::absolute(case_dir(out, cases[c.parent]) / "out");
+      fs::path warm = from / "solution.json";
+      if (const auto step = single_step(cases[c.parent], c, base.root); step && fs::exists(from / "tangents.json")) {
+        const auto t = nlohmann::json::parse(read_input_file(from / "tangents.json", "tangents", {kMaxInputFileBytes, 0}));
+        if (t.contains("tangents") && t["tangents"].contains(step->first)) {
+          auto sol = nlohmann::json::parse(read_input_file(warm, "solution", {kMaxInputFileBytes, 0}));
+          std::unordered_map<std::string, double> dx;
+          for (std::size_t i = 0; i < t["names"].size(); ++i)
+            dx[t["names"][i].get<std::string>()] = t["tangents"][step->first][i].get<double>();
+          // The first-order step, no further than the active set holds (a
+          // tangent is not extrapolated past the bound or row that ends it).
+          double h = step->second;
+          if (t.contains("valid") && t["valid"].contains(step->first)) {
+            const auto& v = t["valid"][step->first];
+            const double lo = v[0].is_number() ? v[0].get<double>() : -HUGE_VAL;
+            const double hi = v[1].is_number() ? v[1].get<double>() : HUGE_VAL;
+            h = std::clamp(h, lo, hi);
+          }
+          for (std::size_t i = 0; i < sol["names"].size(); ++i)
+            if (const auto it = dx.find(sol["names"][i].get<std::string>()); it != dx.end())
+              sol["values"][i] = sol["values"][i].get<double>() + it->second * h;
+          // The setting itself at the case's value (the rest of the step is the solver's).
+          warm = fs::absolute(d / "predicted_solution.json");
+          write_file_atomically(warm, sol.dump() + "\n");
+          write_file_atomically(d / "predictor.txt", fmt::format("tangent of case {} along {} ({:+g} of {:+g})", c.parent,
+                                                                 step->first, h, step->second));
+        }
+      }
+      write_file_atomically(d / "scenario.yaml", case_yaml(base, c, warm, tangent_keys));
+    } else {
+      write_file_atomically(d / "scenario.yaml", case_yaml(base, c, {}, tangent_keys));
+    }
     const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) throw RunError("sweep: fork failed");

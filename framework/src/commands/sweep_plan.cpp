@@ -68,9 +68,11 @@ const ParameterSpec& sweep_spec() {
     s.string_vector("labels", {}, "paired: a short name per case for the tables and plots (default: its changes).");
     s.integer("workers", 0, "Local worker processes (0: the cores, divided among MPI ranks; --workers overrides).")
         .at_least(0);
-    s.enumeration("warm_start", {"neighbour", "none"}, "neighbour",
-                  "neighbour: start each case from its neighbouring case's solution (with the homotopy as the "
-                  "fallback); none: every case from the homotopy.");
+    s.enumeration("warm_start", {"neighbour", "tangent", "none"}, "neighbour",
+                  "neighbour: start each case from its neighbouring case's solution; tangent: the same plus the "
+                  "first-order step along the key they differ in, where it is a setting the dynamics carries as a "
+                  "parameter (from the neighbour's sensitivities, no further than its active set holds); none: every "
+                  "case from the homotopy (the homotopy is the fallback of the other two).");
     s.required_value_lists("vary",
                            "Dotted scenario keys (e.g. dynamics.wind_speed, optimize.intervals, wake), each with a list "
                            "of values or a range {from, to, count} / {from, to, step}; a value ~ removes the key "
@@ -108,7 +110,8 @@ SweepFile read_sweep(const fs::path& file) {
   s.mode = p.get_string("mode");
   s.include_base = p.get_bool("include_base");
   s.workers = static_cast<int>(p.get_int("workers"));
-  s.warm_start = p.get_string("warm_start") == "neighbour";
+  s.warm_start = p.get_string("warm_start") != "none";
+  s.tangent = p.get_string("warm_start") == "tangent";
   s.vary = p.get_value_lists("vary");
   s.labels = p.get_string_vector("labels");
   return s;
@@ -211,5 +214,33 @@ void assign_neighbours(std::vector<Case>& cases, const SweepFile& s) {
   }
 }
 
+
+std::optional<std::pair<std::string, double>> single_step(const Case& from, const Case& to, const Parameters& base) {
+  std::vector<std::string> keys;
+  for (const Case* c : {&from, &to})
+    for (const auto& ch : c->changes)
+      if (std::find(keys.begin(), keys.end(), ch.key) == keys.end()) keys.push_back(ch.key);
+  // A case's value at a key: its change's text, else the base's number.
+  auto text = [](const Case& c, const std::string& key) -> std::optional<std::string> {
+    for (const auto& ch : c.changes)
+      if (ch.key == key) return ch.value;
+    return std::nullopt;
+  };
+  auto value = [&](const Case& c, const std::string& key) -> std::optional<double> {
+    if (const auto t = text(c, key)) return number(*t);
+    return base_number(base, key);
+  };
+  std::optional<std::pair<std::string, double>> step;
+  for (const auto& k : keys) {
+    const auto ta = text(from, k), tb = text(to, k);
+    if (ta && tb && *ta == *tb) continue;  // the same value (a number or not)
+    const auto a = value(from, k), b = value(to, k);
+    if (!a || !b) return std::nullopt;  // differs, and not as numbers
+    if (*a == *b) continue;
+    if (step) return std::nullopt;  // more than one key differs
+    step = std::pair{k, *b - *a};
+  }
+  return step;
+}
 
 }  // namespace kitewake

@@ -5,12 +5,14 @@
 // exported for its unit tests.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "kitewake/commands/sweep.hpp"
 #include "kitewake/core/export.hpp"
+#include "kitewake/params/value.hpp"
 
 namespace kitewake {
 
@@ -31,6 +33,7 @@ struct SweepFile {
   bool include_base = true;
   int workers = 0;
   bool warm_start = true;  // from the case's neighbour
+  bool tangent = true;     // ... plus the first-order step along a setting carried as a parameter
   std::vector<std::pair<std::string, std::vector<std::string>>> vary;
   std::vector<std::string> labels;  // paired: one per case
 };
@@ -45,5 +48,9 @@ KITEWAKE_API std::vector<Case> make_cases(const SweepFile& sweep);
 // Each case's neighbour (Case::parent), fixed before anything runs. One at a
 // time reads the base scenario for the base values of the varied keys.
 KITEWAKE_API void assign_neighbours(std::vector<Case>& cases, const SweepFile& sweep);
+// The key and the step from case `from` to case `to` when they differ in one
+// numeric key alone (a case's value: its change, else the base scenario's).
+KITEWAKE_API std::optional<std::pair<std::string, double>> single_step(const Case& from, const Case& to,
+                                                                       const Parameters& base);
 
 }  // namespace kitewake
