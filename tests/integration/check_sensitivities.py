@@ -4,7 +4,8 @@ optima: for each setting, the optimum re-solved at p + h and p - h from the
 base's solution (tight tolerance, warm start), the central difference of the
 average force and of every design parameter against sensitivities.json, for
 a few steps h (the step study), and the objective's derivative by the
-envelope theorem against grad f . dx.
+envelope theorem against grad f . dx (their difference times the setting's
+value, against the O(1) scaled objective: at most 1e-6).
 
 usage: check_sensitivities.py KITEWAKE SCENARIO OUT TOLERANCE SETTING=STEP[,STEP...] ...
 The scenario's optimize section lists the settings under `sensitivities`."""
@@ -59,10 +60,13 @@ def main():
     for setting, hs in steps.items():
         s = sens[setting]
         key = setting.split(".", 1)[1]
-        env = abs(s["d_objective"] - s["d_objective_direct"]) / max(abs(s["d_objective"]), 1e-300)
+        # The two derivatives of the objective (an O(1) number: the scaled
+        # average), their difference over a change of the setting by its own size.
+        env = abs(s["d_objective"] - s["d_objective_direct"]) * abs(s["value"])
         worst_env = max(worst_env, env)
         print(f"{setting} = {s['value']:g} {s['unit']}: d force = {s['d_avg']['tether_force']:.6g} N per {s['unit']}, "
-              f"valid over [{s['valid_from']:.4g}, {s['valid_to']:.4g}]; envelope against grad f . dx: {env:.2e}")
+              f"valid over [{s['valid_from']:.4g}, {s['valid_to']:.4g}]; envelope against grad f . dx "
+              f"(times the setting): {env:.2e}")
         for i, h in enumerate(hs):
             res = []
             for sign in (1, -1):
