@@ -317,19 +317,21 @@ add_test(NAME cli.optimize_steady_wake_without_a_root_keeps_the_last_step
 # Post-optimal sensitivities (optimize.sensitivities) of the single kite
 # without induction against re-solved optima at p +- h (warm started):
 # the central differences converge to them with h^2; at the middle steps we
-# get 1.7e-6 (wind speed), 7.4e-5 (wing mass), 1.4e-6 (tether density), and
+# get 1.7e-6 (wind speed), 7.4e-5 (wing mass), 1.4e-6 (tether density),
+# 7.0e-6 (C_D0), and
 # the envelope theorem holds to 3.4e-7 (the solver's tolerance).
 add_test(NAME cli.optimize_sensitivities_agree_with_re_solved_optima
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_sensitivities.py ${_kw}
           ${_cfg}/optimize_sensitivities_single_kite.yaml ${CMAKE_CURRENT_BINARY_DIR}/sensitivities 1e-3
-          dynamics.wind_speed=0.2,0.05,0.0125 dynamics.wing_mass=1,0.25,0.0625 dynamics.tether_density=20,5,1.25)
+          dynamics.wind_speed=0.2,0.05,0.0125 dynamics.wing_mass=1,0.25,0.0625 dynamics.tether_density=20,5,1.25
+          dynamics.cd0=0.002,0.0005,0.000125)
 # The same for paper B's case A (the hybrid wake NLP): we get 3.1e-7 (wind
 # speed, h = 0.025 m/s) and 1.9e-5 (wing mass, h = 10 kg) at the middle steps.
 add_test(NAME cli.optimize_sensitivities_of_case_a_agree_with_re_solved_optima
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_sensitivities.py ${_kw}
           ${_cfg}/optimize_sensitivities_case_a.yaml ${CMAKE_CURRENT_BINARY_DIR}/sensitivities_case_a 1e-3
           dynamics.wind_speed=0.1,0.025 dynamics.wing_mass=40,10)
-cli_test(optimize_sensitivity_to_an_unknown_setting 2 "optimize.sensitivities: 'dynamics.wind_sped' is not a setting the dynamics carries as a parameter .it carries: dynamics.wind_speed, dynamics.wing_mass, dynamics.tether_density."
+cli_test(optimize_sensitivity_to_an_unknown_setting 2 "optimize.sensitivities: 'dynamics.wind_sped' is not a setting the dynamics carries as a parameter .it carries: dynamics.wind_speed, dynamics.wing_mass, dynamics.tether_density, dynamics.cd0."
   ${_kw} check ${_cfg}/optimize_sensitivity_unknown.yaml)
 # The tangent predictor (warm_start: tangent) reaches the same optima as the
 # plain neighbour warm start, and says it was used (results.json `predictor`).

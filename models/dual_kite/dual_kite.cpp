@@ -110,7 +110,7 @@ DualKite::DualKite(const Parameters& p)
   // held at their value by the optimizer, which can differentiate by them.
   for (const auto& [name, unit, value, scale] :
        {std::tuple{"wind_speed", "m/s", wind_.speed, 10.0}, std::tuple{"wing_mass", "kg", k_.wing.mass, 1000.0},
-        std::tuple{"tether_density", "kg/m^3", k_.tether_density, 1000.0}}) {
+        std::tuple{"tether_density", "kg/m^3", k_.tether_density, 1000.0}, std::tuple{"cd0", "1", k_.wing.cd0, 0.01}}) {
     L.parameters.push_back(var(name, unit, value, scale, value, value));
     L.parameters.back().setting = name;
   }
@@ -191,7 +191,8 @@ DualKite::Forces<S> DualKite::forces(const DaeArguments<S>& a) const {
     const auto td = lumped_tether_drag(q0, v0, qi, vi, ds, k_.tether_drag_coefficient, k_.air_density, k_.tether_drag_elements, wind);
     f.node0 += td.lower;
     const Vec3<S> er = (qi - q0) / norm(qi - q0);  // Eq. 13
-    f.aero[i] = wing_aerodynamics(k_.wing, k_.air_density, wind.at(qi), a.induced[i], vi, er, a.x[o + 6], a.x[o + 7]);
+    f.aero[i] = wing_aerodynamics(k_.wing, k_.air_density, wind.at(qi), a.induced[i], vi, er, a.x[o + 6], a.x[o + 7],
+                                  a.theta[kSettings + 3]);
     f.wing[i] = f.aero[i].force + td.upper;
     if (fictitious_) f.wing[i] += vec(a.u, 4 + 3 * i);
   }

@@ -44,7 +44,7 @@ class DualKite final : public KiteDynamicsT<DualKite> {
 
   // Index helpers into x: node 0 and wing i (0 or 1).
   static constexpr int kQ0 = 0, kDq0 = 3;
-  static constexpr int kSettings = 4;  // theta: l_t, l_s, d_t, d_s, then wind_speed, wing_mass, tether_density
+  static constexpr int kSettings = 4;  // theta: l_t, l_s, d_t, d_s, then wind_speed, wing_mass, tether_density, cd0
   static constexpr int wing_offset(int i) { return 6 + 8 * i; }
 
  private:

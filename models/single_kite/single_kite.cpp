@@ -66,7 +66,7 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
     settings_ = static_cast<int>(L.parameters.size());
     for (const auto& [name, unit, value, scale] :
          {std::tuple{"wind_speed", "m/s", wind_.speed, 10.0}, std::tuple{"wing_mass", "kg", k_.wing.mass, 10.0},
-          std::tuple{"tether_density", "kg/m^3", k_.tether_density, 1000.0}}) {
+          std::tuple{"tether_density", "kg/m^3", k_.tether_density, 1000.0}, std::tuple{"cd0", "1", k_.wing.cd0, 0.01}}) {
       L.parameters.push_back(var(name, unit, value, scale, value, value));
       L.parameters.back().setting = name;
     }
@@ -120,7 +120,7 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
   struct State {
     Vec3<S> q, v, a;
     S l, dl, ddl, d;
-    S wind_speed, wing_mass, tether_density;  // the settings carried as parameters
+    S wind_speed, wing_mass, tether_density, cd0;  // the settings carried as parameters
   };
   template <class S>
   State<S> state(const DaeArguments<S>& a) const {
@@ -134,12 +134,13 @@ class SingleKite final : public KiteDynamicsT<SingleKite> {
       s.l = a.theta[0], s.dl = S(0.0), s.ddl = S(0.0), s.d = a.theta[1];
     }
     s.wind_speed = a.theta[settings_], s.wing_mass = a.theta[settings_ + 1], s.tether_density = a.theta[settings_ + 2];
+    s.cd0 = a.theta[settings_ + 3];
     return s;
   }
   template <class S>
   WingAero<S> aero(const DaeArguments<S>& a, const State<S>& s) const {
     return wing_aerodynamics(k_.wing, k_.air_density, wind_.at(s.q, s.wind_speed), a.induced[0], s.v, s.q / norm(s.q),
-                             a.x[6], a.x[7]);
+                             a.x[6], a.x[7], s.cd0);
   }
 
   template <class S>

@@ -1,5 +1,5 @@
 # The single kite without induction (single_kite_hybrid.yaml with induction off) and the
-# optimum's sensitivities to three settings its model carries as parameters.
+# optimum's sensitivities to four settings its model carries as parameters.
 dynamics:
   type: single_kite
   fictitious_forces: true
@@ -22,7 +22,7 @@ optimize:
   period_max: 60
   phase_fix: dq.z
   induction: false
-  sensitivities: [dynamics.wind_speed, dynamics.wing_mass, dynamics.tether_density]
+  sensitivities: [dynamics.wind_speed, dynamics.wing_mass, dynamics.tether_density, dynamics.cd0]
   wake_elements: 16
   duplicates: 2
   window_intervals: 8

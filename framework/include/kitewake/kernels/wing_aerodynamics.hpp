@@ -41,18 +41,26 @@ Vec3<S> rolled_lift_direction(const Vec3<S>& apparent_wind, const Vec3<S>& tethe
   return el * cos(roll) - et * sin(roll);
 }
 
+// With C_D0 as an input (a model parameter the optimizer can differentiate by).
 template <class S>
 WingAero<S> wing_aerodynamics(const WingProperties& w, double rho, const Vec3<S>& wind, const Vec3<S>& induced,
-                              const Vec3<S>& velocity, const Vec3<S>& tether_direction, const S& cl, const S& roll) {
+                              const Vec3<S>& velocity, const Vec3<S>& tether_direction, const S& cl, const S& roll,
+                              const S& cd0) {
   WingAero<S> a;
   a.apparent_wind = wind + induced - velocity;  // Eq. 10-11
   const Vec3<S>& ua = a.apparent_wind;
   a.lift_direction = rolled_lift_direction(ua, tether_direction, roll);
   const S speed = norm(ua);
-  const S cd = w.cd0 + cl * cl / (std::numbers::pi * w.aspect_ratio * w.span_efficiency);  // Eq. 29
+  const S cd = cd0 + cl * cl / (std::numbers::pi * w.aspect_ratio * w.span_efficiency);  // Eq. 29
   const S q = (0.5 * rho * w.area) * speed;
   a.force = a.lift_direction * (q * cl * speed) + ua * (q * cd);
   return a;
+}
+
+template <class S>
+WingAero<S> wing_aerodynamics(const WingProperties& w, double rho, const Vec3<S>& wind, const Vec3<S>& induced,
+                              const Vec3<S>& velocity, const Vec3<S>& tether_direction, const S& cl, const S& roll) {
+  return wing_aerodynamics(w, rho, wind, induced, velocity, tether_direction, cl, roll, S(w.cd0));
 }
 
 }  // namespace kitewake::kernels
