@@ -330,9 +330,12 @@ add_test(NAME cli.optimize_sensitivities_agree_with_re_solved_optima
 add_test(NAME cli.optimize_sensitivities_of_case_a_agree_with_re_solved_optima
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_sensitivities.py ${_kw}
           ${_cfg}/optimize_sensitivities_case_a.yaml ${CMAKE_CURRENT_BINARY_DIR}/sensitivities_case_a 1e-3
-          dynamics.wind_speed=0.1,0.025 dynamics.wing_mass=40,10)
-cli_test(optimize_sensitivity_to_an_unknown_setting 2 "optimize.sensitivities: 'dynamics.wind_sped' is not a setting the dynamics carries as a parameter .it carries: dynamics.wind_speed, dynamics.wing_mass, dynamics.tether_density, dynamics.cd0."
+          dynamics.wind_speed=0.1,0.025 dynamics.wing_mass=40,10 wake.core_radius=0.4,0.1)
+cli_test(optimize_sensitivity_to_an_unknown_setting 2 "optimize.sensitivities: 'dynamics.wind_sped' is not a setting the components carry as a parameter .they carry: dynamics.wind_speed, dynamics.wing_mass, dynamics.tether_density, dynamics.cd0."
   ${_kw} check ${_cfg}/optimize_sensitivity_unknown.yaml)
+# A wake's setting needs the wake in the NLP (the file has induction off).
+cli_test(optimize_sensitivity_to_a_wake_setting_without_induction 2 "'wake.core_radius' is not a setting the components carry as a parameter .they carry: dynamics.wind_speed, dynamics.wing_mass, dynamics.tether_density, dynamics.cd0. a wake's settings need optimize.induction: true."
+  ${_kw} check ${_cfg}/optimize_sensitivity_wake_without_induction.yaml)
 # The tangent predictor (warm_start: tangent) reaches the same optima as the
 # plain neighbour warm start, and says it was used (results.json `predictor`).
 add_test(NAME cli.sweep_tangent_predictor_reaches_the_same_optima

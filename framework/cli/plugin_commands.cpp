@@ -10,7 +10,10 @@
 #include "kitewake/commands/sweep.hpp"
 #include "kitewake/commands/command_table.hpp"
 #include "kitewake/core/atomic_file.hpp"
+#include "kitewake/config/yaml_config.hpp"
 #include "kitewake/core/text.hpp"
+#include "kitewake/interfaces/kite_dynamics.hpp"
+#include "kitewake/interfaces/wake_model.hpp"
 #include "kitewake/plugin/describe.hpp"
 #include "kitewake/plugin/registry.hpp"
 
@@ -60,6 +63,33 @@ const PluginRecord& find_or_throw(const PluginRegistry& reg, const std::string& 
                                did_you_mean(name, names)));
 }
 
+
+// The settings an instance at the defaults carries as parameters: the
+// dynamics' (VariableInfo::setting) and an element wake's (carried_settings).
+// A plugin that cannot be built from its defaults has its page without them.
+std::vector<std::string> carried_by(const PluginRegistry& reg, const PluginRecord& r) {
+  std::vector<std::string> out;
+  try {
+    ComponentConfig c;
+    c.type = r.descriptor.name;
+    c.slot = std::string(to_string(r.descriptor.kind));
+    c.parameters = std::make_shared<Parameters>(
+        example_parameters_with(r.descriptor.spec, reg, {}, "(" + r.descriptor.name + " defaults)"));
+    const auto component = reg.create(c, r.descriptor.kind);
+    if (const auto* d = dynamic_cast<const KiteDynamics*>(component.get()))
+      for (const auto& v : d->layout().parameters)
+        if (!v.setting.empty()) out.push_back(v.setting);
+    if (const auto* w = dynamic_cast<const ElementWakeModel*>(component.get()))
+      for (const auto& s : w->carried_settings()) out.push_back(s.name);
+  } catch (const std::exception&) {
+  }
+  return out;
+}
+
+std::string describe_plugin(const PluginRegistry& reg, const PluginRecord& r) {
+  return describe_markdown(r.descriptor, carried_by(reg, r));
+}
+
 }  // namespace
 
 void add_plugin_commands(CLI::App& app, const GlobalOptions& global, int& exit_code) {
@@ -91,7 +121,7 @@ void add_plugin_commands(CLI::App& app, const GlobalOptions& global, int& exit_c
     auto reg = load_registry(global);
     const std::string page = *name == "scenario" ? scenario_markdown()
                              : *name == "sweep"  ? sweep_markdown()
-                                                 : describe_markdown(find_or_throw(*reg, *name).descriptor);
+                                                 : describe_plugin(*reg, find_or_throw(*reg, *name));
     if (out->empty()) fmt::print("{}", page);
     else write_file_atomically(*out, page);
   });
@@ -106,7 +136,7 @@ void add_plugin_commands(CLI::App& app, const GlobalOptions& global, int& exit_c
                         "| kind | plugin | version | summary |\n|---|---|---|---|\n";
     for (const auto* r : sorted(*reg)) {
       const auto& d = r->descriptor;
-      write_file_atomically(fs::path(*dir) / (d.name + ".md"), describe_markdown(d));
+      write_file_atomically(fs::path(*dir) / (d.name + ".md"), describe_plugin(*reg, *r));
       index += fmt::format("| {} | [`{}`]({}.md) | {} | {} |\n", to_string(d.kind), d.name, d.name,
                            d.version, d.summary);
     }

@@ -13,24 +13,9 @@
 namespace kitewake::testing {
 
 namespace {
-// The YAML loader fills defaults (nested components included); required keys
-// get their examples, written as YAML so they pass the same checks; then the
-// overrides (key, YAML text).
 Parameters parameters_with(const ParameterSpec& spec, const PluginRegistry& registry,
                            const std::vector<std::pair<std::string, std::string>>& overrides) {
-  std::string yaml = "{";
-  bool first = true;
-  auto add = [&](const std::string& key, const std::string& text) {
-    yaml += (first ? "" : ", ") + key + ": " + text;
-    first = false;
-  };
-  for (const auto& d : spec.entries()) {
-    const bool overridden = std::any_of(overrides.begin(), overrides.end(), [&](auto& o) { return o.first == d.name; });
-    if (d.required() && d.example && !overridden) add(d.name, to_string(*d.example));
-  }
-  for (const auto& [key, text] : overrides) add(key, text);
-  yaml += "}";
-  return load_yaml_text(yaml, "(conformance parameters)", spec, registry);
+  return example_parameters_with(spec, registry, overrides, "(conformance parameters)");
 }
 }  // namespace
 

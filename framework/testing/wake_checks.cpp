@@ -73,6 +73,7 @@ std::string input_text(const std::vector<double>& x) {
   return t + ")";
 }
 
+// x = (at, element) or (at, element, the carried settings' values).
 struct ElementVelocity {
   const ElementWakeModel* model;
   ElementTag tag;
@@ -80,10 +81,25 @@ struct ElementVelocity {
   std::vector<S> operator()(std::span<const S> x) const {
     const Vec3<S> at{x[0], x[1], x[2]};
     const WakeElement<S> e{{x[3], x[4], x[5]}, x[6], {x[7], x[8], x[9]}, {x[10], x[11], x[12]}, x[13]};
-    const Vec3<S> u = model->element_velocity(at, e, tag);
+    const Vec3<S> u = x.size() > 14 ? model->element_velocity(at, e, tag, x.subspan(14))
+                                    : model->element_velocity(at, e, tag);
     return {u.x, u.y, u.z};
   }
 };
+
+// A real setting's value at a variant (its default, or the variant's override).
+std::optional<double> setting_value(const PluginRecord& record, const ParameterVariant& v, const std::string& name,
+                                    std::string* unit) {
+  for (const auto& d : record.descriptor.spec.entries()) {
+    if (d.name != name || d.type != ParamType::real) continue;
+    *unit = d.unit;
+    double value = d.default_value ? std::get<double>(*d.default_value) : 0.0;
+    for (const auto& [key, text] : v.overrides)
+      if (key == d.name) value = std::atof(text.c_str());
+    return value;
+  }
+  return std::nullopt;
+}
 
 struct Shedding {
   const ElementWakeModel* model;
@@ -235,6 +251,58 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
     std::string text;
     for (ElementForm f : forms) text += std::string(text.empty() ? "" : ", ") + form_name(f);
     std::printf("[ note ] %s: element forms checked: %s\n", name.c_str(), text.c_str());
+  });
+
+  // A carried setting (what optimize.sensitivities can name as wake.NAME) is
+  // one of the model's real settings, with its unit and value; given its own
+  // value the velocity is the plain one, exactly; and its derivative by the
+  // setting is right (against central differences, like the others).
+  add_test(suite, "carried_settings_are_its_settings_and_differentiate", [r, reg] {
+    int carried = 0;
+    for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& v) {
+      auto* m = dynamic_cast<const ElementWakeModel*>(&c);
+      ASSERT_TRUE(m);
+      const auto settings = m->carried_settings();
+      std::vector<double> own;
+      for (const auto& cs : settings) {
+        std::string unit;
+        const auto value = setting_value(*r, v, cs.name, &unit);
+        ASSERT_TRUE(value) << v.label << ": carried setting '" << cs.name << "' is not a real setting of the model";
+        EXPECT_EQ(cs.unit, unit) << v.label << ": carried setting '" << cs.name << "'";
+        EXPECT_EQ(cs.value, *value) << v.label << ": carried setting '" << cs.name << "' is not the model's value";
+        own.push_back(cs.value);
+      }
+      if (settings.empty()) return;
+      ++carried;
+      std::vector<int> moved(settings.size(), 0);
+      auto g = rng_for("carried");
+      const auto near = length_scales(*r, v);
+      for (const auto& tag : sample_tags()) {
+        if (m->element_form(tag) == ElementForm::ignored) continue;
+        for (int k = 0; k < 6; ++k) {
+          auto x = element_sample(g, k, near);
+          const auto plain = ElementVelocity{m, tag}.operator()<double>(std::span<const double>(x));
+          x.insert(x.end(), own.begin(), own.end());
+          const auto with = ElementVelocity{m, tag}.operator()<double>(std::span<const double>(x));
+          EXPECT_EQ(with, plain) << v.label << ", " << tag_text(tag) << ": with its own carried values";
+          expect_ok(check_derivatives(ElementVelocity{m, tag}, x),
+                    v.label + ", " + tag_text(tag) + " with carried settings, sample " + std::to_string(k) + ", " +
+                        input_text(x));
+          // The velocity must depend on each carried value (a model that
+          // keeps using its own value has a zero derivative that the
+          // differences cannot tell from right).
+          for (std::size_t i = 0; i < own.size(); ++i) {
+            auto y = x;
+            y[14 + i] = 1.5 * own[i] + 0.1 * x[13];  // x[13]: the element's width
+            if (ElementVelocity{m, tag}.operator()<double>(std::span<const double>(y)) != with) ++moved[i];
+          }
+        }
+      }
+      for (std::size_t i = 0; i < own.size(); ++i)
+        EXPECT_GT(moved[i], 0) << v.label << ": the element velocity does not depend on the carried value of '"
+                               << settings[i].name << "' (the model uses its own value instead)";
+    });
+    if (carried == 0) GTEST_SKIP() << "the model carries no settings";
   });
 
   add_test(suite, "ignored_elements_induce_nothing", [r, reg] {

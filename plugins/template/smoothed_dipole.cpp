@@ -48,16 +48,22 @@ class SmoothedDipole final : public ElementWakeModelT<SmoothedDipole> {
     return ElementForm::dipole;
   }
 
+  // The smoothing length can be differentiated by (optimize.sensitivities:
+  // [wake.smoothing_length]): the optimizer then passes its value in.
+  std::vector<CarriedSetting> carried_settings() const override {
+    return {{"smoothing_length", "m", delta_}};
+  }
+
   // Induced velocity per unit wake length; one template serves double and the
-  // AD types, so the optimizer gets exact derivatives.
+  // AD types, so the optimizer gets exact derivatives. The first form uses
+  // the plugin's own delta, the second the carried one.
   template <class S>
   Vec3<S> velocity(const Vec3<S>& at, const WakeElement<S>& e, ElementForm) const {
-    const Vec3<S> r = at - e.position;
-    const Vec3<S> m = e.normal * (-e.circulation * e.width);
-    const S r2 = dot(r, r) + delta_ * delta_;
-    using std::sqrt;
-    const S inv5 = 1.0 / (r2 * r2 * sqrt(r2));
-    return (r * (3.0 * dot(r, m)) - m * r2) * (inv5 / (4.0 * std::numbers::pi));
+    return smoothed(at, e, delta_);
+  }
+  template <class S>
+  Vec3<S> velocity(const Vec3<S>& at, const WakeElement<S>& e, ElementForm, std::span<const S> carried) const {
+    return smoothed(at, e, carried[0]);
   }
 
   template <class S>
@@ -66,6 +72,17 @@ class SmoothedDipole final : public ElementWakeModelT<SmoothedDipole> {
   }
 
  private:
+  // D: double, or the scalar type when the optimizer differentiates by delta.
+  template <class S, class D>
+  static Vec3<S> smoothed(const Vec3<S>& at, const WakeElement<S>& e, const D& delta) {
+    const Vec3<S> r = at - e.position;
+    const Vec3<S> m = e.normal * (-e.circulation * e.width);
+    const S r2 = dot(r, r) + delta * delta;
+    using std::sqrt;
+    const S inv5 = 1.0 / (r2 * r2 * sqrt(r2));
+    return (r * (3.0 * dot(r, m)) - m * r2) * (inv5 / (4.0 * std::numbers::pi));
+  }
+
   double delta_, separation_, near_wake_;
 };
 

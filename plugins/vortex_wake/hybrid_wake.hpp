@@ -42,10 +42,14 @@ class HybridWake final : public ElementWakeModelT<HybridWake> {
     }
     return t.age < other_loop_time_ ? ElementForm::loop : ElementForm::dipole;
   }
+  std::vector<CarriedSetting> carried_settings() const override { return p_.carried(); }
   template <class S>
   Vec3<S> velocity(const Vec3<S>& at, const WakeElement<S>& e, ElementForm form) const {
-    return form == ElementForm::loop ? kernels::loop_element_velocity(at, e, p_.core_radius)
-                                     : kernels::dipole_element_velocity(at, e, p_.core_radius);
+    return velocity_with_core(at, e, form, p_.core_radius);
+  }
+  template <class S>
+  Vec3<S> velocity(const Vec3<S>& at, const WakeElement<S>& e, ElementForm form, std::span<const S> carried) const {
+    return velocity_with_core(at, e, form, carried[VortexWakeParameters::kCoreRadius]);
   }
   template <class S>
   WakeElement<S> shed_element(const SheddingInput<S>& in) const {
@@ -53,6 +57,12 @@ class HybridWake final : public ElementWakeModelT<HybridWake> {
   }
 
  private:
+  template <class S, class R>
+  static Vec3<S> velocity_with_core(const Vec3<S>& at, const WakeElement<S>& e, ElementForm form, const R& core) {
+    return form == ElementForm::loop ? kernels::loop_element_velocity(at, e, core)
+                                     : kernels::dipole_element_velocity(at, e, core);
+  }
+
   VortexWakeParameters p_;
   double own_loop_time_, other_loop_time_;
 };

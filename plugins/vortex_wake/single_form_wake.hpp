@@ -26,10 +26,14 @@ class SingleFormWake final : public ElementWakeModelT<SingleFormWake<Form>> {
   ElementForm element_form(const ElementTag& t) const override {
     return t.own_wake && t.age < p_.near_wake_time ? ElementForm::ignored : Form;
   }
+  std::vector<CarriedSetting> carried_settings() const override { return p_.carried(); }
   template <class S>
   Vec3<S> velocity(const Vec3<S>& at, const WakeElement<S>& e, ElementForm) const {
-    if constexpr (Form == ElementForm::loop) return kernels::loop_element_velocity(at, e, p_.core_radius);
-    else return kernels::dipole_element_velocity(at, e, p_.core_radius);
+    return velocity_with_core(at, e, p_.core_radius);
+  }
+  template <class S>
+  Vec3<S> velocity(const Vec3<S>& at, const WakeElement<S>& e, ElementForm, std::span<const S> carried) const {
+    return velocity_with_core(at, e, carried[VortexWakeParameters::kCoreRadius]);
   }
   template <class S>
   WakeElement<S> shed_element(const SheddingInput<S>& in) const {
@@ -37,6 +41,12 @@ class SingleFormWake final : public ElementWakeModelT<SingleFormWake<Form>> {
   }
 
  private:
+  template <class S, class R>
+  static Vec3<S> velocity_with_core(const Vec3<S>& at, const WakeElement<S>& e, const R& core) {
+    if constexpr (Form == ElementForm::loop) return kernels::loop_element_velocity(at, e, core);
+    else return kernels::dipole_element_velocity(at, e, core);
+  }
+
   VortexWakeParameters p_;
 };
 

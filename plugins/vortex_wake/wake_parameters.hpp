@@ -2,6 +2,9 @@
 // Parameters shared by the continuous vortex wakes of paper B Sect. 3.
 
 #include <numbers>
+#include <vector>
+
+#include "kitewake/interfaces/wake_model.hpp"
 
 #include "kitewake/params/parameter_spec.hpp"
 #include "kitewake/params/value.hpp"
@@ -17,6 +20,11 @@ struct VortexWakeParameters {
       : separation_factor(p.get_real("separation_factor")),
         core_radius(p.get_real("core_radius")),
         near_wake_time(p.get_real("near_wake_time")) {}
+
+  // The core radius can be differentiated by (optimize.sensitivities:
+  // [wake.core_radius]): the element velocities take it as their `carried[0]`.
+  static constexpr int kCoreRadius = 0;
+  std::vector<CarriedSetting> carried() const { return {{"core_radius", "m", core_radius}}; }
 
   static void declare(ParameterSpec& s) {
     s.real("separation_factor", std::numbers::pi / 4, "1",

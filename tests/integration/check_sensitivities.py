@@ -2,12 +2,13 @@
 """Post-optimal sensitivities (optimize.sensitivities) against re-solved
 optima: for each setting, the optimum re-solved at p + h and p - h from the
 base's solution (tight tolerance, warm start), the central difference of the
-average force and of every design parameter against sensitivities.json, for
+average force, of the period and of every design parameter against sensitivities.json, for
 a few steps h (the step study), and the objective's derivative by the
 envelope theorem against grad f . dx (their difference times the setting's
 value, against the O(1) scaled objective: at most 1e-6).
 
 usage: check_sensitivities.py KITEWAKE SCENARIO OUT TOLERANCE SETTING=STEP[,STEP...] ...
+(SETTING as in the scenario's list: dynamics.wind_speed, wake.core_radius)
 The scenario's optimize section lists the settings under `sensitivities`."""
 import json
 import os
@@ -23,20 +24,22 @@ def run(kitewake, scenario, out):
         return json.load(f)
 
 
-def with_setting(text, key, value, warm):
-    """The scenario with dynamics.KEY = value and a warm start (plain text edits
-    of the file's dynamics map and optimize section)."""
+def with_setting(text, setting, value, warm):
+    """The scenario with SECTION.KEY = value (dynamics.wind_speed,
+    wake.core_radius) and a warm start (plain text edits of the file's
+    component map and optimize section)."""
+    target, key = setting.split(".", 1)
     lines = text.splitlines()
     out, section = [], None
     for line in lines:
         if line and not line.startswith(" ") and line.endswith(":"):
             section = line[:-1]
-        if section == "dynamics" and line.strip().startswith(key + ":"):
+        if section == target and line.strip().startswith(key + ":"):
             continue  # replaced below
         if line.strip().startswith("sensitivities:"):
             continue
         out.append(line)
-        if line == "dynamics:":
+        if line == target + ":":
             out.append(f"  {key}: {value!r}")
         if line == "optimize:":
             out.append(f"  warm_start: {warm}")
@@ -72,15 +75,17 @@ def main():
             for sign in (1, -1):
                 path = os.path.join(out, f"{key}_{i}_{'plus' if sign > 0 else 'minus'}.yaml")
                 with open(path, "w") as f:
-                    f.write(with_setting(text, key, s["value"] + sign * h, warm))
+                    f.write(with_setting(text, setting, s["value"] + sign * h, warm))
                 res.append(run(kitewake, path, path[:-5]))
             fd = (res[0]["avg_tether_force_N"] - res[1]["avg_tether_force_N"]) / (2 * h)
             rel = abs(fd / s["d_avg"]["tether_force"] - 1)
             # A design parameter's error as the error of its predicted change
             # over the step, relative to its value (its derivative may be ~0).
+            # The period likewise (summary.json's half_period_s is the NLP's T).
+            predicted = dict(s["d_design"], half_period_s=s["d_period_s"])
             drel = max((abs((res[0][k] - res[1][k]) / 2 - v * h) / abs(res[0][k])
-                        for k, v in s["d_design"].items() if k in res[0] and res[0][k] != 0), default=0.0)
-            print(f"  h = {h:g}: central difference {fd:.6g} (relative {rel:.2e}), design parameters' change {drel:.2e}; "
+                        for k, v in predicted.items() if k in res[0] and res[0][k] != 0), default=0.0)
+            print(f"  h = {h:g}: central difference {fd:.6g} (relative {rel:.2e}), design parameters' and period's change {drel:.2e}; "
                   f"iterations {res[0]['iterations']}, {res[1]['iterations']}")
             if i == len(hs) // 2:
                 worst = max(worst, rel, drel)

@@ -100,8 +100,9 @@ const BoundSpec<OptimizeSettings>& binding() {
               "or its solve fails, run the homotopy instead (what `kitewake sweep` asks for when it starts a case "
               "from its neighbour).");
     b.string_vector("sensitivities", &S::sensitivities,
-                    "Settings of the dynamics to differentiate the optimum by (e.g. [dynamics.wind_speed, "
-                    "dynamics.wing_mass]: those the model carries as parameters, see its page): "
+                    "Settings to differentiate the optimum by (e.g. [dynamics.wind_speed, dynamics.wing_mass, "
+                    "wake.core_radius]: those the dynamics and the element wake carry as parameters, see their "
+                    "pages): "
                     "sensitivities.json and .csv, from the KKT system at the solution (SuiteSparse UMFPACK).");
     // Rules across settings, each placed at its own key.
     for (const char* key : {"intervals", "degree", "period_max", "period_initial", "wake_elements", "window_intervals",
@@ -164,7 +165,7 @@ struct OptimizeProblem {
   std::shared_ptr<const KiteDynamics> model;
   std::shared_ptr<NlpBackend> solver;
   std::unique_ptr<PeriodicOcp> ni, full;  // full: with the wake (null without induction)
-  std::vector<int> sensitivity_theta;     // the theta entries of optimize.sensitivities
+  std::vector<SensitivitySetting> sensitivities;  // optimize.sensitivities, resolved
   PeriodicOcp& final_ocp() const { return full ? *full : *ni; }
 };
 
@@ -177,11 +178,6 @@ OptimizeProblem plan_problem(const Scenario& sc, const ComponentConfig& section,
   pr.solver = sc.registry->create_as<NlpBackend>(sc.root.get_component("solver"), ComponentKind::solver, "NLP backend");
   pr.settings = read_optimize_settings(*section.parameters);
   const OcpSettings& s = pr.settings.ocp;
-  try {
-    pr.sensitivity_theta = sensitivity_parameters(*pr.model, pr.settings.sensitivities);
-  } catch (const InputError& e) {
-    throw InputError(located(sc, section, e.what()));
-  }
   std::shared_ptr<const WakeModel> wake;
   std::shared_ptr<const ConvectionLaw> conv;
   if (s.induction) {
@@ -191,9 +187,22 @@ OptimizeProblem plan_problem(const Scenario& sc, const ComponentConfig& section,
     wake = create_wake(sc, {WakeFace::element, WakeFace::steady}, "optimize");
     conv = create_convection(sc, *wake);
   }
+  try {
+    auto spec_of = [&](const char* slot) -> const ParameterSpec* {
+      if (!sc.has(slot)) return nullptr;
+      const PluginRecord* rec = sc.registry->find(sc.root.get_component(slot).type);
+      return rec ? &rec->descriptor.spec : nullptr;
+    };
+    pr.sensitivities = plan_sensitivities(*pr.model, wake.get(), pr.settings.sensitivities, spec_of("dynamics"),
+                                          spec_of("wake"));
+  } catch (const InputError& e) {
+    throw InputError(located(sc, section, e.what()));
+  }
   auto build = [&](bool induction) {
     OcpSettings si = s;
     si.induction = induction;
+    // The wake's settings become NLP parameters only when asked for.
+    si.carry_wake_settings = induction && needs_wake_settings(pr.sensitivities);
     const auto b0 = std::chrono::steady_clock::now();
     std::unique_ptr<PeriodicOcp> o;
     try {
@@ -228,9 +237,8 @@ class HomotopyRun {
   void run_schedule();
   void report() const {
     write_outputs(out_, pr_.final_ocp(), x_, steps_, elapsed(), "solved", warm_report_);
-    if (!pr_.sensitivity_theta.empty())
-      write_sensitivities(out_, pr_.final_ocp(), x_, steps_.back().result, pr_.settings.sensitivities,
-                          pr_.sensitivity_theta);
+    if (!pr_.sensitivities.empty())
+      write_sensitivities(out_, pr_.final_ocp(), x_, steps_.back().result, pr_.sensitivities);
     if (!write_replay(out_, sc_, pr_.final_ocp(), pr_.final_ocp().trajectory(x_), pr_.settings.ocp.induction))
       fmt::print("no replay.yaml: role reversal on a model without a control symmetry\n");
   }

@@ -74,10 +74,19 @@ WarmStartFile read_warm_start(const fs::path& file, const BlockNlp& nlp) {
       if (it == lam.end()) all = false;
       else w.warm.lambda.push_back(it->second * C[k].scale);
     }
-    if (all && j["z_lower"].size() == V.size()) {
-      for (std::size_t i = 0; i < V.size(); ++i)
-        w.warm.z_lower.push_back(j["z_lower"][i].get<double>() * V[i].scale),
-            w.warm.z_upper.push_back(j["z_upper"][i].get<double>() * V[i].scale);
+    // The bounds' multipliers by variable name as well: the file may hold
+    // variables this problem does not have (a setting carried as a parameter
+    // only where its sensitivity was asked for), in another order.
+    const bool bound_multipliers = j.contains("z_lower") && j.contains("z_upper") &&
+                                   j["z_lower"].size() == names.size() && j["z_upper"].size() == names.size();
+    if (all && bound_multipliers) {
+      std::unordered_map<std::string, std::size_t> at;
+      for (std::size_t i = 0; i < names.size(); ++i) at[names[i]] = i;
+      for (std::size_t i = 0; i < V.size(); ++i) {
+        const std::size_t f = at.at(V[i].name);  // every variable is in the file (missing == 0)
+        w.warm.z_lower.push_back(j["z_lower"][f].get<double>() * V[i].scale);
+        w.warm.z_upper.push_back(j["z_upper"][f].get<double>() * V[i].scale);
+      }
       w.has_multipliers = true;
       w.warm.barrier = 1e-6;
     }

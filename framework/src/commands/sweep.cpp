@@ -23,11 +23,13 @@
 #include <thread>
 
 #include "kitewake/commands/command_table.hpp"
+#include "kitewake/commands/optimize.hpp"
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/core/error.hpp"
 #include "kitewake/io/input_file.hpp"
 #include "kitewake/io/plot.hpp"
 #include "../config/scenario_yaml.hpp"
+#include "optimize_sensitivities.hpp"
 #include "run_summary.hpp"
 #include "sweep_plan.hpp"
 
@@ -375,7 +377,7 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
   // Validate every case's scenario before running any (bad keys: exit 2 now).
   validate_cases(file, s, cases, out);
   const Scenario base = load_scenario(s.base);
-  // The varied keys that are settings the dynamics carries as parameters:
+  // The varied keys that are settings the components carry as parameters:
   // each case computes its optimum's tangents along them, and a neighbour one
   // step away along such a key starts from the solution plus the first-order
   // step (a tangent predictor).
@@ -383,9 +385,13 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
   if (s.tangent && base.has("dynamics")) {
     const auto model = base.registry->create_as<KiteDynamics>(base.root.get_component("dynamics"),
                                                               ComponentKind::dynamics, "kite dynamics");
-    for (const auto& v : model->layout().parameters)
+    std::shared_ptr<const WakeModel> wake;
+    const auto& section = base.root.get_component("optimize");
+    if (base.has("wake") && section.parameters && read_optimize_settings(*section.parameters).ocp.induction)
+      wake = base.registry->create_as<WakeModel>(base.root.get_component("wake"), ComponentKind::wake, "wake model");
+    for (const auto& name : carried_setting_names(*model, wake.get()))
       for (const auto& [k, vals] : s.vary)
-        if (!v.setting.empty() && k == "dynamics." + v.setting) tangent_keys.push_back(k);
+        if (k == name) tangent_keys.push_back(k);
   }
   const int rank = std::max(0, env_int("OMPI_COMM_WORLD_RANK", "PMI_RANK"));
   const int size = std::max(1, env_int("OMPI_COMM_WORLD_SIZE", "PMI_SIZE"));

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -417,6 +418,24 @@ Parameters load_yaml_text(const std::string& text, const std::string& file, cons
 Parameters load_yaml_file(const std::filesystem::path& file, const ParameterSpec& spec,
                           const PluginRegistry& registry) {
   return load_yaml_text(read_input_file(file), file.string(), spec, registry);
+}
+
+Parameters example_parameters_with(const ParameterSpec& spec, const PluginRegistry& registry,
+                                   const std::vector<std::pair<std::string, std::string>>& overrides,
+                                   const std::string& label) {
+  std::string yaml = "{";
+  bool first = true;
+  auto add = [&](const std::string& key, const std::string& text) {
+    yaml += (first ? "" : ", ") + key + ": " + text;
+    first = false;
+  };
+  for (const auto& d : spec.entries()) {
+    const bool overridden = std::any_of(overrides.begin(), overrides.end(), [&](auto& o) { return o.first == d.name; });
+    if (d.required() && d.example && !overridden) add(d.name, to_string(*d.example));
+  }
+  for (const auto& [key, text] : overrides) add(key, text);
+  yaml += "}";
+  return load_yaml_text(yaml, label, spec, registry);
 }
 
 }  // namespace kitewake

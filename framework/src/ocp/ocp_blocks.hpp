@@ -266,7 +266,9 @@ class SheddingBlock final : public NlpBlockT<SheddingBlock> {
 // One tracked element's contribution to the lifted induced velocity at an
 // observing wing (Eq. 48, 51, 58): the element and its copies convected
 // further by whole periods, each as the form the wake model gives for its
-// age (in units of T) and origin. Inputs: observer position (3), element (13).
+// age (in units of T) and origin. Inputs: observer position (3), element (13)
+// and, when the wake's settings are carried as parameters, their values
+// (ElementWakeModel::carried_settings(), in order).
 // Output: - induction * sum, added to the row  w - sum = 0.
 struct ElementCopy {
   double age = 0;  // in periods T
@@ -276,26 +278,31 @@ struct ElementCopy {
 class InducedVelocityBlock final : public NlpBlockT<InducedVelocityBlock> {
  public:
   InducedVelocityBlock(std::shared_ptr<const ElementWakeModel> wake, std::vector<ElementCopy> copies, double width,
-                       std::shared_ptr<const OcpWeights> w)
-      : wake_(std::move(wake)), copies_(std::move(copies)), width_(width), w_(std::move(w)) {}
-  int num_inputs() const override { return 3 + kElementSize; }
+                       std::shared_ptr<const OcpWeights> w, int carried_settings = 0)
+      : wake_(std::move(wake)), copies_(std::move(copies)), width_(width), w_(std::move(w)),
+        carried_(carried_settings) {}
+  int num_inputs() const override { return 3 + kElementSize + carried_; }
   int num_outputs() const override { return 3; }
   template <class S>
   void eval(std::span<const S> in, std::span<S> out) const {
     const Vec3<S> q{in[0], in[1], in[2]};
-    auto e = in.subspan(3);
+    auto e = in.subspan(3, kElementSize);
+    const auto carried = in.subspan(3 + kElementSize);
     Vec3<S> u{};
-    for (const auto& c : copies_)
-      u += wake_->element_velocity(q, element_at(e, c.age, width_), ElementTag{c.age, c.own, AgeUnit::periods});
+    for (const auto& c : copies_) {
+      const WakeElement<S> el = element_at(e, c.age, width_);
+      const ElementTag tag{c.age, c.own, AgeUnit::periods};
+      u += carried_ > 0 ? wake_->element_velocity(q, el, tag, carried) : wake_->element_velocity(q, el, tag);
+    }
     for (int k = 0; k < 3; ++k) out[k] = u[k] * (-w_->induction);
   }
-  const std::vector<ElementCopy>& copies() const { return copies_; }
 
  private:
   std::shared_ptr<const ElementWakeModel> wake_;
   std::vector<ElementCopy> copies_;
   double width_;
   std::shared_ptr<const OcpWeights> w_;
+  int carried_;
 };
 
 }  // namespace kitewake::ocp_blocks

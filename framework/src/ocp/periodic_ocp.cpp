@@ -305,6 +305,18 @@ void PeriodicOcp::build_wake() {
       interp_rows(ZS_[s], Z_[k], "z");
       interp_rows(WS_[s], W_[k], "w");
     }
+  // The wake's own settings as parameters, when asked (optimize.sensitivities:
+  // [wake.core_radius]): constants of the NLP that its element velocities
+  // take as arguments, so the optimum can be differentiated by them.
+  if (s_.carry_wake_settings)
+    for (const auto& c : wake_->carried_settings()) {
+      NlpVariable v;
+      v.name = "wake." + c.name;
+      v.lower = v.upper = v.initial = c.value;
+      v.parameter = true;
+      WC_.push_back(nlp_.add_variable(v));
+      wake_setting_units_.push_back(c.unit);
+    }
   // Elements, fixed by the shedding law at their shedding point.
   const double inv_m = 1.0 / s_.wake_elements;
   std::vector<double> widths(nwings_);
@@ -374,7 +386,10 @@ void PeriodicOcp::build_wake() {
             if (copies.empty()) continue;
             std::vector<int> in = q;
             in.insert(in.end(), EL_[i][s].begin(), EL_[i][s].end());
-            nlp_.add_block(std::make_shared<InducedVelocityBlock>(wake_, copies, widths[i], weights_), in, rows);
+            in.insert(in.end(), WC_.begin(), WC_.end());
+            nlp_.add_block(std::make_shared<InducedVelocityBlock>(wake_, copies, widths[i], weights_,
+                                                                  static_cast<int>(WC_.size())),
+                           in, rows);
             ++wake_blocks_;
           }
       }

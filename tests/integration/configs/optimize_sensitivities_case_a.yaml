@@ -1,5 +1,5 @@
 # Paper B case A (models/dual_kite_paper_a.yaml) with the optimum's sensitivities to the wind
-# speed and the wing mass (the hybrid wake NLP).
+# speed, the wing mass and the filaments' core radius (the hybrid wake NLP).
 dynamics:
   type: dual_kite
   fictitious_forces: true   # homotopy only: fixed at zero in the final steps
@@ -28,7 +28,7 @@ solver:
   print_level: 5
 
 optimize:
-  sensitivities: [dynamics.wind_speed, dynamics.wing_mass]
+  sensitivities: [dynamics.wind_speed, dynamics.wing_mass, wake.core_radius]
   intervals: 8
   degree: 4
   periodicity: role_reversal

@@ -9,6 +9,8 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "kitewake/core/export.hpp"
 #include "kitewake/params/parameter_spec.hpp"
@@ -24,5 +26,11 @@ KITEWAKE_API Parameters load_yaml_text(const std::string& text, const std::strin
                                        const ParameterSpec& spec, const PluginRegistry& registry);
 KITEWAKE_API Parameters load_yaml_file(const std::filesystem::path& file, const ParameterSpec& spec,
                                        const PluginRegistry& registry);
+// A plugin's parameters at their defaults, required keys at their examples,
+// then `overrides` (key, YAML text), through the same validation: what the
+// docs and the conformance kit build a plugin from.
+KITEWAKE_API Parameters example_parameters_with(const ParameterSpec& spec, const PluginRegistry& registry,
+                                                const std::vector<std::pair<std::string, std::string>>& overrides,
+                                                const std::string& label);
 
 }  // namespace kitewake

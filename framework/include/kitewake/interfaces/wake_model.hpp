@@ -15,7 +15,10 @@
 // Consumers ask for the face they need (registry.create<ElementWakeModel>);
 // a model of the other face is a clear configuration error.
 
+#include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "kitewake/core/scalar.hpp"
 #include "kitewake/core/vec3.hpp"
@@ -84,15 +87,31 @@ class KITEWAKE_API WakeModel : public Component {
   virtual WakeFace face() const = 0;
 };
 
+// A real setting of an element wake that the model can also take as a value
+// of the caller's scalar type. The optimizer carries it as an NLP parameter
+// when `optimize.sensitivities` names it (wake.core_radius), so the optimum
+// can be differentiated by it; everywhere else the model uses its own value.
+struct CarriedSetting {
+  std::string name;  // the setting's key, e.g. "core_radius"
+  std::string unit;  // as declared in the model's ParameterSpec
+  double value = 0;  // the model's own value of it
+};
+
 class KITEWAKE_API ElementWakeModel : public WakeModel {
  public:
   WakeFace face() const final { return WakeFace::element; }
   // Which formula an element of this age and origin gets (hybrid: Eq. 28).
   virtual ElementForm element_form(const ElementTag& tag) const = 0;
+  // The settings element_velocity can take as arguments, in the order of its
+  // `carried` span; none by default.
+  virtual std::vector<CarriedSetting> carried_settings() const { return {}; }
 #define KITEWAKE_ELEMENT_WAKE_VIRTUALS(S)                                                    \
   /* Induced velocity at `at` per unit wake length of element `e`; zero if ignored. */   \
   virtual Vec3<S> element_velocity(const Vec3<S>& at, const WakeElement<S>& e,            \
                                    const ElementTag& tag) const = 0;                      \
+  /* The same with the carried settings' values given (carried_settings() many). */       \
+  virtual Vec3<S> element_velocity(const Vec3<S>& at, const WakeElement<S>& e,            \
+                                   const ElementTag& tag, std::span<const S> carried) const = 0; \
   /* The element shed by a wing in the given state (the boundary condition, Eq. 3). */   \
   virtual WakeElement<S> shed(const SheddingInput<S>& in) const = 0;
   KITEWAKE_FOR_EACH_SCALAR(KITEWAKE_ELEMENT_WAKE_VIRTUALS)
@@ -102,7 +121,16 @@ class KITEWAKE_API ElementWakeModel : public WakeModel {
 // What a plugin author derives from. The derived class writes two templates,
 //   template <class S> Vec3<S> velocity(const Vec3<S>&, const WakeElement<S>&, ElementForm) const;
 //   template <class S> WakeElement<S> shed_element(const SheddingInput<S>&) const;
-// and `ElementForm element_form(const ElementTag&) const`.
+// and `ElementForm element_form(const ElementTag&) const`. A model that
+// carries settings (carried_settings()) also writes
+//   template <class S> Vec3<S> velocity(const Vec3<S>&, const WakeElement<S>&, ElementForm,
+//                                       std::span<const S> carried) const;
+// (usually both velocity templates call one that takes the setting's type
+// as a template parameter, as kernels/vortex_loop.hpp's core radius does).
+template <class Derived, class S>
+concept CarriesSettings = requires(const Derived& d, const Vec3<S>& at, const WakeElement<S>& e, ElementForm f,
+                                   std::span<const S> c) { d.template velocity<S>(at, e, f, c); };
+
 template <class Derived>
 class ElementWakeModelT : public ElementWakeModel {
  public:
@@ -113,6 +141,16 @@ class ElementWakeModelT : public ElementWakeModel {
     if (form == ElementForm::ignored) return Vec3<S>{};                                               \
     return call_plugin(*this, "element_velocity",                                                     \
                        [&] { return static_cast<const Derived&>(*this).template velocity<S>(at, e, form); }); \
+  }                                                                                                   \
+  Vec3<S> element_velocity(const Vec3<S>& at, const WakeElement<S>& e, const ElementTag& tag,         \
+                           std::span<const S> carried) const override {                               \
+    const ElementForm form = this->element_form(tag);                                                 \
+    if (form == ElementForm::ignored) return Vec3<S>{};                                               \
+    return call_plugin(*this, "element_velocity", [&] {                                               \
+      const Derived& d = static_cast<const Derived&>(*this);                                          \
+      if constexpr (CarriesSettings<Derived, S>) return d.template velocity<S>(at, e, form, carried);  \
+      else return d.template velocity<S>(at, e, form); /* carries none: `carried` is empty */         \
+    });                                                                                               \
   }                                                                                                   \
   WakeElement<S> shed(const SheddingInput<S>& in) const override {                                    \
     return call_plugin(*this, "shed",                                                                 \

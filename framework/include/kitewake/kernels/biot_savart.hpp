@@ -7,7 +7,9 @@
 //   u = Gamma / (4 pi) (r1 x r2) / (|r1 x r2|^2 + delta^2 |r0|^2) r0 . (r1/|r1| - r2/|r2|),
 // which is Eq. A10 with |r1 x r2|^2 = |r0|^2 h^2 (h the distance to the line).
 // delta is an optional core radius (an algebraic cut-off, h^2 -> h^2 + delta^2),
-// 0 by default as in the paper.
+// 0 by default as in the paper. Its type R is double, or the scalar type S
+// when the optimizer differentiates by it (optimize.sensitivities:
+// [wake.core_radius]); the kernel is even in delta, so d u / d delta = 0 at 0.
 //
 // On the filament's line with delta = 0 (h = 0, including its end points) the
 // kernels return zero: the principal value, since a straight filament induces
@@ -41,11 +43,11 @@ struct FilamentGeometry {
   }
 };
 
-template <class S>
+template <class S, class R = double>
 Vec3<S> filament_velocity(const Vec3<S>& q, const Vec3<S>& a, const Vec3<S>& b, const S& gamma,
-                          double core_radius = 0.0) {
+                          const R& core_radius = 0.0) {
   using std::sqrt;
-  const FilamentGeometry<S> f(q, a, b, core_radius);
+  const FilamentGeometry<S> f(q, a, b, value_of(core_radius));
   if (f.on_line) return {};
   const S g = dot(f.r0, f.r1) / sqrt(dot(f.r1, f.r1)) - dot(f.r0, f.r2) / sqrt(dot(f.r2, f.r2));
   const S denom = f.c2 + (core_radius * core_radius) * f.r02;
@@ -55,15 +57,15 @@ Vec3<S> filament_velocity(const Vec3<S>& q, const Vec3<S>& a, const Vec3<S>& b, 
 // Semi-infinite filament from a along the unit vector e (to infinity):
 //   u = Gamma / (4 pi) (e x r1) / (h^2 + delta^2) (e . r1 / |r1| + 1),  h^2 = |e x r1|^2.
 // On the perpendicular through a this is Gamma / (4 pi h).
-template <class S>
+template <class S, class R = double>
 Vec3<S> semi_infinite_filament_velocity(const Vec3<S>& q, const Vec3<S>& a, const Vec3<S>& e,
-                                        const S& gamma, double core_radius = 0.0) {
+                                        const S& gamma, const R& core_radius = 0.0) {
   using std::sqrt;
   const Vec3<S> r1 = q - a;
   const Vec3<S> c = cross(e, r1);
   const S h2 = dot(c, c);
   const S r12 = dot(r1, r1);
-  if ((core_radius == 0.0 && !(value_of(h2) > kOnLineTolerance * kOnLineTolerance * value_of(r12))) ||
+  if ((value_of(core_radius) == 0.0 && !(value_of(h2) > kOnLineTolerance * kOnLineTolerance * value_of(r12))) ||
       !(value_of(r12) > 0))
     return {};
   const S g = dot(e, r1) / sqrt(r12) + 1.0;
@@ -77,11 +79,11 @@ Vec3<S> semi_infinite_filament_velocity(const Vec3<S>& q, const Vec3<S>& a, cons
 //   dg = r0 . [(t - r1^ (r1^ . t)) / |r1| - (t - r2^ (r2^ . t)) / |r2|],
 //   du = Gamma / (4 pi) [(dc g + c dg) / D - c g dD / D^2].
 // Used by the per-unit-length vortex-loop element (paper B Eq. 23).
-template <class S>
+template <class S, class R = double>
 Vec3<S> filament_velocity_derivative(const Vec3<S>& q, const Vec3<S>& a, const Vec3<S>& b,
-                                     const S& gamma, const Vec3<S>& t, double core_radius = 0.0) {
+                                     const S& gamma, const Vec3<S>& t, const R& core_radius = 0.0) {
   using std::sqrt;
-  const FilamentGeometry<S> f(q, a, b, core_radius);
+  const FilamentGeometry<S> f(q, a, b, value_of(core_radius));
   if (f.on_line) return {};
   const Vec3<S>&r0 = f.r0, &c = f.c;
   const S n1 = sqrt(dot(f.r1, f.r1)), n2 = sqrt(dot(f.r2, f.r2));

@@ -26,8 +26,9 @@ Vec3<S> dipole_moment(const WakeElement<S>& e) {
   return e.normal * (-e.circulation * e.width);
 }
 
-template <class S>
-Vec3<S> dipole_element_velocity(const Vec3<S>& q, const WakeElement<S>& e, double core_radius = 0.0) {
+// R: the core radius's type (double, or S to differentiate by it).
+template <class S, class R = double>
+Vec3<S> dipole_element_velocity(const Vec3<S>& q, const WakeElement<S>& e, const R& core_radius = 0.0) {
   using std::sqrt;
   const Vec3<S> r = q - e.position;
   const S r2 = dot(r, r) + core_radius * core_radius;

@@ -9,6 +9,7 @@
 // (against the lift) inside, as a lifting wing's wake does.
 
 #include <numbers>
+#include <type_traits>
 
 #include "kitewake/core/vec3.hpp"
 #include "kitewake/interfaces/wake_model.hpp"
@@ -17,9 +18,9 @@
 namespace kitewake::kernels {
 
 // Velocity of the finite rectangular loop of chordwise extent ds (Eq. A1-A10).
-template <class S>
+template <class S, class R = double>
 Vec3<S> rectangular_loop_velocity(const Vec3<S>& q, const WakeElement<S>& e, const S& ds,
-                                  double core_radius = 0.0) {
+                                  const R& core_radius = 0.0) {
   const Vec3<S> eb = cross(e.normal, e.chord);
   const Vec3<S> hc = e.chord * (0.5 * ds), hb = eb * (0.5 * e.width);
   const Vec3<S> p1 = e.position - hc - hb, p2 = e.position - hc + hb;
@@ -38,21 +39,26 @@ Vec3<S> rectangular_loop_velocity(const Vec3<S>& q, const WakeElement<S>& e, con
 // of length ds) give ds times the velocity of a filament element,
 // Gamma/(4 pi) (e_c x r) h^2 / (|r|^3 (h^2 + delta^2)), the limit of the
 // regularized finite filament.
-template <class S>
-Vec3<S> loop_element_velocity(const Vec3<S>& q, const WakeElement<S>& e, double core_radius = 0.0) {
+// R: the core radius's type (double, or S to differentiate by it).
+template <class S, class R = double>
+Vec3<S> loop_element_velocity(const Vec3<S>& q, const WakeElement<S>& e, const R& core_radius = 0.0) {
   using std::sqrt;
   const Vec3<S> eb = cross(e.normal, e.chord);
   const Vec3<S> hb = eb * (0.5 * e.width);
   const Vec3<S> a = e.position - hb, b = e.position + hb;  // spanwise filament at ds = 0
   Vec3<S> u = filament_velocity_derivative(q, a, b, e.circulation, e.chord, core_radius);
-  const double delta2 = core_radius * core_radius;
+  const R delta2 = core_radius * core_radius;
   auto element = [&](const Vec3<S>& at, double sense) {
     const Vec3<S> r = q - at;
     const S r2 = dot(r, r);
     if (!(value_of(r2) > 0)) return Vec3<S>{};  // at the filament tip: principal value 0
     const Vec3<S> c = cross(e.chord, r);
     const S h2 = dot(c, c);
-    const S factor = delta2 == 0.0 ? S(1.0) : h2 / (h2 + delta2);
+    // Without a core the factor is 1; a core carried as an AD value (R = S)
+    // keeps its derivatives at 0 too (the second is -2 / h^2 there), and
+    // h2 / h2 is exactly 1.
+    const bool no_core = value_of(delta2) == 0.0 && (std::is_same_v<R, double> || !(value_of(h2) > 0));
+    const S factor = no_core ? S(1.0) : h2 / (h2 + delta2);
     return c * (sense * e.circulation * factor / (4.0 * std::numbers::pi * r2 * sqrt(r2)));
   };
   u += element(b, +1.0);  // filament p2 -> p3: at +w/2 along +e_c

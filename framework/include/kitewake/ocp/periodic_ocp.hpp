@@ -54,6 +54,10 @@ struct OcpSettings {
   int window_intervals = 8;   // N_w
   int window_neighbours = 4;  // N_f
   bool induction_in_shedding = false;  // apparent wind for shedding with or without induction
+  // The element wake's carried settings (ElementWakeModel::carried_settings)
+  // as NLP parameters named "wake.NAME", which `optimize.sensitivities` can
+  // differentiate by; off, the wake uses its own values (the same numbers).
+  bool carry_wake_settings = false;
 };
 
 // The settings' own consistency, which needs no model: each problem with the
@@ -117,6 +121,10 @@ class KITEWAKE_API PeriodicOcp {
   int output_index(const std::string& name) const;
   int period_index() const { return T_; }
   const std::vector<int>& theta_indices() const { return TH_; }
+  // The variables of the wake's carried settings (with carry_wake_settings;
+  // named "wake.NAME") and their units, in the model's order.
+  const std::vector<int>& wake_setting_indices() const { return WC_; }
+  const std::vector<std::string>& wake_setting_units() const { return wake_setting_units_; }
   std::vector<double> initial() const;
   void set_initial(std::span<const double> x);
   // Largest |w| over the wings and nodes (0 without induction).
@@ -147,6 +155,8 @@ class KITEWAKE_API PeriodicOcp {
   std::vector<std::vector<std::vector<int>>> XD_, Z_, W_;  // [k][j-1][c]
   std::vector<std::vector<int>> U_;
   std::vector<int> TH_;
+  std::vector<int> WC_;  // the wake's carried settings
+  std::vector<std::string> wake_setting_units_;
   int T_ = -1;
   // wake: per shedding point s (N * M/N of them)
   std::vector<std::vector<int>> XS_, ZS_, WS_;
