@@ -12,6 +12,9 @@ workers: 1              # one case at a time, so the timings are comparable
 # others'. (Warm started, the N_d and N_f cases take 4-15 s instead of 1-2 min
 # and land on the same optima.)
 warm_start: none
+# E as paper B's figures read it: Eq. 61 over the force and T (the reading that
+# gives its 145 % for NI from Table 4; results.csv has Eq. 61 with theta too).
+figure_error: force_and_period
 vary:
   optimize.wake_elements: [8, 16]
   optimize.duplicates: [0, 1, 2]

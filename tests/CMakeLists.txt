@@ -246,6 +246,15 @@ add_test(NAME cli.optimize_hybrid_reference_reproduces_table4
     ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_ref.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_ref
     ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_summary.py)
 set_tests_properties(cli.optimize_hybrid_reference_reproduces_table4 PROPERTIES TIMEOUT 1200 FIXTURES_SETUP optimized_ref)
+# Paper B's code's modelling choices together (issue 18: separation 0.8 b, no
+# core, convection along the wind, N_d + 1 copies, bounds at the interval
+# ends) against Table 4's hybrid column: E without d_t 3.1 % (our reference's
+# 5.45 %), l_s +2.7 % (+5.2 %); bounds in check_summary.py.
+add_test(NAME cli.optimize_paper_code_choices_close_the_gap_to_table4
+  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" > /dev/null && python3 \"$4\" \"$3/summary.json\" paper_code" _
+    ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_code.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_paper_code
+    ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_summary.py)
+set_tests_properties(cli.optimize_paper_code_choices_close_the_gap_to_table4 PROPERTIES TIMEOUT 1200)
 # Case A (Table 3) against our reference: E < 5 % (paper B Sect. 6.2).
 add_test(NAME cli.optimize_case_a_within_5_percent_of_reference
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" && python3 \"$4\" \"$3/summary.json\" \"$5/summary.json\"" _

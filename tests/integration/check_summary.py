@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """check_summary.py SUMMARY.json CASE [E_BOUND]: the optimum against paper B's Table 4.
 
-CASE is `ni` or `hybrid` (a column of Table 4), or the path of another
+CASE is `ni`, `hybrid` or `paper_code` (a column of Table 4; paper_code is
+the hybrid column reached with the paper code's modelling choices), or the path of another
 summary.json (our own reference, as for case A against the reference, paper
 B Sect. 6.2: "E below 5 %"; E_BOUND replaces that 5 %, e.g. 1e-6 for a warm
 start that must return to the same optimum).
@@ -36,13 +37,19 @@ TABLE4 = {  # paper B Table 4 (published values)
 #           l_s +4.9/+4.8/+4.8 %, d_s -1.1/-0.8/-1.5 %; E without d_t 5.0-5.1 % on every path
 #           (d_t 46.6-47.0 mm or 55.8-57.1 mm: not asserted, see above)
 #   case A against our reference: E without d_t 3.4-3.5 % (the paper's bound is 5 % on E).
+#   paper_code (dual_kite_paper_code.yaml, the hybrid column with every choice of the paper's own
+#           code): force -0.79 %, airspeed -1.4 %, T +7.7 %, l_s +2.7 %, d_s -1.3 %, E without d_t 3.1 %
+#           (our reference: 5.45 %; the wake convected along the wind alone gives 1.2 %)
 BOUNDS = {
     "ni": {"avg_tether_force_N": 1.5e-3, "avg_airspeed_mps": 5e-3, "half_period_s": 1e-6, "l_t_m": 1e-6,
            "l_s_m": 3e-3, "d_t_m": 1.5e-3, "d_s_m": 3e-3, "E": 4e-3},
     "hybrid": {"avg_tether_force_N": 0.012, "avg_airspeed_mps": 0.025, "half_period_s": 0.11, "l_t_m": 1e-6,
                "l_s_m": 0.062, "d_s_m": 0.02, "E_without_d_t": 0.065},
+    "paper_code": {"avg_tether_force_N": 0.012, "avg_airspeed_mps": 0.025, "half_period_s": 0.10, "l_t_m": 1e-6,
+                   "l_s_m": 0.04, "d_s_m": 0.02, "E_without_d_t": 0.04},
     "reference": {"E_without_d_t": 0.05},
 }
+TABLE4["paper_code"] = TABLE4["hybrid"]  # the same column, reached with the paper code's choices
 E_KEYS = ["avg_tether_force_N", "l_t_m", "l_s_m", "d_t_m", "d_s_m"]
 
 
@@ -77,6 +84,11 @@ def main():
         label = "E (Eq. 61)" if name == "E" else "E without d_t"
         print(f"{label} = {100 * e:.2f} %  ({'not asserted' if bound is None else f'bound {100 * bound:.2g} %'})"
               f"{'' if ok else '  <-- outside the bound'}")
+    # The reading of Eq. 61 that gives paper B's 145 % for NI from its Table 4
+    # (the force and T alone; docs/validation.md): reported, not asserted.
+    keys = ["avg_tether_force_N", "half_period_s"]
+    e = math.sqrt(sum(((summary[k] - ref[k]) / ref[k]) ** 2 for k in keys))
+    print(f"E over the force and T (the paper's figures) = {100 * e:.2f} %  (not asserted)")
     return 1 if failed else 0
 
 

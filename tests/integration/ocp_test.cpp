@@ -172,6 +172,72 @@ TEST(PeriodicOcp, HybridWakeJacobianAndHessianMatchFiniteDifferences) {
   EXPECT_LT(he, 2.5e-4);
 }
 
+// The wake's core radius carried as a parameter (optimize.sensitivities:
+// [wake.core_radius]): its Jacobian and Hessian columns through the OCP
+// against central differences, beside the other columns.
+TEST(PeriodicOcp, WakeCoreRadiusAsAParameterMatchesFiniteDifferences) {
+  kitewake::testing::YamlComponents c(
+      "wake: {type: hybrid, near_wake_time: 1, own_loop_time: 1, other_loop_time: 2, core_radius: 2}\n"
+      "convection: far\ndynamics: {type: dual_kite, fictitious_forces: true}\n");
+  OcpSettings s;
+  s.intervals = 2, s.degree = 2, s.phase_fix = "dq0.y", s.induction = true;
+  s.wake_elements = 4, s.duplicates = 2, s.window_intervals = 2, s.window_neighbours = 1;
+  s.carry_wake_settings = true;
+  PeriodicOcp ocp(c.make<KiteDynamics>("dynamics", ComponentKind::dynamics),
+                  c.make<ElementWakeModel>("wake", ComponentKind::wake),
+                  c.make<ConvectionLaw>("convection", ComponentKind::convection), s);
+  ASSERT_EQ(ocp.wake_setting_indices().size(), 1u);
+  EXPECT_EQ(ocp.nlp().variables()[ocp.wake_setting_indices()[0]].name, "wake.core_radius");
+  EXPECT_TRUE(ocp.nlp().variables()[ocp.wake_setting_indices()[0]].parameter);
+  double je = 0, he = 0;
+  check_derivatives(ocp, je, he);
+  std::printf("hybrid wake, core radius carried: Jacobian %.2e, Hessian %.2e against central differences\n", je, he);
+  EXPECT_LT(je, 2e-7);
+  EXPECT_LT(he, 2.5e-4);
+}
+
+// Paper B's code (reference facts Sect. 5, 7) as transcription options:
+// bounds of x and z at the interval ends only, and N_d + 1 copies of every
+// element in the window (one loop and three dipoles per ring there).
+TEST(PeriodicOcp, PaperCodeBoundsAndCopies) {
+  Components c;
+  OcpSettings s;
+  s.intervals = 2, s.degree = 3, s.phase_fix = "dq0.y", s.induction = true;
+  s.wake_elements = 4, s.duplicates = 2, s.window_intervals = 2, s.window_neighbours = 1;
+  auto build = [&](bool bounds_at_ends, bool after_near_wake) {
+    OcpSettings t = s;
+    t.bounds_at_interval_ends = bounds_at_ends, t.duplicates_after_near_wake = after_near_wake;
+    return std::make_unique<PeriodicOcp>(c.make<KiteDynamics>("dynamics", ComponentKind::dynamics),
+                                         c.make<ElementWakeModel>("wake", ComponentKind::wake),
+                                         c.make<ConvectionLaw>("convection", ComponentKind::convection), t);
+  };
+  const auto ours = build(false, false), paper = build(true, true);
+  // Copies: the own near wake (age < T) takes one of our N_d + 1; the
+  // paper's code keeps N_d + 1 past it.
+  EXPECT_EQ(paper->wake_blocks(), ours->wake_blocks());
+  EXPECT_EQ(paper->wake_copies(), 3 * paper->wake_blocks());
+  EXPECT_LT(ours->wake_copies(), paper->wake_copies());
+  EXPECT_GE(ours->wake_copies(), 2 * ours->wake_blocks());
+  // Bounds: a bounded state keeps them at j = d of every interval only.
+  const auto& L = ours->model().layout();
+  int bounded = 0;
+  for (const auto& st : L.states) {
+    if (!std::isfinite(st.lower) || st.name == "dq0.y") continue;
+    for (const auto& v : paper->nlp().variables()) {
+      const auto space = v.name.find(' ');
+      if (space == std::string::npos || v.name.substr(space + 1) != st.name || v.name[0] != '[') continue;
+      const bool at_end = v.name.rfind(",3] ", space) != std::string::npos;
+      EXPECT_EQ(v.lower > -1e19, at_end) << v.name;
+      ++bounded;
+    }
+    for (const auto& v : ours->nlp().variables())
+      if (v.name.rfind("[", 0) == 0 && v.name.substr(v.name.find(' ') + 1) == st.name) {
+        EXPECT_GT(v.lower, -1e19) << v.name;
+      }
+  }
+  EXPECT_GT(bounded, 0);
+}
+
 // A steady wake (paper T's model at the loop's operating point, lifted loop
 // averages): the single kite with each of the three steady models; the
 // Gaunaa model is algebraic, trevisi_steady's closure a Newton iteration in

@@ -6,6 +6,7 @@
 
 #include "kitewake/commands/command_table.hpp"
 #include "kitewake/interfaces/convection_law.hpp"
+#include "kitewake/config/yaml_config.hpp"
 #include "kitewake/plugin/registry.hpp"
 #include "test_paths.hpp"
 
@@ -162,7 +163,8 @@ TEST(PluginLoader, ObjectsKeepTheirLibraryLoaded) {
     ComponentConfig c;
     c.type = "far";
     c.slot = "convection";
-    c.parameters = std::make_shared<Parameters>();
+    c.parameters = std::make_shared<Parameters>(
+        example_parameters_with(r.find("far")->descriptor.spec, r, {}, "(far defaults)"));
     law = std::dynamic_pointer_cast<ConvectionLaw>(r.create(c, ComponentKind::convection));
   }  // the registry and its handles are gone; the object's deleter holds the library
   ASSERT_TRUE(law);

@@ -133,6 +133,31 @@ TEST(NearConvection, DeficitAlongTheWindWhenTheWindIsNotAlongX) {
   }
 }
 
+TEST(FarConvection, AlongTheWindOnlyIsPaperBsCode) {
+  // Eq. 32 (induced: full), u_inf + u_i^f, against paper B's code (facts
+  // Sect. 7: rings move along x with dp = u_inf + w_x): with the wind along
+  // x, (u_inf + w_x, 0, 0); with a wind off x, the induced velocity's
+  // component along the wind, in closed form.
+  kitewake::testing::YamlComponents full("convection: far\n");
+  kitewake::testing::YamlComponents along("convection: {type: far, induced: along_wind}\n");
+  const auto lf = full.make<ConvectionLaw>("convection", ComponentKind::convection);
+  const auto la = along.make<ConvectionLaw>("convection", ComponentKind::convection);
+  ConvectionInput<double> in;
+  in.wind = {12, 0, 0};
+  in.induced = {-2.5, 0.75, -1.25};
+  const Vec3<double> uf = lf->convection_velocity(in), ua = la->convection_velocity(in);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_EQ(uf[c], (Vec3<double>{9.5, 0.75, -1.25})[c]);
+    EXPECT_EQ(ua[c], (Vec3<double>{9.5, 0, 0})[c]);
+  }
+  in.wind = {6, 8, 0};  // |u_inf| = 10 along (0.6, 0.8, 0): u_i . e = -1.5 + 0.6 = -0.9
+  const Vec3<double> off = la->convection_velocity(in);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(off[c], (10 - 0.9) * in.wind[c] / 10, 1e-14);
+  in.wind = {0, 0, 0};
+  EXPECT_THROW(la->convection_velocity(in), RunError);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(lf->convection_velocity(in)[c], in.induced[c]);
+}
+
 TEST(SmoothedDipole, SmoothingLengthRegularizesTheDipoleAsItsClosedForm) {
   // The plugin template (plugins/template): the dipole with a smoothing
   // length delta, u = 1/(4 pi) [3 r (r.m) - m (r^2 + delta^2)] / (r^2 + delta^2)^(5/2),

@@ -69,6 +69,15 @@ const BoundSpec<OptimizeSettings>& binding() {
         .at_least(0);
     b.boolean("induction_in_shedding", ocp(&OcpSettings::induction_in_shedding),
               "Shed elements with the apparent wind including the induced velocity (default: kinematic, as AWEbox).");
+    b.choice("bounds_at", ocp(&OcpSettings::bounds_at_interval_ends), "interval_ends", "collocation_nodes",
+             "Where the bounds of the states and algebraic variables hold: at every collocation node, or only at "
+             "each interval's end (the next one's start), as paper B's code holds them at its shooting nodes. "
+             "Path constraints hold at the interval ends either way. With induction, the steps before the wake "
+             "keep the bounds at every node (the homotopy's start needs them).");
+    b.boolean("duplicates_after_near_wake", ocp(&OcpSettings::duplicates_after_near_wake),
+              "Count N_d from the first copy of an element that the wake does not ignore, so every element in the "
+              "window has N_d + 1 copies (paper B's code: a loop and three dipoles per ring); false: copies 0..N_d "
+              "from shedding, the own near wake's skipped.");
     b.string_vector("homotopy", &S::homotopy,
                     "Steps, each warm-started from the last: tracking (follow the model's guess orbit, fictitious "
                     "forces free), power (the objective on, fictitious forces penalized, then removed), induction "
@@ -203,6 +212,10 @@ OptimizeProblem plan_problem(const Scenario& sc, const ComponentConfig& section,
     si.induction = induction;
     // The wake's settings become NLP parameters only when asked for.
     si.carry_wake_settings = induction && needs_wake_settings(pr.sensitivities);
+    // Bounds at the interval ends only on the final NLP: the steps before the
+    // wake keep them at every node (relaxed from the start, the reference's
+    // power step at the held period fell to 19 kN and was infeasible).
+    si.bounds_at_interval_ends = s.bounds_at_interval_ends && induction == s.induction;
     const auto b0 = std::chrono::steady_clock::now();
     std::unique_ptr<PeriodicOcp> o;
     try {

@@ -198,11 +198,18 @@ std::string csv_field(const nlohmann::json& v) {
   return v.dump();
 }
 
-// E of paper B Eq. 61 against `ref`: the force and every design parameter.
-double error_e(const nlohmann::json& r, const nlohmann::json& ref) {
+// E of paper B Eq. 61 against `ref`: the force and every design parameter
+// (theta of Eq. 6), or the force and the period T alone, which is what gives
+// the paper's 145 % for NI from its own Table 4 (docs/validation.md).
+double error_e(const nlohmann::json& r, const nlohmann::json& ref, bool force_and_period = false) {
   if (!r.contains("avg_tether_force_N") || !ref.contains("avg_tether_force_N")) return NAN;
   const double f = r["avg_tether_force_N"], f0 = ref["avg_tether_force_N"];
   double e2 = std::pow((f - f0) / f0, 2);
+  if (force_and_period) {
+    if (!r.contains("half_period_s") || !ref.contains("half_period_s")) return NAN;
+    const double t = r["half_period_s"], t0 = ref["half_period_s"];
+    return std::sqrt(e2 + std::pow((t - t0) / t0, 2));
+  }
   if (r.contains("parameters") && ref.contains("parameters"))
     for (const auto& [k, v0] : ref["parameters"].items())
       if (r["parameters"].contains(k) && v0.get<double>() != 0)
@@ -231,7 +238,7 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
   for (const auto& k : keys) csv.append(",").append(k);
   for (const auto& m : metrics) csv.append(",").append(m);
   for (const auto& p : params) csv.append(",").append(p);
-  if (has_base) csv += ",E";
+  if (has_base) csv += ",E,E_force_period";
   csv += "\n";
   nlohmann::json table = nlohmann::json::array();
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -239,8 +246,9 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
     for (const auto& k : keys) row[k] = nullptr;
     for (const auto& ch : cases[i].changes) row[ch.key] = ch.value;
     if (has_base) {
-      const double e = error_e(res[i], res[0]);
+      const double e = error_e(res[i], res[0]), et = error_e(res[i], res[0], true);
       row["E"] = std::isfinite(e) ? nlohmann::json(e) : nlohmann::json(nullptr);
+      row["E_force_period"] = std::isfinite(et) ? nlohmann::json(et) : nlohmann::json(nullptr);
     }
     csv += fmt::format("{},{}", i, csv_field(cases[i].label));
     for (const auto& k : keys) csv.append(",").append(csv_field(row[k]));
@@ -248,7 +256,7 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
     for (const auto& p : params)
       csv.append(",").append(csv_field(row.contains("parameters") && row["parameters"].contains(p) ? row["parameters"][p]
                                                                                        : nlohmann::json(nullptr)));
-    if (has_base) csv.append(",").append(csv_field(row["E"]));
+    if (has_base) csv.append(",").append(csv_field(row["E"])).append(",").append(csv_field(row["E_force_period"]));
     csv += "\n";
     table.push_back(row);
   }
@@ -296,7 +304,9 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
   PlotFigure f;
   f.title = "Accuracy against cost (paper B Fig. 11): E relative to the base case";
   f.xlabel = "CPU time per iteration on the final NLP [s]";
-  f.ylabel = "E (Eq. 61) [%]";
+  const std::string e_key = s.figure_error_force_and_period ? "E_force_period" : "E";
+  f.ylabel = s.figure_error_force_and_period ? "E (Eq. 61 over the force and T, as the paper's figures) [%]"
+                                             : "E (Eq. 61, theta of Eq. 6) [%]";
   PlotSeries b{"base", {res[0].value("cpu_per_iter_s", 0.0)}, {0.0}, "markers"};
   f.series.push_back(b);
   for (const auto& k : keys) {
@@ -304,15 +314,15 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
     p.label = k;
     p.style = "markers";
     for (std::size_t i = 1; i < cases.size(); ++i)
-      if (cases[i].changes.size() == 1 && cases[i].changes[0].key == k && table[i]["E"].is_number())
-        p.x.push_back(table[i].value("cpu_per_iter_s", 0.0)), p.y.push_back(100 * table[i]["E"].get<double>());
+      if (cases[i].changes.size() == 1 && cases[i].changes[0].key == k && table[i][e_key].is_number())
+        p.x.push_back(table[i].value("cpu_per_iter_s", 0.0)), p.y.push_back(100 * table[i][e_key].get<double>());
     if (!p.x.empty()) f.series.push_back(p);
   }
   // Paired cases change several keys at once: one point each, by its label.
   for (std::size_t i = 1; i < cases.size(); ++i)
-    if (cases[i].changes.size() > 1 && table[i]["E"].is_number())
-      f.series.push_back({cases[i].label, {table[i].value("cpu_per_iter_s", 0.0)}, {100 * table[i]["E"].get<double>()},
-                          "markers"});
+    if (cases[i].changes.size() > 1 && table[i][e_key].is_number())
+      f.series.push_back({cases[i].label, {table[i].value("cpu_per_iter_s", 0.0)},
+                          {100 * table[i][e_key].get<double>()}, "markers"});
   try {
     write_plot_png(out / "tradeoff.png", f);
   } catch (const RunError& e) {

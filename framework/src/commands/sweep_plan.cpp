@@ -70,9 +70,13 @@ const ParameterSpec& sweep_spec() {
         .at_least(0);
     s.enumeration("warm_start", {"neighbour", "tangent", "none"}, "neighbour",
                   "neighbour: start each case from its neighbouring case's solution; tangent: the same plus the "
-                  "first-order step along the key they differ in, where it is a setting the dynamics carries as a "
+                  "first-order step along the key they differ in, where it is a setting the components carry as a "
                   "parameter (from the neighbour's sensitivities, no further than its active set holds); none: every "
                   "case from the homotopy (the homotopy is the fallback of the other two).");
+    s.enumeration("figure_error", {"theta", "force_and_period"}, "theta",
+                  "The E of tradeoff.png (paper B Fig. 11): Eq. 61 over the force and the design parameters theta of "
+                  "Eq. 6, or over the force and the period T alone, the reading that reproduces the paper's 145 % for "
+                  "NI from its Table 4. results.csv has both (E, E_force_period).");
     s.required_value_lists("vary",
                            "Dotted scenario keys (e.g. dynamics.wind_speed, optimize.intervals, wake), each with a list "
                            "of values or a range {from, to, count} / {from, to, step}; a value ~ removes the key "
@@ -112,6 +116,7 @@ SweepFile read_sweep(const fs::path& file) {
   s.workers = static_cast<int>(p.get_int("workers"));
   s.warm_start = p.get_string("warm_start") != "none";
   s.tangent = p.get_string("warm_start") == "tangent";
+  s.figure_error_force_and_period = p.get_string("figure_error") == "force_and_period";
   s.vary = p.get_value_lists("vary");
   s.labels = p.get_string_vector("labels");
   return s;

@@ -36,6 +36,9 @@ struct SweepFile {
   bool tangent = true;     // ... plus the first-order step along a setting carried as a parameter
   std::vector<std::pair<std::string, std::vector<std::string>>> vary;
   std::vector<std::string> labels;  // paired: one per case
+  // The E of tradeoff.png: over the force and T (paper B's figures) or over
+  // the force and theta of Eq. 6 (default); results.csv has both.
+  bool figure_error_force_and_period = false;
 };
 
 // Reads and validates a sweep file against sweep_spec() (commands/sweep.hpp;

@@ -225,6 +225,17 @@ PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_
     const int row = nlp_.add_constraint({"periodicity " + L.states[c].name, 0, 0, 1});
     nlp_.add_block(diff, {X_[N - 1][d][c], X_[0][0][sym]}, {row});
   }
+  if (s_.bounds_at_interval_ends) {
+    // Bounds only where paper B's code has them: at the interval ends
+    // (j = d, the next interval's start); x(0) is the end of the last
+    // interval by the periodicity rows.
+    auto relax = [&](const std::vector<int>& vars) {
+      for (int v : vars) V[v].lower = -1e20, V[v].upper = 1e20;
+    };
+    relax(X_[0][0]);
+    for (int k = 0; k < N; ++k)
+      for (int j = 1; j < d; ++j) relax(X_[k][j]), relax(Z_[k][j - 1]);
+  }
   if (!s_.phase_fix.empty()) {
     int c = -1;
     for (int k = 0; k < nx_; ++k)
@@ -281,6 +292,9 @@ void PeriodicOcp::build_wake() {
       add_variables(XS_[s], L.states, p);
       add_variables(ZS_[s], L.algebraics, p);
       add_variables(WS_[s], w_info, p);
+      if (s_.bounds_at_interval_ends)
+        for (const auto* vars : {&XS_[s], &ZS_[s]})
+          for (int v : *vars) V[v].lower = -1e20, V[v].upper = 1e20;
       const auto lx = lagrange_basis(nodes, tau);
       const auto lz = lagrange_basis(rc_.points, tau);
       for (int c = 0; c < nx_; ++c) {
@@ -377,7 +391,10 @@ void PeriodicOcp::build_wake() {
             // Copies m = m0 .. m0 + N_d (Eq. 48); age in units of T.
             std::vector<ElementCopy> copies;
             const int m0 = sigma <= tn ? 0 : 1;
-            for (int m = m0; m <= m0 + s_.duplicates; ++m) {
+            // With duplicates_after_near_wake, on until N_d + 1 copies are
+            // kept (the bound stops a wake that ignores every age).
+            const int last = m0 + s_.duplicates + (s_.duplicates_after_near_wake ? s_.duplicates + 2 : 0);
+            for (int m = m0; m <= last && static_cast<int>(copies.size()) <= s_.duplicates; ++m) {
               const int shedder = s_.role_reversal ? (i + m) % 2 : i;
               ElementCopy cp{tn - sigma + m, shedder == l};
               if (wake_->element_form(ElementTag{cp.age, cp.own, AgeUnit::periods}) == ElementForm::ignored) continue;
@@ -391,6 +408,7 @@ void PeriodicOcp::build_wake() {
                                                                   static_cast<int>(WC_.size())),
                            in, rows);
             ++wake_blocks_;
+            wake_copies_ += copies.size();
           }
       }
     }

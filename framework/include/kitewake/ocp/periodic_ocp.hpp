@@ -54,6 +54,16 @@ struct OcpSettings {
   int window_intervals = 8;   // N_w
   int window_neighbours = 4;  // N_f
   bool induction_in_shedding = false;  // apparent wind for shedding with or without induction
+  // Variable bounds of x and z at every collocation node (default) or only at
+  // each interval's end, which is the next interval's start (paper B's code
+  // holds them at its shooting nodes); path constraints are at the interval
+  // ends either way. The phase fix stays.
+  bool bounds_at_interval_ends = false;
+  // N_d counts the copies after the first one the wake does not ignore, so
+  // every element in the window has N_d + 1 copies (paper B's code: one loop
+  // and three dipoles for every ring); default: copies m0 .. m0 + N_d, of
+  // which the own near wake's are skipped.
+  bool duplicates_after_near_wake = false;
   // The element wake's carried settings (ElementWakeModel::carried_settings)
   // as NLP parameters named "wake.NAME", which `optimize.sensitivities` can
   // differentiate by; off, the wake uses its own values (the same numbers).
@@ -131,6 +141,8 @@ class KITEWAKE_API PeriodicOcp {
   double max_induced_velocity(std::span<const double> x) const;
   // Number of element-velocity blocks (for reports).
   std::size_t wake_blocks() const { return wake_blocks_; }
+  // Element copies over those blocks (each one kernel evaluation per wing pass).
+  std::size_t wake_copies() const { return wake_copies_; }
 
  private:
   std::vector<int> node_inputs(int k, int j) const;  // xdot, x, u, z, theta, w at (k, j >= 1)
@@ -167,7 +179,7 @@ class KITEWAKE_API PeriodicOcp {
   // steady wake: the loop averages, then the quantities computed from them
   // and from the averages (radius, wind along the axis), then the inductions
   std::vector<std::vector<std::pair<int, int>>> lift_steady_;
-  std::size_t wake_blocks_ = 0;
+  std::size_t wake_blocks_ = 0, wake_copies_ = 0;
 };
 
 }  // namespace kitewake
