@@ -53,6 +53,16 @@ add_library(SuiteSparse::UMFPACK UNKNOWN IMPORTED)
 set_target_properties(SuiteSparse::UMFPACK PROPERTIES IMPORTED_LOCATION ${UMFPACK_LIBRARY}
   INTERFACE_INCLUDE_DIRECTORIES ${UMFPACK_INCLUDE_DIR})
 
+# MPI for `kitewake sweep` across ranks (OpenMPI from Debian); optional: on
+# when found, off with -DKITEWAKE_MPI=OFF. Without it a sweep uses local
+# worker processes and refuses to run under mpirun.
+find_package(MPI COMPONENTS CXX)
+option(KITEWAKE_MPI "Build kitewake sweep's MPI scheduler" ${MPI_CXX_FOUND})
+if(KITEWAKE_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "KITEWAKE_MPI is on but no MPI was found (install libopenmpi-dev)")
+endif()
+message(STATUS "kitewake sweep over MPI: ${KITEWAKE_MPI}")
+
 include(framework/cmake/KitewakePlugin.cmake)
 
 add_subdirectory(framework)

@@ -20,7 +20,7 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # mpirun for sweeps across ranks (`mpirun -np N kitewake sweep ...`)
-  openmpi-bin
+  openmpi-bin libopenmpi-dev
   # plots (PNG figures)
   python3 python3-matplotlib python3-numpy
 )

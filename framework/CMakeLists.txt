@@ -54,7 +54,11 @@ add_library(kitewake_framework SHARED
   src/commands/simulate_marching.cpp
   src/commands/steady.cpp
   src/commands/sweep.cpp
+  src/commands/sweep_case.cpp
+  src/commands/sweep_local.cpp
+  src/commands/sweep_mpi.cpp
   src/commands/sweep_plan.cpp
+  src/commands/sweep_tables.cpp
   src/config/scenario.cpp
   src/config/scenario_yaml.cpp
   src/config/yaml_config.cpp
@@ -86,6 +90,10 @@ target_link_libraries(kitewake_framework
   PUBLIC kitewake::sdk
   PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX SuiteSparse::UMFPACK ${CMAKE_DL_LIBS}
           kitewake_warnings)
+if(KITEWAKE_MPI)
+  target_link_libraries(kitewake_framework PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(src/commands/sweep_mpi.cpp PROPERTIES COMPILE_DEFINITIONS KITEWAKE_WITH_MPI=1)
+endif()
 
 add_executable(kitewake
   cli/main.cpp

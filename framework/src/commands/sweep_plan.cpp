@@ -73,6 +73,10 @@ const ParameterSpec& sweep_spec() {
                   "first-order step along the key they differ in, where it is a setting the components carry as a "
                   "parameter (from the neighbour's sensitivities, no further than its active set holds); none: every "
                   "case from the homotopy (the homotopy is the fallback of the other two).");
+    s.real("rank_timeout", 60.0, "s",
+           "Under MPI: a rank that sends no heartbeat for this long counts as lost (its host or process died); its "
+           "case is re-queued once on another rank.")
+        .above(0);
     s.enumeration("figure_error", {"theta", "force_and_period"}, "theta",
                   "The E of tradeoff.png (paper B Fig. 11): Eq. 61 over the force and the design parameters theta of "
                   "Eq. 6, or over the force and the period T alone, the reading that reproduces the paper's 145 % for "
@@ -117,6 +121,7 @@ SweepFile read_sweep(const fs::path& file) {
   s.warm_start = p.get_string("warm_start") != "none";
   s.tangent = p.get_string("warm_start") == "tangent";
   s.figure_error_force_and_period = p.get_string("figure_error") == "force_and_period";
+  s.rank_timeout = p.get_real("rank_timeout");
   s.vary = p.get_value_lists("vary");
   s.labels = p.get_string_vector("labels");
   return s;

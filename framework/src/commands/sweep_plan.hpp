@@ -39,6 +39,8 @@ struct SweepFile {
   // The E of tradeoff.png: over the force and T (paper B's figures) or over
   // the force and theta of Eq. 6 (default); results.csv has both.
   bool figure_error_force_and_period = false;
+  // Under MPI: seconds without a heartbeat after which a rank counts as lost.
+  double rank_timeout = 60;
 };
 
 // Reads and validates a sweep file against sweep_spec() (commands/sweep.hpp;

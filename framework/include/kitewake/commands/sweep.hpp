@@ -3,29 +3,31 @@
 // variations of one scenario file (paper B Sect. 6.2, Fig. 11; power curves).
 //
 // The sweep file names a base scenario and the keys to vary, as lists or
-// ranges, one at a time from the base or as a cartesian product. Every case
-// gets DIR/cases/<n>/ with its scenario, the optimizer's log and outputs, and a
-// result.json written atomically when the case ends. A case with a result is
-// finished and never run again, so the same command resumes an interrupted
-// sweep. Cases are claimed through files created exclusively, so several
-// sweep processes can share one directory: local worker processes (default:
-// one per core) and, under `mpirun -np N kitewake sweep ...`, N ranks, each
-// taking every N-th case (rank and size from the launcher's environment;
-// the ranks coordinate through the shared directory, no MPI library calls).
+// ranges, one at a time from the base, as a cartesian product or paired. Every
+// case gets DIR/cases/<n>/ with its scenario, the optimizer's log and outputs,
+// and a result.json written atomically when the case ends. A case with a
+// result is finished and never run again, so the same command resumes an
+// interrupted sweep (with any number of workers or ranks).
+//
+// One process owns DIR. Alone, it runs the cases as local worker processes
+// (default: one per core; src/commands/sweep_local.cpp). Under an MPI
+// launcher (`mpirun -np N` or `srun -n N`), rank 0 owns DIR and hands the
+// cases to ranks 1 .. N-1, which run them in a local scratch directory and
+// send back every file of the run (src/commands/sweep_mpi.cpp): no shared
+// filesystem, and a case whose process is killed, or whose rank goes silent
+// (`rank_timeout`), is reported and re-queued once.
+//
 // With `warm_start: neighbour` (the default) each case starts from the
 // solution of one neighbouring case, chosen before anything runs (the nearest
 // value towards the base case, one at a time; one step back along the first
 // key, cartesian), and waits for it: the table then does not depend on which
-// process finished first. The optimizer falls back to its homotopy when the
+// worker finished first. The optimizer falls back to its homotopy when the
 // neighbour's solution does not cover the case's variables (another wake
 // discretization) or its warm-started solve fails; the table's warm_start
-// column says which happened. A process that died on another host leaves
-// its claim file behind (on this host such claims are taken over): remove
-// cases/<n>/claim by hand, or a case waiting for that one waits forever.
-// The first process to see every case finished writes DIR/results.csv and
-// DIR/results.json (rows in case order, the same table as a serial run) and,
-// for one-at-a-time sweeps, DIR/tradeoff.csv/png: E of paper B Eq. 61 against
-// the base case beside the CPU time per iteration (Fig. 11).
+// column says which happened. When every case is finished the owner writes
+// DIR/results.csv and DIR/results.json (rows in case order, the same table
+// for any scheduler) and, with a base case, DIR/tradeoff.png: E of paper B
+// Eq. 61 against the base case beside the CPU time per iteration (Fig. 11).
 
 #include <filesystem>
 
@@ -35,7 +37,7 @@
 namespace kitewake {
 
 struct SweepOptions {
-  int workers = 0;  // 0: the number of cores (divided among MPI ranks)
+  int workers = 0;  // local worker processes; 0: the number of cores
   std::filesystem::path executable;  // the kitewake binary to run each case with
 };
 

@@ -1,0 +1,200 @@
+#include "sweep_tables.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "kitewake/core/atomic_file.hpp"
+#include "kitewake/core/error.hpp"
+#include "kitewake/io/plot.hpp"
+#include "run_summary.hpp"
+#include "sweep_case.hpp"
+
+namespace fs = std::filesystem;
+
+namespace kitewake {
+
+namespace {
+
+// The figures of a case from its summary.json (RunSummary, as optimize wrote
+// it). The cost per iteration is the mean over the steps on the final NLP
+// (for a wake case: the wake steps), which is what paper B's t_CPU compares.
+nlohmann::json metrics(const fs::path& d) {
+  nlohmann::json r = nlohmann::json::object();
+  const nlohmann::json j = read_json(d / "out" / "summary.json");
+  if (!j.is_object()) return r;
+  const RunSummary s = read_run_summary(j);
+  r["iterations"] = s.iterations;
+  r["cpu_s"] = s.cpu_s;
+  r["wall_s"] = s.wall_s;
+  r["variables"] = s.variables;
+  r["constraints"] = s.constraints;
+  r["jacobian_nonzeros"] = s.jacobian_nonzeros;
+  r["wake_blocks"] = s.wake_blocks;
+  if (s.avg_tether_force_N) r["avg_tether_force_N"] = *s.avg_tether_force_N;
+  if (s.avg_airspeed_mps) r["avg_airspeed_mps"] = *s.avg_airspeed_mps;
+  if (s.half_period_s) r["half_period_s"] = *s.half_period_s;
+  if (s.period_s) r["period_s"] = *s.period_s;
+  if (!s.parameters.empty()) r["parameters"] = s.parameters;
+  if (!s.steps.empty()) {
+    r["final_nlp_iterations"] = s.final_nlp_iterations();
+    r["cpu_per_iter_s"] = s.cpu_per_final_iteration();
+    r["wall_per_iter_s"] = s.wall_per_final_iteration();
+  }
+  return r;
+}
+
+std::string csv_field(const nlohmann::json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) {
+    std::string s = v.get<std::string>();
+    if (s.find_first_of(",\"") != std::string::npos) {
+      std::string q = "\"";
+      for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+      return q + "\"";
+    }
+    return s;
+  }
+  if (v.is_number_float()) return fmt::format("{:.10g}", v.get<double>());
+  return v.dump();
+}
+
+// E of paper B Eq. 61 against `ref`: the force and every design parameter
+// (theta of Eq. 6), or the force and the period T alone, which is what gives
+// the paper's 145 % for NI from its own Table 4 (docs/validation.md).
+double error_e(const nlohmann::json& r, const nlohmann::json& ref, bool force_and_period = false) {
+  if (!r.contains("avg_tether_force_N") || !ref.contains("avg_tether_force_N")) return NAN;
+  const double f = r["avg_tether_force_N"], f0 = ref["avg_tether_force_N"];
+  double e2 = std::pow((f - f0) / f0, 2);
+  if (force_and_period) {
+    if (!r.contains("half_period_s") || !ref.contains("half_period_s")) return NAN;
+    const double t = r["half_period_s"], t0 = ref["half_period_s"];
+    return std::sqrt(e2 + std::pow((t - t0) / t0, 2));
+  }
+  if (r.contains("parameters") && ref.contains("parameters"))
+    for (const auto& [k, v0] : ref["parameters"].items())
+      if (r["parameters"].contains(k) && v0.get<double>() != 0)
+        e2 += std::pow((r["parameters"][k].get<double>() - v0.get<double>()) / v0.get<double>(), 2);
+  return std::sqrt(e2);
+}
+
+}  // namespace
+
+void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Case>& cases) {
+  std::vector<nlohmann::json> res;
+  for (const auto& c : cases) {
+    nlohmann::json r = read_json(case_dir(out, c) / "result.json");
+    r.update(metrics(case_dir(out, c)));
+    res.push_back(std::move(r));
+  }
+  const bool has_base = s.mode != "cartesian" && s.include_base && res[0].value("status", "") == "solved";
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : s.vary) keys.push_back(k);
+  const std::vector<std::string> metrics{"status", "exit_code", "warm_start", "iterations", "final_nlp_iterations", "cpu_s",
+                                         "cpu_per_iter_s", "wall_per_iter_s", "avg_tether_force_N", "avg_airspeed_mps",
+                                         "half_period_s", "period_s"};
+  std::set<std::string> params;
+  for (const auto& r : res)
+    if (r.contains("parameters"))
+      for (const auto& [k, v] : r["parameters"].items()) params.insert(k);
+  std::string csv = "case,label";
+  for (const auto& k : keys) csv.append(",").append(k);
+  for (const auto& m : metrics) csv.append(",").append(m);
+  for (const auto& p : params) csv.append(",").append(p);
+  if (has_base) csv += ",E,E_force_period";
+  csv += "\n";
+  nlohmann::json table = nlohmann::json::array();
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    nlohmann::json row = res[i];
+    for (const auto& k : keys) row[k] = nullptr;
+    for (const auto& ch : cases[i].changes) row[ch.key] = ch.value;
+    if (has_base) {
+      const double e = error_e(res[i], res[0]), et = error_e(res[i], res[0], true);
+      row["E"] = std::isfinite(e) ? nlohmann::json(e) : nlohmann::json(nullptr);
+      row["E_force_period"] = std::isfinite(et) ? nlohmann::json(et) : nlohmann::json(nullptr);
+    }
+    csv += fmt::format("{},{}", i, csv_field(cases[i].label));
+    for (const auto& k : keys) csv.append(",").append(csv_field(row[k]));
+    for (const auto& m : metrics) csv.append(",").append(csv_field(row.contains(m) ? row[m] : nlohmann::json(nullptr)));
+    for (const auto& p : params)
+      csv.append(",").append(csv_field(row.contains("parameters") && row["parameters"].contains(p) ? row["parameters"][p]
+                                                                                       : nlohmann::json(nullptr)));
+    if (has_base) csv.append(",").append(csv_field(row["E"])).append(",").append(csv_field(row["E_force_period"]));
+    csv += "\n";
+    table.push_back(row);
+  }
+  write_file_atomically(out / "results.csv", csv);
+  write_file_atomically(out / "results.json", table.dump(2) + "\n");
+  if (s.mode == "cartesian") {
+    // The average tether force against the first varied key, one line per
+    // combination of the others (e.g. a power curve with and without the wake).
+    PlotFigure f;
+    f.title = "Sweep: average tether force";
+    f.xlabel = keys[0];
+    f.ylabel = "average tether force [kN]";
+    std::map<std::string, PlotSeries> lines;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      if (table[i].value("status", "") != "solved" || !table[i].contains("avg_tether_force_N")) continue;
+      std::string rest;
+      double x = NAN;
+      for (const auto& ch : cases[i].changes) {
+        if (ch.key == keys[0]) {
+          try {
+            x = std::stod(ch.value);
+          } catch (...) {
+          }
+        } else {
+          rest += (rest.empty() ? "" : ", ") + ch.key + "=" + ch.value;
+        }
+      }
+      if (!std::isfinite(x)) continue;
+      auto& l = lines[rest];
+      l.label = rest.empty() ? "all" : rest;
+      l.style = "line";
+      l.x.push_back(x), l.y.push_back(table[i]["avg_tether_force_N"].get<double>() / 1e3);
+    }
+    for (auto& [k, l] : lines) f.series.push_back(l);
+    if (!f.series.empty()) {
+      try {
+        write_plot_png(out / "results.png", f);
+      } catch (const RunError& e) {
+        fmt::print(stderr, "warning: {}\n", e.what());
+      }
+    }
+  }
+  if (!has_base) return;
+  // Paper B Fig. 11: E against the CPU time per iteration, one series per varied key.
+  PlotFigure f;
+  f.title = "Accuracy against cost (paper B Fig. 11): E relative to the base case";
+  f.xlabel = "CPU time per iteration on the final NLP [s]";
+  const std::string e_key = s.figure_error_force_and_period ? "E_force_period" : "E";
+  f.ylabel = s.figure_error_force_and_period ? "E (Eq. 61 over the force and T, as the paper's figures) [%]"
+                                             : "E (Eq. 61, theta of Eq. 6) [%]";
+  PlotSeries b{"base", {res[0].value("cpu_per_iter_s", 0.0)}, {0.0}, "markers"};
+  f.series.push_back(b);
+  for (const auto& k : keys) {
+    PlotSeries p;
+    p.label = k;
+    p.style = "markers";
+    for (std::size_t i = 1; i < cases.size(); ++i)
+      if (cases[i].changes.size() == 1 && cases[i].changes[0].key == k && table[i][e_key].is_number())
+        p.x.push_back(table[i].value("cpu_per_iter_s", 0.0)), p.y.push_back(100 * table[i][e_key].get<double>());
+    if (!p.x.empty()) f.series.push_back(p);
+  }
+  // Paired cases change several keys at once: one point each, by its label.
+  for (std::size_t i = 1; i < cases.size(); ++i)
+    if (cases[i].changes.size() > 1 && table[i][e_key].is_number())
+      f.series.push_back({cases[i].label, {table[i].value("cpu_per_iter_s", 0.0)},
+                          {100 * table[i][e_key].get<double>()}, "markers"});
+  try {
+    write_plot_png(out / "tradeoff.png", f);
+  } catch (const RunError& e) {
+    fmt::print(stderr, "warning: {}\n", e.what());
+  }
+}
+
+}  // namespace kitewake
