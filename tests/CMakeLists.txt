@@ -277,12 +277,20 @@ add_test(NAME cli.optimize_small_nlopt_agrees_with_ipopt
 set_tests_properties(cli.optimize_small_nlopt_agrees_with_ipopt PROPERTIES TIMEOUT 900)
 
 # ---- kitewake sweep ----
-# The same table from one worker, from two workers and from two MPI ranks;
-# a second run resumes and computes nothing.
-add_test(NAME cli.sweep_serial_parallel_mpi_and_resume_agree
-  COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3/serial\" --workers 1 && \"$1\" sweep \"$2\" --out \"$3/serial\" | grep -q '4 cases, 4 finished before' && \"$1\" sweep \"$2\" --out \"$3/workers\" --workers 2 && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 \"$1\" sweep \"$2\" --out \"$3/mpi\" && python3 \"$4\" --expect-warm 2:0:0.2,3:1:0.4 \"$3/serial/results.csv\" \"$3/workers/results.csv\" \"$3/mpi/results.csv\"" _
-    ${_kw} ${_cfg}/sweep_small.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_small ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_sweeps.py)
-set_tests_properties(cli.sweep_serial_parallel_mpi_and_resume_agree PROPERTIES TIMEOUT 600)
+# The same table from local workers, `mpirun -np 1` and `-np 3`, a resumed
+# run and an interrupted one finished on another rank count (the script says
+# how); the warm starts as measured (12 against 139 and 25 against 142
+# iterations; bounds 0.2x and 0.4x).
+add_test(NAME cli.sweep_schedulers_and_resume_agree
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_schedulers_agree.sh ${_kw} ${_cfg}/sweep_small.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/sweep_small ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_sweeps.py)
+set_tests_properties(cli.sweep_schedulers_and_resume_agree PROPERTIES TIMEOUT 600)
+# On MPI, a case whose process is killed and a worker rank killed mid-case
+# are reported, re-queued once and finished (the script says how).
+add_test(NAME cli.sweep_mpi_survives_a_killed_case_and_a_lost_rank
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_mpi_kill.sh ${_kw} ${_cfg}/sweep_mpi_kill.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_kill ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_sweeps.py)
+set_tests_properties(cli.sweep_mpi_survives_a_killed_case_and_a_lost_rank PROPERTIES TIMEOUT 600)
 # One at a time: the base at the default wind (11.98 m/s), then 10 and 9 m/s;
 # 10 starts from the base and 9 from 10 (we get 41 iterations against the
 # base's 185, and 15 against 41). In the cartesian sweep above, 12 m/s starts

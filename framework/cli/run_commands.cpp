@@ -38,10 +38,10 @@ void add_run_commands(CLI::App& app, const GlobalOptions& global) {
       call.options = values;
       call.plugin_dirs.assign(global.plugin_path.begin(), global.plugin_path.end());
       const fs::path out_path(out);
-      prepare_output_directory(entry.out_is_file ? (out_path.has_parent_path() ? out_path.parent_path() : ".")
-                                                 : out_path);
-      entry.run(call);
-      fmt::print("{}: wrote {}\n", file, out);
+      if (!entry.prepares_its_output)
+        prepare_output_directory(entry.out_is_file ? (out_path.has_parent_path() ? out_path.parent_path() : ".")
+                                                   : out_path);
+      if (entry.run(call)) fmt::print("{}: wrote {}\n", file, out);
     });
   }
 }

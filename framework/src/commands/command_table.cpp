@@ -23,11 +23,23 @@ namespace {
 
 Scenario load(const CommandCall& call) { return load_scenario(call.file, call.plugin_dirs); }
 
-void run_probe_call(const CommandCall& call) { run_probe(load(call), call.options.at("--points"), call.out); }
-void run_steady_call(const CommandCall& call) { run_steady(load(call), call.out); }
-void run_simulate_call(const CommandCall& call) { run_simulate(load(call), call.out); }
-void run_optimize_call(const CommandCall& call) { run_optimize(load(call), call.out); }
-void run_sweep_call(const CommandCall& call) {
+bool run_probe_call(const CommandCall& call) {
+  run_probe(load(call), call.options.at("--points"), call.out);
+  return true;
+}
+bool run_steady_call(const CommandCall& call) {
+  run_steady(load(call), call.out);
+  return true;
+}
+bool run_simulate_call(const CommandCall& call) {
+  run_simulate(load(call), call.out);
+  return true;
+}
+bool run_optimize_call(const CommandCall& call) {
+  run_optimize(load(call), call.out);
+  return true;
+}
+bool run_sweep_call(const CommandCall& call) {
   SweepOptions o;
   if (const auto it = call.options.find("--workers"); it != call.options.end() && !it->second.empty()) {
     char* end = nullptr;
@@ -36,7 +48,7 @@ void run_sweep_call(const CommandCall& call) {
     o.workers = static_cast<int>(n);
   }
   o.executable = fs::canonical("/proc/self/exe");
-  run_sweep(call.file, call.out, o);
+  return run_sweep(call.file, call.out, o);
 }
 
 std::string check_probe(const Scenario& sc) {
@@ -81,7 +93,8 @@ const std::vector<CommandEntry>& command_table() {
        "tradeoff.png (paper B Fig. 11)",
        "Sweep YAML file (base, mode, vary)", nullptr, nullptr, false,
        "Output directory (reused: finished cases are not run again)",
-       {{"--workers", "Local worker processes (default: cores / MPI ranks)", "N", false}}, run_sweep_call, nullptr},
+       {{"--workers", "Local worker processes (default: one per core; not used under MPI)", "N", false}},
+       run_sweep_call, nullptr, true},
   };
   return table;
 }

@@ -97,20 +97,21 @@ int check_sweep(const fs::path& file) {
   return static_cast<int>(cases.size());
 }
 
-void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& opt) {
+bool run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& opt) {
   // Under an MPI launcher the ranks other than 0 only compute: they read
   // nothing but what rank 0 sends (their hosts need not see its files).
   std::unique_ptr<MpiSession> mpi;
   if (started_by_mpi_launcher()) mpi = std::make_unique<MpiSession>();
   if (mpi && mpi->rank() > 0) {
     serve_mpi_cases(*mpi, opt.executable);
-    return;
+    return false;
   }
   const bool ranks = mpi && mpi->size() > 1;
   SweepFile s;
   std::vector<Case> cases;
   std::unique_ptr<Scenario> base;
   try {
+    prepare_output_directory(out);
     s = read_sweep(file);
     cases = make_cases(s);
     assign_neighbours(cases, s);
@@ -144,6 +145,7 @@ void run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
   for (const auto& c : cases)
     if (read_json(case_dir(out, c) / "result.json").value("status", "") != "solved") ++failed;
   if (failed > 0) throw RunError(fmt::format("sweep: {} of {} cases did not solve (see results.csv)", failed, cases.size()));
+  return true;
 }
 
 }  // namespace kitewake

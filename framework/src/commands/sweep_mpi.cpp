@@ -236,8 +236,11 @@ void schedule_mpi_cases(MpiSession& mpi, const SweepContext& ctx, double rank_ti
       refill(c.index);
     }
   }
+  // With a rank lost, MPI_Finalize would wait for it: every rank skips it
+  // (the stop message says so).
+  const std::vector<std::uint8_t> stop{static_cast<std::uint8_t>(lost.empty() ? 0 : 1)};
   for (int r = 1; r < mpi.size(); ++r)
-    if (!lost.count(r)) send(r, kStop);
+    if (!lost.count(r)) send(r, kStop, stop);
 }
 
 void serve_mpi_cases(MpiSession& mpi, const fs::path& exe) {
@@ -251,7 +254,10 @@ void serve_mpi_cases(MpiSession& mpi, const fs::path& exe) {
     MPI_Status st;
     while (!poll(0, st)) std::this_thread::sleep_for(kPoll);
     const auto bytes = receive(st);
-    if (st.MPI_TAG == kStop) break;
+    if (st.MPI_TAG == kStop) {
+      if (!bytes.empty() && bytes[0] == 1) mpi.abandon();
+      break;
+    }
     const auto a = nlohmann::json::from_cbor(bytes);
     const fs::path dir = scratch / fmt::format("{:03d}", a["case"].get<int>());
     fs::remove_all(dir);

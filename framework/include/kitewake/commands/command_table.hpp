@@ -42,13 +42,17 @@ struct CommandEntry {
   bool out_is_file = false;                   // --out names a file (probe), else a directory
   std::string out_help;
   std::vector<CommandOption> options;
-  // Runs the command; --out is prepared before (created, writable: exit 2 if not).
-  void (*run)(const CommandCall& call) = nullptr;
+  // Runs the command and says whether this process wrote --out (false: a
+  // worker rank of a sweep under MPI, which only computes). --out is
+  // prepared before (created, writable: exit 2 if not), unless
+  // prepares_its_output (a sweep prepares it on its rank 0 alone).
+  bool (*run)(const CommandCall& call) = nullptr;
   // Everything the command checks before its first expensive step (the
   // rules across keys, the components and data files it reads, the NLP it
   // builds), without running; a line for `check` to print. nullptr: nothing
   // beyond the scenario spec.
   std::string (*check)(const Scenario& scenario) = nullptr;
+  bool prepares_its_output = false;  // see run
 };
 
 KITEWAKE_API const std::vector<CommandEntry>& command_table();

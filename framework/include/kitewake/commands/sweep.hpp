@@ -53,7 +53,9 @@ KITEWAKE_API bool is_sweep_file(const std::filesystem::path& file);
 // InputError listing each invalid case.
 KITEWAKE_API int check_sweep(const std::filesystem::path& file);
 
-KITEWAKE_API void run_sweep(const std::filesystem::path& file, const std::filesystem::path& out_dir,
+// Runs the sweep; false on an MPI worker rank, which wrote nothing (rank 0
+// or a process alone prepares out_dir and writes everything there).
+KITEWAKE_API bool run_sweep(const std::filesystem::path& file, const std::filesystem::path& out_dir,
                             const SweepOptions& options);
 
 }  // namespace kitewake
