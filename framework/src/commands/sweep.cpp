@@ -123,9 +123,8 @@ bool run_sweep(const fs::path& file, const fs::path& out, const SweepOptions& op
     throw;
   }
   const SweepContext ctx{base.get(), &cases, out, tangent_keys_of(*base, s)};
-  std::size_t done = 0;
-  for (const auto& c : cases) done += finished(out, c);
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::size_t done = count_finished(out, cases);
+  const int cores = usable_cores();
   if (ranks) {
     fmt::print("sweep {}: {} cases, {} finished before; {} MPI ranks (rank 0 schedules, {} compute)\n", file.string(),
                cases.size(), done, mpi->size(), mpi->size() - 1);

@@ -1,6 +1,7 @@
 #include "sweep_case.hpp"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -14,6 +15,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <thread>
 #include <unordered_map>
 
 #include "../config/scenario_yaml.hpp"
@@ -86,6 +88,7 @@ CaseLaunch prepare_case(const SweepContext& ctx, const Case& c) {
   const fs::path& out = ctx.out;
   const fs::path d = case_dir(out, c);
   CaseLaunch launch;
+  fs::remove(d / "predictor.txt");
   auto solved = [&](int i) {
     return i >= 0 && read_json(case_dir(out, cases[static_cast<std::size_t>(i)]) / "result.json").value("status", "") ==
                          "solved";
@@ -125,8 +128,22 @@ CaseLaunch prepare_case(const SweepContext& ctx, const Case& c) {
   }
   launch.warm_solution = std::move(warm);
   launch.scenario_yaml = case_yaml(*ctx.base, c, kWarmSolutionFile, ctx.tangent_keys);
-  (void)d;
+  if (!launch.predictor.empty()) write_file_atomically(d / "predictor.txt", launch.predictor);
   return launch;
+}
+
+std::size_t count_finished(const fs::path& out, const std::vector<Case>& cases) {
+  std::size_t n = 0;
+  for (const auto& c : cases) n += finished(out, c);
+  return n;
+}
+
+void report_finished(const fs::path& out, const Case& c, std::size_t done, std::size_t total, double wall,
+                     const std::string& where) {
+  const auto r = read_json(case_dir(out, c) / "result.json");
+  fmt::print("[{}/{}] case {} ({}): {} in {:.1f} s{}\n", done, total, c.index, c.label, r.value("status", "?"), wall,
+             where.empty() ? "" : " " + where);
+  std::fflush(stdout);
 }
 
 void write_launch(const fs::path& dir, const CaseLaunch& launch) {
@@ -163,6 +180,13 @@ pid_t start_case_process(const fs::path& exe, const fs::path& d, int threads) {
     ::_exit(127);
   }
   return pid;
+}
+
+int usable_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 int exit_code_of(int st) { return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0); }

@@ -47,7 +47,13 @@ struct CaseLaunch {
   std::string predictor;  // says how the tangent predictor was used; empty if not
 };
 inline constexpr const char* kWarmSolutionFile = "warm_solution.json";
+// Prepares the launch on the owner of the output directory, and keeps its
+// predictor note in the case's directory (for result.json).
 CaseLaunch prepare_case(const SweepContext& ctx, const Case& c);
+std::size_t count_finished(const std::filesystem::path& out, const std::vector<Case>& cases);
+// The console line of a finished case: "[k/n] case i (label): status in t s" and `where`.
+void report_finished(const std::filesystem::path& out, const Case& c, std::size_t done, std::size_t total, double wall,
+                     const std::string& where = {});
 // Writes the launch into `dir` (scenario.yaml, warm_solution.json).
 void write_launch(const std::filesystem::path& dir, const CaseLaunch& launch);
 
@@ -57,6 +63,10 @@ void write_launch(const std::filesystem::path& dir, const CaseLaunch& launch);
 pid_t start_case_process(const std::filesystem::path& exe, const std::filesystem::path& dir, int threads);
 // The exit code of a waited child (128 + the signal if it was killed).
 int exit_code_of(int wait_status);
+// The cores this process may run on (its affinity mask: a launcher that
+// binds a rank to cores, or a batch system's cgroup, gives fewer than the
+// host has), which its cases share.
+int usable_cores();
 
 // Writes result.json of a finished case in `out` (its exit code, status,
 // warm start and predictor), from the files of its run already there.

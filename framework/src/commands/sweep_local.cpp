@@ -19,8 +19,7 @@ namespace kitewake {
 void run_local_cases(const SweepContext& ctx, int workers, int cores, const fs::path& exe) {
   const auto& cases = *ctx.cases;
   const fs::path& out = ctx.out;
-  std::size_t done = 0;
-  for (const auto& c : cases) done += finished(out, c);
+  std::size_t done = count_finished(out, cases);
   struct Running {
     const Case* c;
     std::chrono::steady_clock::time_point t0;
@@ -30,10 +29,7 @@ void run_local_cases(const SweepContext& ctx, int workers, int cores, const fs::
   std::set<int> started;
   auto start = [&](const Case& c, int threads) {
     const fs::path d = case_dir(out, c);
-    const CaseLaunch launch = prepare_case(ctx, c);
-    fs::remove(d / "predictor.txt");
-    if (!launch.predictor.empty()) write_file_atomically(d / "predictor.txt", launch.predictor);
-    write_launch(d, launch);
+    write_launch(d, prepare_case(ctx, c));
     running[start_case_process(exe, d, threads)] = {&c, std::chrono::steady_clock::now(), threads};
     started.insert(c.index);
   };
@@ -45,11 +41,7 @@ void run_local_cases(const SweepContext& ctx, int workers, int cores, const fs::
     if (it == running.end()) return;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.t0).count();
     record(out, *it->second.c, exit_code_of(st), wall);
-    ++done;
-    const auto r = read_json(case_dir(out, *it->second.c) / "result.json");
-    fmt::print("[{}/{}] case {} ({}): {} in {:.1f} s\n", done, cases.size(), it->second.c->index, it->second.c->label,
-               r.value("status", "?"), wall);
-    std::fflush(stdout);
+    report_finished(out, *it->second.c, ++done, cases.size(), wall);
     running.erase(it);
   };
   // A case can start once its neighbour has finished.

@@ -134,8 +134,7 @@ void release_mpi_workers(MpiSession& mpi) {
 void schedule_mpi_cases(MpiSession& mpi, const SweepContext& ctx, double rank_timeout) {
   const auto& cases = *ctx.cases;
   const fs::path& out = ctx.out;
-  std::size_t done = 0;
-  for (const auto& c : cases) done += finished(out, c);
+  std::size_t done = count_finished(out, cases);
   struct Busy {
     const Case* c;
     Clock::time_point t0, heard;
@@ -178,9 +177,6 @@ void schedule_mpi_cases(MpiSession& mpi, const SweepContext& ctx, double rank_ti
       queue.pop_front();
       idle.erase(r);
       const CaseLaunch launch = prepare_case(ctx, c);
-      const fs::path d = case_dir(out, c);
-      fs::remove(d / "predictor.txt");
-      if (!launch.predictor.empty()) write_file_atomically(d / "predictor.txt", launch.predictor);
       nlohmann::json a{{"case", c.index}, {"scenario", launch.scenario_yaml}};
       if (launch.warm_solution) a["warm_solution"] = *launch.warm_solution;
       send(r, kAssign, nlohmann::json::to_cbor(a));
@@ -228,11 +224,7 @@ void schedule_mpi_cases(MpiSession& mpi, const SweepContext& ctx, double rank_ti
       }
       write_run_files(case_dir(out, c), r["files"]);
       record(out, c, code, wall);
-      ++done;
-      const auto res = read_json(case_dir(out, c) / "result.json");
-      fmt::print("[{}/{}] case {} ({}): {} in {:.1f} s on rank {} ({})\n", done, cases.size(), c.index, c.label,
-                 res.value("status", "?"), wall, from, r.value("host", "?"));
-      std::fflush(stdout);
+      report_finished(out, c, ++done, cases.size(), wall, fmt::format("on rank {} ({})", from, r.value("host", "?")));
       refill(c.index);
     }
   }
@@ -245,10 +237,13 @@ void schedule_mpi_cases(MpiSession& mpi, const SweepContext& ctx, double rank_ti
 
 void serve_mpi_cases(MpiSession& mpi, const fs::path& exe) {
   const fs::path scratch = fs::temp_directory_path() / fmt::format("kitewake-sweep-rank{}-{}", mpi.rank(), ::getpid());
-  char host[256] = {};
-  gethostname(host, sizeof host - 1);
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int threads = std::max(1, cores / mpi.host_workers());
+  char host_name[256] = {};
+  gethostname(host_name, sizeof host_name - 1);
+  // A rank the launcher bound to some cores uses those; an unbound one its
+  // share of the host's.
+  const int host = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int usable = usable_cores();
+  const int threads = usable < host ? usable : std::max(1, host / mpi.host_workers());
   send(0, kReady);
   while (true) {
     MPI_Status st;
@@ -272,7 +267,7 @@ void serve_mpi_cases(MpiSession& mpi, const fs::path& exe) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       if (since(beat) >= kHeartbeatSeconds) send(0, kHeartbeat), beat = Clock::now();
     }
-    const nlohmann::json r{{"exit_code", exit_code_of(status)}, {"host", host}, {"files", run_files(dir)}};
+    const nlohmann::json r{{"exit_code", exit_code_of(status)}, {"host", host_name}, {"files", run_files(dir)}};
     send(0, kResult, nlohmann::json::to_cbor(r));
     fs::remove_all(dir);
   }
