@@ -63,12 +63,26 @@ if(KITEWAKE_MPI AND NOT MPI_CXX_FOUND)
 endif()
 message(STATUS "kitewake sweep over MPI: ${KITEWAKE_MPI}")
 
+# `import kitewake` (pybind11 from Debian), for Debian's own python3 when it
+# is there (a pyenv or conda python3 first on PATH has neither its NumPy nor
+# its pytest): -DPython3_EXECUTABLE=... chooses another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development)
+find_package(pybind11 2.6 CONFIG QUIET)
+option(KITEWAKE_PYTHON "Build the Python module (import kitewake)" ${pybind11_FOUND})
+message(STATUS "kitewake Python module: ${KITEWAKE_PYTHON}")
+
 include(framework/cmake/KitewakePlugin.cmake)
 
 add_subdirectory(framework)
 add_subdirectory(plugins)
 add_subdirectory(models)
 add_subdirectory(solvers)
+if(KITEWAKE_PYTHON)
+  add_subdirectory(python)
+endif()
 if(KITEWAKE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

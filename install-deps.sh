@@ -23,6 +23,8 @@ packages=(
   openmpi-bin libopenmpi-dev
   # plots (PNG figures)
   python3 python3-matplotlib python3-numpy
+  # the Python module (import kitewake) and its tests
+  pybind11-dev python3-dev python3-pytest python3-yaml
 )
 
 missing=()

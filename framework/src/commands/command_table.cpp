@@ -126,6 +126,10 @@ Scenario load_scenario(const fs::path& file, const std::vector<fs::path>& extra_
   return load_scenario_file(file, scenario_spec(), extra_dirs);
 }
 
+Scenario load_scenario_from_text(const std::string& text, const fs::path& file, const std::vector<fs::path>& extra_dirs) {
+  return load_scenario_text(text, file, scenario_spec(), extra_dirs);
+}
+
 std::vector<std::string> check_scenario(const Scenario& sc) {
   std::vector<std::string> lines = construct_components(sc);
   for (const auto& c : command_table())

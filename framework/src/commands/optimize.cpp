@@ -238,8 +238,8 @@ OptimizeProblem plan_problem(const Scenario& sc, const ComponentConfig& section,
 // Run: the iterate and the solver's multipliers carried from step to step.
 class HomotopyRun {
  public:
-  HomotopyRun(const Scenario& sc, OptimizeProblem& pr, fs::path out)
-      : sc_(sc), pr_(pr), out_(std::move(out)), x_(pr.ni->initial()) {
+  HomotopyRun(const Scenario& sc, OptimizeProblem& pr, fs::path out, OptimizeResult* result)
+      : sc_(sc), pr_(pr), out_(std::move(out)), result_(result), x_(pr.ni->initial()) {
     for (const auto& u : pr.model->layout().controls) has_fictitious_ = has_fictitious_ || u.homotopy;
   }
 
@@ -249,7 +249,7 @@ class HomotopyRun {
   // The homotopy (homotopy_schedule.hpp): each step's changes, in order, then its solve.
   void run_schedule();
   void report() const {
-    write_outputs(out_, pr_.final_ocp(), x_, steps_, elapsed(), "solved", warm_report_);
+    write(pr_.final_ocp(), x_, "solved");
     if (!pr_.sensitivities.empty())
       write_sensitivities(out_, pr_.final_ocp(), x_, steps_.back().result, pr_.sensitivities);
     if (!write_replay(out_, sc_, pr_.final_ocp(), pr_.final_ocp().trajectory(x_), pr_.settings.ocp.induction))
@@ -267,6 +267,27 @@ class HomotopyRun {
                       pr_.settings.design_regularization};
   }
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  // The outputs of an iterate (solved or the last of a failed step), and the
+  // caller's result from the same iterate.
+  void write(const PeriodicOcp& ocp, const std::vector<double>& x, const std::string& status) const {
+    write_outputs(out_, ocp, x, steps_, elapsed(), status, warm_report_);
+    if (!result_) return;
+    const DaeLayout& L = ocp.model().layout();
+    auto names = [](const std::vector<VariableInfo>& v) {
+      std::vector<std::string> n;
+      for (const auto& i : v) n.push_back(i.name);
+      return n;
+    };
+    OptimizeResult& r = *result_;
+    r.status = status;
+    r.summary_json = read_input_file(out_ / "summary.json", "summary", {kMaxInputFileBytes, 0});
+    r.trajectory = ocp.trajectory(x);
+    r.state_names = names(L.states), r.control_names = names(L.controls), r.algebraic_names = names(L.algebraics);
+    r.parameter_names = names(L.parameters), r.output_names = L.outputs;
+    r.variable_names.clear();
+    for (const auto& v : ocp.nlp().variables()) r.variable_names.push_back(v.name);
+    r.solution = x;
+  }
   void solve(PeriodicOcp& ocp, const std::string& name);
   void enter_wake_nlp();
   void run_steps();
@@ -274,6 +295,7 @@ class HomotopyRun {
   const Scenario& sc_;
   OptimizeProblem& pr_;
   fs::path out_;
+  OptimizeResult* result_;
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
   std::vector<double> x_;
   std::vector<StepReport> steps_;
@@ -307,7 +329,7 @@ void HomotopyRun::solve(PeriodicOcp& ocp, const std::string& name) {
              std::max(0.0, wall - t.total() - std::max(0.0, r.linear_solver_seconds)));
   std::fflush(stdout);
   if (!converged(r.status)) {
-    write_outputs(out_, ocp, x_, steps_, elapsed(), to_string(r.status), warm_report_);
+    write(ocp, x_, to_string(r.status));
     failed_solve_written_ = true;
     throw RunError(fmt::format("optimize: homotopy step '{}' did not converge ({}: {}){}; the last iterate is in {}",
                                name, to_string(r.status), r.solver_status,
@@ -400,7 +422,7 @@ void HomotopyRun::run_schedule() {
     // A failure between solves (a wake model that cannot be evaluated at the
     // carried-over point): the last solved step's results are kept.
     if (!last_solved_ || failed_solve_written_) throw;  // a solve that failed wrote its own iterate
-    write_outputs(out_, *last_solved_, last_x_, steps_, elapsed(), "failed", warm_report_);
+    write(*last_solved_, last_x_, "failed");
     throw RunError(fmt::format("{}; the last solved step's results are in {}", e.what(), out_.string()));
   }
 }
@@ -433,7 +455,7 @@ void HomotopyRun::run_steps() {
 
 // Plan (components, NLPs, the warm-start file), run (warm start or the
 // homotopy), report (outputs and replay).
-void run_optimize(const Scenario& sc, const fs::path& out, Stage stage) {
+void run_optimize(const Scenario& sc, const fs::path& out, Stage stage, OptimizeResult* result) {
   const auto& section = sc.root.get_component("optimize");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'optimize:' section");
   OptimizeProblem pr = plan_problem(sc, section, stage);
@@ -443,7 +465,7 @@ void run_optimize(const Scenario& sc, const fs::path& out, Stage stage) {
     return;
   }
   fs::create_directories(out);
-  HomotopyRun run(sc, pr, out);
+  HomotopyRun run(sc, pr, out, result);
   run.hold_period_if_asked();
   if (warm_file.empty() || !run.warm_start(warm_file)) run.run_schedule();
   run.report();

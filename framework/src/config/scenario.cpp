@@ -28,8 +28,11 @@ std::vector<std::string> raw_list(const YAML::Node& root, const char* key) {
 }  // namespace
 
 Scenario load_scenario_file(const fs::path& file, const ParameterSpec& spec, const std::vector<fs::path>& extra_dirs) {
-  const std::string text = read_input_file(file);
+  return load_scenario_text(read_input_file(file), file, spec, extra_dirs);
+}
 
+Scenario load_scenario_text(const std::string& text, const fs::path& file, const ParameterSpec& spec,
+                            const std::vector<fs::path>& extra_dirs) {
   YAML::Node root;
   bool parsed = false;
   try {

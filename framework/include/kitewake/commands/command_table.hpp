@@ -64,6 +64,9 @@ KITEWAKE_API const ParameterSpec& scenario_spec();
 // load_scenario_file against scenario_spec().
 KITEWAKE_API Scenario load_scenario(const std::filesystem::path& file,
                                     const std::vector<std::filesystem::path>& extra_dirs = {});
+// load_scenario_text against scenario_spec().
+KITEWAKE_API Scenario load_scenario_from_text(const std::string& text, const std::filesystem::path& file,
+                                              const std::vector<std::filesystem::path>& extra_dirs = {});
 
 // The checks of every command whose section `scenario` gives (the entries'
 // `check`), with the components constructed: "slot = type" for each

@@ -15,6 +15,8 @@
 // A failed step keeps its last iterate in these files and exits with code 1.
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "kitewake/commands/stage.hpp"
 #include "kitewake/config/scenario.hpp"
@@ -34,8 +36,9 @@ struct OptimizeSettings {
   double fictitious_penalty = 1000;
   std::string warm_start;
   bool warm_start_fallback = false;
-  // Settings of the dynamics carried as parameters (VariableInfo::setting),
-  // e.g. "dynamics.wind_speed": the optimum's sensitivities to them.
+  // Settings the components carry as parameters (the dynamics' and an
+  // element wake's, e.g. "dynamics.wind_speed", "wake.core_radius"): the
+  // optimum's sensitivities to them.
   std::vector<std::string> sensitivities;
 };
 
@@ -46,9 +49,23 @@ KITEWAKE_API ParameterSpec optimize_spec();
 KITEWAKE_API void optimize_scenario_rules(ParameterSpec& scenario);
 KITEWAKE_API OptimizeSettings read_optimize_settings(const Parameters& section);
 
+// What a run computed, for callers in code (the Python module): filled
+// whenever the run writes its outputs, solved or not (`status` says which,
+// as summary.json does).
+struct OptimizeResult {
+  std::string status;        // "solved", "infeasible", "iteration_limit", "failed", ...
+  std::string summary_json;  // summary.json's text
+  OcpTrajectory trajectory;  // every collocation node of the final iterate
+  std::vector<std::string> state_names, control_names, algebraic_names, parameter_names, output_names;
+  std::vector<std::string> variable_names;  // solution.json's: every NLP variable
+  std::vector<double> solution;             // SI, in that order (a warm start)
+};
+
 // Stage::check returns once the settings are read, the components created,
 // both NLPs built and the warm-start file (if any) matched to them.
+// `result`, if given, receives what the run computed (also when it then
+// throws a RunError for a failed solve).
 KITEWAKE_API void run_optimize(const Scenario& scenario, const std::filesystem::path& out_dir,
-                               Stage stage = Stage::run);
+                               Stage stage = Stage::run, OptimizeResult* result = nullptr);
 
 }  // namespace kitewake

@@ -8,6 +8,8 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "kitewake/config/yaml_config.hpp"
 #include "kitewake/plugin/registry.hpp"
@@ -30,6 +32,12 @@ struct Scenario {
 // `spec`. `extra_dirs` (the CLI's --plugin-path) are searched before the
 // file's own plugin_path. An empty file is an InputError.
 KITEWAKE_API Scenario load_scenario_file(const std::filesystem::path& file, const ParameterSpec& spec,
+                                         const std::vector<std::filesystem::path>& extra_dirs = {});
+// The same for text that stands for `file` (its messages name `file`, and
+// its relative paths are relative to file's directory), e.g. a scenario
+// built as a Python dict.
+KITEWAKE_API Scenario load_scenario_text(const std::string& text, const std::filesystem::path& file,
+                                         const ParameterSpec& spec,
                                          const std::vector<std::filesystem::path>& extra_dirs = {});
 
 // Constructs every component the scenario gives (without running anything),
