@@ -23,6 +23,8 @@
 
 #include "kitewake/commands/command_table.hpp"
 #include "kitewake/commands/optimize.hpp"
+#include "kitewake/commands/probe.hpp"
+#include "kitewake/interfaces/wake_model.hpp"
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/core/error.hpp"
 #include "kitewake/plugin/describe.hpp"
@@ -143,6 +145,76 @@ py::dict optimize(const PyScenario& s, const fs::path& out_dir) {
   return d;
 }
 
+// (n, 3) points in, (n, 3) induced velocities out: probe_velocities, as
+// `kitewake probe` computes them.
+py::array_t<double> probe(const PyScenario& s, const py::array_t<double, py::array::c_style | py::array::forcecast>& p) {
+  if (p.ndim() != 2 || p.shape(1) != 3) throw InputError("probe: points must be an (n, 3) array");
+  const auto v = p.unchecked<2>();
+  std::vector<Vec3<double>> points(static_cast<std::size_t>(p.shape(0)));
+  for (py::ssize_t i = 0; i < p.shape(0); ++i) points[static_cast<std::size_t>(i)] = {v(i, 0), v(i, 1), v(i, 2)};
+  std::vector<Vec3<double>> u;
+  {
+    py::gil_scoped_release release;
+    u = probe_velocities(*s.scenario, points);
+  }
+  py::array_t<double> out({p.shape(0), py::ssize_t{3}});
+  auto o = out.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < p.shape(0); ++i)
+    for (int c = 0; c < 3; ++c) o(i, c) = u[static_cast<std::size_t>(i)][c];
+  return out;
+}
+
+// An element wake made from its plugin and settings, for testing it in
+// isolation: one element's velocity per unit wake length at points.
+struct PyElementWake {
+  std::shared_ptr<Scenario> scenario;  // keeps the plugin library loaded
+  std::shared_ptr<const ElementWakeModel> model;
+};
+
+PyElementWake element_wake(const py::dict& settings, const std::vector<fs::path>& plugin_path) {
+  py::dict root;
+  root["wake"] = settings;
+  const PyScenario s = from_dict(root, fs::path(), "<wake>.yaml", plugin_path);
+  auto model = s.scenario->registry->create_as<ElementWakeModel>(s.scenario->root.get_component("wake"),
+                                                                 ComponentKind::wake, "element wake");
+  return {s.scenario, model};
+}
+
+AgeUnit age_unit(const std::string& u) {
+  if (u == "s" || u == "seconds") return AgeUnit::seconds;
+  if (u == "T" || u == "periods") return AgeUnit::periods;
+  throw InputError("unit: '" + u + "' is not s (seconds) or T (periods)");
+}
+
+// points (n, 3), elements (m, 11): position (3), circulation, normal (3),
+// chord (3), width; returns (n, m, 3): element j's velocity at point i.
+py::array_t<double> element_velocities(const PyElementWake& w,
+                                       const py::array_t<double, py::array::c_style | py::array::forcecast>& points,
+                                       const py::array_t<double, py::array::c_style | py::array::forcecast>& elements,
+                                       double age, bool own_wake, const std::string& unit) {
+  if (points.ndim() != 2 || points.shape(1) != 3) throw InputError("element_velocities: points must be (n, 3)");
+  if (elements.ndim() != 2 || elements.shape(1) != 11)
+    throw InputError("element_velocities: elements must be (m, 11): x, y, z, gamma, nx, ny, nz, cx, cy, cz, width");
+  const auto p = points.unchecked<2>();
+  const auto e = elements.unchecked<2>();
+  const ElementTag tag{age, own_wake, age_unit(unit)};
+  const py::ssize_t n = points.shape(0), m = elements.shape(0);
+  py::array_t<double> out({n, m, py::ssize_t{3}});
+  auto o = out.mutable_unchecked<3>();
+  {
+    py::gil_scoped_release release;
+    for (py::ssize_t j = 0; j < m; ++j) {
+      const WakeElement<double> el{{e(j, 0), e(j, 1), e(j, 2)},    e(j, 3), {e(j, 4), e(j, 5), e(j, 6)},
+                                   {e(j, 7), e(j, 8), e(j, 9)}, e(j, 10)};
+      for (py::ssize_t i = 0; i < n; ++i) {
+        const Vec3<double> u = w.model->element_velocity({p(i, 0), p(i, 1), p(i, 2)}, el, tag);
+        for (int c = 0; c < 3; ++c) o(i, j, c) = u[c];
+      }
+    }
+  }
+  return out;
+}
+
 py::list plugins(const std::vector<fs::path>& plugin_path) {
   PluginRegistry reg;
   reg.discover(plugin_search_path(plugin_path));
@@ -208,6 +280,21 @@ PYBIND11_MODULE(kitewake, m) {
   m.def("plugins", &plugins, py::arg("plugin_path") = none, "Every plugin found: name, kind, version, summary.");
   m.def("describe", &describe, py::arg("name"), py::arg("plugin_path") = none,
         "A plugin's page (Markdown), as `kitewake describe NAME`.");
+  m.def("probe", &probe, py::arg("scenario"), py::arg("points"),
+        "The induced velocity of the scenario's `probe:` wake at points (n, 3): an (n, 3) array, as `kitewake probe`.");
+  py::class_<PyElementWake>(m, "ElementWake", "An element wake plugin, alone (kitewake.element_wake).")
+      .def("element_velocities", &element_velocities, py::arg("points"), py::arg("elements"), py::arg("age"),
+           py::arg("own_wake") = false, py::arg("unit") = std::string("s"),
+           "Velocity per unit wake length of each element (m, 11: x, y, z, gamma, nx, ny, nz, cx, cy, cz, width) at "
+           "each point (n, 3), for elements of one age (in `unit`: s or T) and origin: an (n, m, 3) array.")
+      .def("form", [](const PyElementWake& w, double age, bool own, const std::string& unit) {
+            const ElementForm f = w.model->element_form(ElementTag{age, own, age_unit(unit)});
+            return f == ElementForm::loop ? "loop" : f == ElementForm::dipole ? "dipole" : "ignored";
+          }, py::arg("age"), py::arg("own_wake") = false, py::arg("unit") = std::string("s"),
+           "The form the model gives an element of this age and origin: loop, dipole or ignored.");
+  m.def("element_wake", &element_wake, py::arg("settings"), py::arg("plugin_path") = none,
+        "An element wake from its settings, e.g. {'type': 'hybrid', 'core_radius': 2}, validated like a scenario's "
+        "`wake:`.");
   m.def("optimize", &optimize, py::arg("scenario"), py::arg("out") = fs::path(),
         "Run the scenario's `optimize:` section. Returns a dict: status, summary (summary.json), trajectory "
         "(NumPy arrays: time, x, u, z, w, outputs by node), names, solution (every NLP variable: a warm start), "

@@ -425,5 +425,5 @@ if(KITEWAKE_PYTHON)
   add_test(NAME python.module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.module PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED optimized_ni
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;KITEWAKE_SOURCE=${PROJECT_SOURCE_DIR};KITEWAKE_CLI_NI=${CMAKE_CURRENT_BINARY_DIR}/optimize_ni/summary.json")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;KITEWAKE_SOURCE=${PROJECT_SOURCE_DIR};KITEWAKE_CLI_NI=${CMAKE_CURRENT_BINARY_DIR}/optimize_ni/summary.json;KITEWAKE_BIN=$<TARGET_FILE:kitewake>")
 endif()

@@ -80,3 +80,55 @@ def test_a_failed_solve_returns_its_last_iterate(tmp_path):
     assert r["status"] == "iteration_limit"
     assert "did not converge" in r["error"]
     assert np.all(np.isfinite(r["solution"]["values"]))
+
+
+def test_a_probe_from_numpy_equals_kitewake_probe(tmp_path):
+    # The CLI's `kitewake probe` on the same file and points, run here.
+    import csv
+    import subprocess
+    examples = os.path.join(SOURCE, "models", "examples")
+    points_csv = os.path.join(examples, "probe_points.csv")
+    out = tmp_path / "u.csv"
+    subprocess.run([os.environ["KITEWAKE_BIN"], "probe", os.path.join(examples, "probe_circle.yaml"),
+                    "--points", points_csv, "--out", str(out)], check=True, capture_output=True)
+    with open(out) as f:
+        cli = np.array([[float(r[k]) for k in ("ux", "uy", "uz")] for r in csv.DictReader(f)])
+    with open(points_csv) as f:
+        points = np.array([[float(r[k]) for k in ("x", "y", "z")]
+                           for r in csv.DictReader(line for line in f if not line.startswith("#"))])
+    u = kitewake.probe(kitewake.load(os.path.join(examples, "probe_circle.yaml")), points)
+    assert u.shape == points.shape
+    np.testing.assert_allclose(u, cli, rtol=1e-9, atol=1e-12)  # the CSV's digits
+
+
+def test_element_velocities_over_arrays_equal_the_calls_one_by_one():
+    wake = kitewake.element_wake({"type": "hybrid", "near_wake_time": 1, "own_loop_time": 1,
+                                  "other_loop_time": 2, "core_radius": 2})
+    assert wake.form(0.5, own_wake=True, unit="T") == "ignored"
+    assert wake.form(1.5, own_wake=True, unit="T") == "dipole"
+    assert wake.form(1.5, own_wake=False, unit="T") == "loop"
+    rng = np.random.default_rng(3)
+    points = rng.uniform(-60, 60, (5, 3)) + [0, 0, 200]
+    elements = np.zeros((4, 11))
+    elements[:, 0:3] = rng.uniform(-30, 30, (4, 3)) + [0, 0, 200]
+    elements[:, 3] = rng.uniform(10, 30, 4)
+    elements[:, 4:7] = [0, 0, 1]      # normal
+    elements[:, 7:10] = [1, 0, 0]     # chord
+    elements[:, 10] = 35.0            # width
+    for own in (False, True):
+        u = wake.element_velocities(points, elements, 1.5, own_wake=own, unit="T")
+        assert u.shape == (5, 4, 3)
+        for i in range(5):
+            for j in range(4):
+                one = wake.element_velocities(points[i:i + 1], elements[j:j + 1], 1.5, own_wake=own, unit="T")
+                assert np.array_equal(one[0, 0], u[i, j])
+        assert np.all(np.isfinite(u)) and np.any(u != 0)
+    # The loop and the dipole differ near the element and agree far away
+    # (the dipole is the loop's far field, paper B Sect. 3.2).
+    far = np.array([[0.0, 0.0, 5000.0]])
+    e0 = elements[:1]
+    loop = wake.element_velocities(far, e0, 1.5, own_wake=False, unit="T")[0, 0]
+    dipole = wake.element_velocities(far, e0, 1.5, own_wake=True, unit="T")[0, 0]
+    np.testing.assert_allclose(loop, dipole, rtol=1e-3)
+    with pytest.raises(kitewake.InputError):
+        wake.element_velocities(points, elements[:, :5], 1.0)
