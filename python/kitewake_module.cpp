@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <memory>
 #include <regex>
 #include <string>
 #include <vector>
@@ -125,23 +126,50 @@ PyScenario from_dict(const py::dict& d, const fs::path& base_dir, const std::str
   return {std::make_shared<Scenario>(load_scenario_from_text(text, file, plugin_path))};
 }
 
-py::dict optimize(const PyScenario& s, const fs::path& out_dir) {
+// progress(step, iteration, objective, infeasibility) at every solver
+// iteration; it returns False to stop. Ctrl-C (or a KeyboardInterrupt from
+// the callback) stops the solve cleanly: the last iterate comes back with
+// "interrupted": True.
+py::dict optimize(const PyScenario& s, const fs::path& out_dir, const py::object& progress) {
   fs::path out = out_dir;
   if (out.empty()) out = fs::temp_directory_path() / ("kitewake-python-" + std::to_string(::getpid())) / "optimize";
   OptimizeResult r;
   std::string error;
+  bool interrupted = false;
+  std::unique_ptr<py::error_already_set> callback_error;  // destroyed with the GIL held (below)
+  OptimizeHooks hooks;
+  hooks.result = &r;
+  hooks.on_iteration = [&](const std::string& step, const IterationInfo& info) {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {  // Ctrl-C while the solver ran
+      PyErr_Clear();
+      interrupted = true;
+      return false;
+    }
+    if (progress.is_none()) return true;
+    try {
+      const py::object keep = progress(step, info.iteration, info.objective, info.primal_infeasibility);
+      return keep.is_none() || keep.cast<bool>();
+    } catch (py::error_already_set& e) {
+      if (e.matches(PyExc_KeyboardInterrupt)) interrupted = true;
+      else callback_error = std::make_unique<py::error_already_set>(std::move(e));
+      return false;
+    }
+  };
   {
     py::gil_scoped_release release;
     try {
       prepare_output_directory(out);
-      run_optimize(*s.scenario, out, Stage::run, &r);
+      run_optimize(*s.scenario, out, Stage::run, hooks);
     } catch (const RunError& e) {
       if (r.status.empty()) throw;  // nothing was computed to return
-      error = e.what();              // a failed solve: its last iterate is the result
+      error = e.what();              // a failed or stopped solve: its last iterate is the result
     }
   }
+  if (callback_error) throw *callback_error;
   py::dict d = result_dict(r, out);
   d["error"] = error.empty() ? py::object(py::none()) : py::object(py::str(error));
+  d["interrupted"] = interrupted;
   return d;
 }
 
@@ -295,9 +323,10 @@ PYBIND11_MODULE(kitewake, m) {
   m.def("element_wake", &element_wake, py::arg("settings"), py::arg("plugin_path") = none,
         "An element wake from its settings, e.g. {'type': 'hybrid', 'core_radius': 2}, validated like a scenario's "
         "`wake:`.");
-  m.def("optimize", &optimize, py::arg("scenario"), py::arg("out") = fs::path(),
+  m.def("optimize", &optimize, py::arg("scenario"), py::arg("out") = fs::path(), py::arg("progress") = py::none(),
         "Run the scenario's `optimize:` section. Returns a dict: status, summary (summary.json), trajectory "
         "(NumPy arrays: time, x, u, z, w, outputs by node), names, solution (every NLP variable: a warm start), "
-        "out (the directory with the CLI's files; default a temporary one) and error (the reason of a failed "
-        "solve, else None).");
+        "out (the directory with the CLI's files; default a temporary one), error (the reason of a failed "
+        "solve, else None) and interrupted. progress(step, iteration, objective, infeasibility) is called at every "
+        "solver iteration (return False to stop); Ctrl-C stops the solve and returns its last iterate.");
 }

@@ -132,3 +132,52 @@ def test_element_velocities_over_arrays_equal_the_calls_one_by_one():
     np.testing.assert_allclose(loop, dipole, rtol=1e-3)
     with pytest.raises(kitewake.InputError):
         wake.element_velocities(points, elements[:, :5], 1.0)
+
+
+def _small(tmp_path):
+    import yaml
+    with open(os.path.join(CONFIGS, "optimize_small_ipopt.yaml")) as f:
+        d = yaml.safe_load(f)
+    return kitewake.from_dict(d, base_dir=CONFIGS)
+
+
+def test_progress_reaches_every_step_and_can_stop_the_solve(tmp_path):
+    seen = []
+
+    def progress(step, iteration, objective, infeasibility):
+        seen.append((step, iteration))
+        return not (step == "power" and iteration == 5)  # stop the last step at its 5th iteration
+
+    r = kitewake.optimize(_small(tmp_path), out=tmp_path, progress=progress)
+    steps = [s for s, _ in seen]
+    assert steps[0] == "tracking" and "power" in steps
+    assert seen[-1] == ("power", 5)
+    assert r["status"] == "stopped" and not r["interrupted"]
+    assert r["summary"]["steps"][-1]["iterations"] == 5
+    assert np.all(np.isfinite(r["solution"]["values"]))
+
+
+def test_an_interrupted_solve_returns_its_last_iterate(tmp_path):
+    # Ctrl-C: the interrupt arrives while the solver runs (here sent from the
+    # progress callback itself); the solve stops cleanly and the last
+    # iterate, with its files, comes back.
+    import signal
+
+    def progress(step, iteration, objective, infeasibility):
+        if step == "power (fictitious forces penalized)" and iteration == 3:
+            os.kill(os.getpid(), signal.SIGINT)
+        return True
+
+    r = kitewake.optimize(_small(tmp_path), out=tmp_path, progress=progress)
+    assert r["interrupted"] and r["status"] == "stopped"
+    assert r["summary"]["steps"][-1]["step"] == "power (fictitious forces penalized)"
+    assert np.all(np.isfinite(r["trajectory"]["x"]))
+    assert (tmp_path / "solution.json").exists()
+
+
+def test_an_exception_in_the_callback_reaches_the_caller(tmp_path):
+    def progress(step, iteration, objective, infeasibility):
+        raise ZeroDivisionError("from the callback")
+
+    with pytest.raises(ZeroDivisionError, match="from the callback"):
+        kitewake.optimize(_small(tmp_path), out=tmp_path, progress=progress)

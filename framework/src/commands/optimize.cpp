@@ -238,8 +238,8 @@ OptimizeProblem plan_problem(const Scenario& sc, const ComponentConfig& section,
 // Run: the iterate and the solver's multipliers carried from step to step.
 class HomotopyRun {
  public:
-  HomotopyRun(const Scenario& sc, OptimizeProblem& pr, fs::path out, OptimizeResult* result)
-      : sc_(sc), pr_(pr), out_(std::move(out)), result_(result), x_(pr.ni->initial()) {
+  HomotopyRun(const Scenario& sc, OptimizeProblem& pr, fs::path out, const OptimizeHooks& hooks)
+      : sc_(sc), pr_(pr), out_(std::move(out)), hooks_(hooks), x_(pr.ni->initial()) {
     for (const auto& u : pr.model->layout().controls) has_fictitious_ = has_fictitious_ || u.homotopy;
   }
 
@@ -271,14 +271,14 @@ class HomotopyRun {
   // caller's result from the same iterate.
   void write(const PeriodicOcp& ocp, const std::vector<double>& x, const std::string& status) const {
     write_outputs(out_, ocp, x, steps_, elapsed(), status, warm_report_);
-    if (!result_) return;
+    if (!hooks_.result) return;
     const DaeLayout& L = ocp.model().layout();
     auto names = [](const std::vector<VariableInfo>& v) {
       std::vector<std::string> n;
       for (const auto& i : v) n.push_back(i.name);
       return n;
     };
-    OptimizeResult& r = *result_;
+    OptimizeResult& r = *hooks_.result;
     r.status = status;
     r.summary_json = read_input_file(out_ / "summary.json", "summary", {kMaxInputFileBytes, 0});
     r.trajectory = ocp.trajectory(x);
@@ -295,7 +295,7 @@ class HomotopyRun {
   const Scenario& sc_;
   OptimizeProblem& pr_;
   fs::path out_;
-  OptimizeResult* result_;
+  const OptimizeHooks& hooks_;
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
   std::vector<double> x_;
   std::vector<StepReport> steps_;
@@ -310,8 +310,12 @@ void HomotopyRun::solve(PeriodicOcp& ocp, const std::string& name) {
   ocp.set_initial(x_);
   fmt::print("---- homotopy step: {} ----\n", name);
   ocp.nlp().reset_timing();
+  ocp.nlp().iteration_callback = nullptr;
+  if (hooks_.on_iteration)
+    ocp.nlp().iteration_callback = [this, &name](const IterationInfo& info) { return hooks_.on_iteration(name, info); };
   const auto w0 = std::chrono::steady_clock::now();
   NlpResult r = pr_.solver->solve(ocp.nlp(), have_warm_ ? &warm_ : nullptr);
+  ocp.nlp().iteration_callback = nullptr;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   if (!r.x.empty()) x_ = ocp.nlp().to_si(r.x);
   warm_.lambda = r.lambda, warm_.z_lower = r.z_lower, warm_.z_upper = r.z_upper;
@@ -455,7 +459,7 @@ void HomotopyRun::run_steps() {
 
 // Plan (components, NLPs, the warm-start file), run (warm start or the
 // homotopy), report (outputs and replay).
-void run_optimize(const Scenario& sc, const fs::path& out, Stage stage, OptimizeResult* result) {
+void run_optimize(const Scenario& sc, const fs::path& out, Stage stage, const OptimizeHooks& hooks) {
   const auto& section = sc.root.get_component("optimize");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'optimize:' section");
   OptimizeProblem pr = plan_problem(sc, section, stage);
@@ -465,7 +469,7 @@ void run_optimize(const Scenario& sc, const fs::path& out, Stage stage, Optimize
     return;
   }
   fs::create_directories(out);
-  HomotopyRun run(sc, pr, out, result);
+  HomotopyRun run(sc, pr, out, hooks);
   run.hold_period_if_asked();
   if (warm_file.empty() || !run.warm_start(warm_file)) run.run_schedule();
   run.report();

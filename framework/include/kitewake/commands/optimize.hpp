@@ -15,6 +15,7 @@
 // A failed step keeps its last iterate in these files and exits with code 1.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -61,11 +62,19 @@ struct OptimizeResult {
   std::vector<double> solution;             // SI, in that order (a warm start)
 };
 
+// What a caller in code hands a run: where to put what it computed (also
+// when the run then throws a RunError for a failed solve), and an observer
+// called at every solver iteration of every homotopy step with the step's
+// name; returning false stops the solve, which then ends as a failed step
+// (status "stopped", its last iterate written and returned).
+struct OptimizeHooks {
+  OptimizeResult* result = nullptr;
+  std::function<bool(const std::string& step, const IterationInfo& info)> on_iteration;
+};
+
 // Stage::check returns once the settings are read, the components created,
 // both NLPs built and the warm-start file (if any) matched to them.
-// `result`, if given, receives what the run computed (also when it then
-// throws a RunError for a failed solve).
 KITEWAKE_API void run_optimize(const Scenario& scenario, const std::filesystem::path& out_dir,
-                               Stage stage = Stage::run, OptimizeResult* result = nullptr);
+                               Stage stage = Stage::run, const OptimizeHooks& hooks = {});
 
 }  // namespace kitewake
