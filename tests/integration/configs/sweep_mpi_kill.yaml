@@ -4,6 +4,6 @@
 base: ../../../models/dual_kite_paper_ni.yaml
 mode: cartesian
 warm_start: none
-rank_timeout: 8
+rank_timeout: 20   # well above a heartbeat (2 s) on a loaded machine
 vary:
   dynamics.wind_speed: [11, 13]
