@@ -25,6 +25,7 @@
 #include "kitewake/commands/command_table.hpp"
 #include "kitewake/commands/optimize.hpp"
 #include "kitewake/commands/probe.hpp"
+#include "kitewake/commands/steady.hpp"
 #include "kitewake/interfaces/wake_model.hpp"
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/core/error.hpp"
@@ -173,6 +174,27 @@ py::dict optimize(const PyScenario& s, const fs::path& out_dir, const py::object
   return d;
 }
 
+// Paper T's glide-ratio analysis: steady.csv's columns as arrays (and the
+// CLI's files in `out`).
+py::dict steady(const PyScenario& s, const fs::path& out_dir) {
+  fs::path out = out_dir;
+  if (out.empty()) out = fs::temp_directory_path() / ("kitewake-python-" + std::to_string(::getpid())) / "steady";
+  SteadyTable t;
+  {
+    py::gil_scoped_release release;
+    prepare_output_directory(out);
+    run_steady(*s.scenario, out, Stage::run, &t);
+  }
+  py::dict d;
+  for (std::size_t c = 0; c < t.columns.size(); ++c) {
+    std::vector<double> col;
+    for (const auto& r : t.rows) col.push_back(r[c]);
+    d[py::str(t.columns[c])] = vector(col);
+  }
+  d["out"] = out;
+  return d;
+}
+
 // (n, 3) points in, (n, 3) induced velocities out: probe_velocities, as
 // `kitewake probe` computes them.
 py::array_t<double> probe(const PyScenario& s, const py::array_t<double, py::array::c_style | py::array::forcecast>& p) {
@@ -308,6 +330,10 @@ PYBIND11_MODULE(kitewake, m) {
   m.def("plugins", &plugins, py::arg("plugin_path") = none, "Every plugin found: name, kind, version, summary.");
   m.def("describe", &describe, py::arg("name"), py::arg("plugin_path") = none,
         "A plugin's page (Markdown), as `kitewake describe NAME`.");
+  m.def("steady", &steady, py::arg("scenario"), py::arg("out") = fs::path(),
+        "Paper T's glide-ratio analysis of the scenario's `steady:` section: a dict of arrays by steady.csv's "
+        "columns (CL, G_straight, G_explicit, G_implicit, G_implicit_exact, G_gaunaa, lambda0_implicit, a_z, a_r) "
+        "and out.");
   m.def("probe", &probe, py::arg("scenario"), py::arg("points"),
         "The induced velocity of the scenario's `probe:` wake at points (n, 3): an (n, 3) array, as `kitewake probe`.");
   py::class_<PyElementWake>(m, "ElementWake", "An element wake plugin, alone (kitewake.element_wake).")

@@ -181,3 +181,18 @@ def test_an_exception_in_the_callback_reaches_the_caller(tmp_path):
 
     with pytest.raises(ZeroDivisionError, match="from the callback"):
         kitewake.optimize(_small(tmp_path), out=tmp_path, progress=progress)
+
+
+def test_steady_from_python_equals_kitewake_steady(tmp_path):
+    # Paper T Fig. B1's case: the CLI's steady.csv and the arrays agree.
+    import csv
+    import subprocess
+    f = os.path.join(SOURCE, "models", "trevisi", "b1.yaml")
+    subprocess.run([os.environ["KITEWAKE_BIN"], "steady", f, "--out", str(tmp_path / "cli")], check=True,
+                   capture_output=True)
+    with open(tmp_path / "cli" / "steady.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    r = kitewake.steady(kitewake.load(f), out=tmp_path / "py")
+    assert len(r["CL"]) == len(rows) > 5
+    for key in ("CL", "G_implicit", "G_gaunaa", "a_z"):
+        np.testing.assert_allclose(r[key], [float(x[key]) for x in rows], rtol=1e-9)

@@ -85,7 +85,7 @@ std::shared_ptr<SteadyWakeModel> model(const Scenario& sc, const std::string& ya
 
 ParameterSpec steady_spec() { return binding().spec(); }
 
-void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stage) {
+void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stage, SteadyTable* table) {
   const auto& section = sc.root.get_component("steady");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'steady:' section");
   const SteadySettings p = binding().read(*section.parameters);  // its rules ran in the loader
@@ -123,9 +123,11 @@ void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stag
     }
   } catch (const RunError& e) {
     if (!rows.empty()) write_csv(out / "steady.csv", columns, rows);  // keep what was computed
+    if (table) *table = {columns, rows};
     throw RunError(fmt::format("steady: C_L = {}: {}", cls[rows.size()], e.what()));
   }
   write_csv(out / "steady.csv", columns, rows);
+  if (table) *table = {columns, rows};
 
   PlotFigure fig;
   fig.title = p.title.empty() ? fmt::format("Glide ratio, AR = {}, kappa_0 = {}, C_D0 = {}", ar, k0, cd0) : p.title;

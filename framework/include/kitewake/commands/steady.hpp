@@ -8,6 +8,8 @@
 // models beside them.
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "kitewake/commands/stage.hpp"
 #include "kitewake/config/scenario.hpp"
@@ -16,8 +18,16 @@ namespace kitewake {
 
 KITEWAKE_API ParameterSpec steady_spec();
 
+// steady.csv's table, for callers in code (the Python module).
+struct SteadyTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;  // one per C_L
+};
+
 // Stage::check returns once the lift coefficients and the models are built.
+// `table`, if given, receives steady.csv's rows (those computed before a
+// failure too).
 KITEWAKE_API void run_steady(const Scenario& scenario, const std::filesystem::path& out_dir,
-                             Stage stage = Stage::run);
+                             Stage stage = Stage::run, SteadyTable* table = nullptr);
 
 }  // namespace kitewake
