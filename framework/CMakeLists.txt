@@ -52,6 +52,7 @@ add_library(kitewake_framework SHARED
   src/commands/simulate_settings.cpp
   src/commands/wake_series.cpp
   src/commands/simulate_marching.cpp
+  src/commands/simulate_results.cpp
   src/commands/steady.cpp
   src/commands/sweep.cpp
   src/commands/sweep_case.cpp

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <ctime>
+#include <mutex>
 
 #include <coin/IpIpoptData.hpp>
 #include <coin/IpSolveStatistics.hpp>
@@ -156,6 +157,13 @@ NlpResult IpoptBackend::solve(NlpProblem& problem, const NlpWarmStart* warm) con
     o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
     o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
   }
+  // Debian's sequential MUMPS keeps state per process (its load balancing):
+  // two solves at once in one process corrupt each other (seen from two
+  // Python threads: "PB allocation in DMUMPS_LOAD_INIT", then a crash). So
+  // the solves of one process take turns; what runs around them (building
+  // the NLP, the outputs, another backend's solves) still runs in parallel.
+  static std::mutex one_solve_at_a_time;
+  const std::lock_guard<std::mutex> turn(one_solve_at_a_time);
   set_blas_threads(blas_threads_);
   const std::clock_t c0 = std::clock();
   Ipopt::ApplicationReturnStatus init = app->Initialize();

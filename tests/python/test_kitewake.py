@@ -196,3 +196,197 @@ def test_steady_from_python_equals_kitewake_steady(tmp_path):
     assert len(r["CL"]) == len(rows) > 5
     for key in ("CL", "G_implicit", "G_gaunaa", "a_z"):
         np.testing.assert_allclose(r[key], [float(x[key]) for x in rows], rtol=1e-9)
+
+
+def test_simulate_from_python_equals_kitewake_simulate(tmp_path):
+    # The CLI's timeseries.csv of the same file (full precision) and the
+    # arrays the function returns.
+    import csv
+    import subprocess
+    f = os.path.join(SOURCE, "models", "examples", "single_kite_marching.yaml")
+    subprocess.run([os.environ["KITEWAKE_BIN"], "simulate", f, "--out", str(tmp_path / "cli")], check=True,
+                   capture_output=True)
+    with open(tmp_path / "cli" / "timeseries.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    r = kitewake.simulate(kitewake.load(f), out=tmp_path / "py")
+    assert r["mode"] == "time_marching" and r["table_file"] == "timeseries.csv" and r["error"] is None
+    assert set(r["table"]) == set(rows[0]) and len(r["table"]["t"]) == len(rows) > 10
+    for key in r["table"]:
+        np.testing.assert_array_equal(r["table"][key], [float(x[key]) for x in rows], err_msg=key)
+    with open(tmp_path / "cli" / "summary.json") as fh:
+        cli = json.load(fh)
+    assert r["summary"]["steps"] == cli["steps"] and r["summary"]["status"] == "ok"
+
+
+def test_an_orbit_mode_returns_its_table(tmp_path):
+    f = os.path.join(SOURCE, "models", "examples", "simulate_field_map.yaml")
+    r = kitewake.simulate(kitewake.load(f), out=tmp_path)
+    assert r["mode"] == "field_map" and r["table_file"] == "field.csv"
+    with open(tmp_path / "field.csv") as fh:
+        header = fh.readline().strip().split(",")
+    assert list(r["table"]) == header
+    # Induction factors: finite, and the wake induces something on the plane.
+    a = np.stack([r["table"][k] for k in ("a_x", "a_y", "a_z")], axis=1)
+    assert np.all(np.isfinite(a)) and np.max(np.abs(a)) > 1e-3
+
+
+def test_a_result_warm_starts_the_next_solve_as_its_file_does(tmp_path):
+    # optimize(warm_start=result) and optimize.warm_start: solution.json are
+    # one code path: the same iterations and the same optimum to the bit.
+    import yaml
+    first = kitewake.optimize(_small(tmp_path), out=tmp_path / "first")
+    assert first["status"] == "solved"
+    assert {"lambda", "z_lower", "z_upper", "constraint_names"} <= set(first["solution"])
+    in_memory = kitewake.optimize(_small(tmp_path), out=tmp_path / "memory", warm_start=first)
+    with open(os.path.join(CONFIGS, "optimize_small_ipopt.yaml")) as f:
+        d = yaml.safe_load(f)
+    d["optimize"]["warm_start"] = str(tmp_path / "first" / "solution.json")
+    from_file = kitewake.optimize(kitewake.from_dict(d, base_dir=CONFIGS), out=tmp_path / "file")
+    for r in (in_memory, from_file):
+        steps = r["summary"]["steps"]
+        assert r["status"] == "solved" and [s["step"] for s in steps] == ["warm_start"]
+        assert steps[0]["iterations"] <= 3  # from the optimum with its multipliers
+    np.testing.assert_array_equal(in_memory["solution"]["values"], from_file["solution"]["values"])
+    assert in_memory["summary"]["avg_tether_force_N"] == pytest.approx(first["summary"]["avg_tether_force_N"],
+                                                                       rel=1e-7)
+    # Only the solution's values (no multipliers) still start there.
+    bare = {"names": first["solution"]["names"], "values": first["solution"]["values"]}
+    r = kitewake.optimize(_small(tmp_path), out=tmp_path / "bare", warm_start=bare)
+    assert r["status"] == "solved" and r["summary"]["steps"][0]["step"] == "warm_start"
+    with pytest.raises(kitewake.InputError, match="is not a kitewake solution"):
+        kitewake.optimize(_small(tmp_path), out=tmp_path / "bad", warm_start={"names": ["a"], "values": ["x"]})
+
+
+def test_the_wake_elements_of_an_optimum_are_its_variables(tmp_path):
+    # Single kite with the hybrid wake: the returned elements are the NLP's
+    # lifted element variables, and they obey the shedding law's frame
+    # (paper B Eq. 22: unit chord along u_a, unit normal orthogonal to it).
+    r = kitewake.optimize(kitewake.load(os.path.join(SOURCE, "models", "single_kite_hybrid.yaml")), out=tmp_path)
+    assert r["status"] == "solved"
+    wake = r["wake"]
+    e = wake["elements"]
+    n_shed = len(wake["shed_time"])
+    assert e.shape == (1, n_shed, 13) and n_shed == 16 and wake["columns"][3] == "strength"
+    value = dict(zip(r["solution"]["names"], r["solution"]["values"]))
+    for s in (0, 7, 15):
+        for c, name in enumerate(wake["columns"]):
+            key = [k for k in value if k.startswith(f"element[") and k.endswith(f",{s}] {name}")]
+            assert len(key) == 1 and value[key[0]] == e[0, s, c], (s, name)
+    period = r["trajectory"]["period"]
+    assert np.all(np.diff(wake["shed_time"]) > 0) and 0 < wake["shed_time"][0] < wake["shed_time"][-1] < period
+    normal, chord = e[0, :, 4:7], e[0, :, 7:10]
+    np.testing.assert_allclose(np.linalg.norm(normal, axis=1), 1, atol=1e-8)
+    np.testing.assert_allclose(np.linalg.norm(chord, axis=1), 1, atol=1e-8)
+    np.testing.assert_allclose(np.sum(normal * chord, axis=1), 0, atol=1e-8)
+    assert np.all(e[0, :, 3] > 0) and wake["width"][0] > 0
+    # Shed at the wing: each element lies on the loop through the nodes.
+    q = r["trajectory"]["x"][:, 0:3]
+    gaps = np.linalg.norm(np.diff(q, axis=0), axis=1).max()
+    for p in e[0, :, 0:3]:
+        assert np.min(np.linalg.norm(q - p, axis=1)) <= gaps
+
+
+def test_element_velocity_jacobians_against_central_differences():
+    # The derivatives come from the plugin's Dual1 instantiation; central
+    # differences of the double calls (and of another core radius) check them.
+    settings = {"type": "hybrid", "near_wake_time": 1, "own_loop_time": 1, "other_loop_time": 2, "core_radius": 2}
+    wake = kitewake.element_wake(settings)
+    assert wake.carried_settings() == [{"name": "core_radius", "unit": "m", "value": 2.0}]
+    points = np.array([[12.0, 5.0, 203.0], [40.0, -20.0, 170.0]])
+    elements = np.array([[0.0, 0.0, 200.0, 25.0, 0.0, 0.1, 1.0, 1.0, 0.0, 0.0, 35.0],
+                         [5.0, 30.0, 190.0, 18.0, 0.2, 0.0, 1.0, 0.9, 0.3, 0.0, 35.0]])
+    elements[:, 4:7] /= np.linalg.norm(elements[:, 4:7], axis=1, keepdims=True)
+    elements[:, 7:10] /= np.linalg.norm(elements[:, 7:10], axis=1, keepdims=True)
+    for own in (False, True):  # a loop, then a dipole
+        d = wake.element_velocity_jacobians(points, elements, 1.5, own_wake=own, unit="T")
+        J = d["jacobian"]
+        assert J.shape == (2, 2, 3, 15) and d["inputs"][-1] == "core_radius"
+        u = wake.element_velocities(points, elements, 1.5, own_wake=own, unit="T")
+        np.testing.assert_allclose(d["velocity"], u, rtol=1e-14, atol=1e-16)
+        scale = np.max(np.abs(J))
+        for c in range(14):
+            h = 1e-5 * max(1.0, abs((np.hstack([points[0], elements[0]]))[c]))
+            dp, dm = points.copy(), points.copy()
+            ep, em = elements.copy(), elements.copy()
+            if c < 3:
+                dp[:, c] += h
+                dm[:, c] -= h
+            else:
+                ep[:, c - 3] += h
+                em[:, c - 3] -= h
+            fd = (wake.element_velocities(dp, ep, 1.5, own, "T") - wake.element_velocities(dm, em, 1.5, own, "T")) / (2 * h)
+            np.testing.assert_allclose(J[..., c], fd, atol=1e-6 * scale, err_msg=d["inputs"][c])
+        h = 1e-4
+        plus = kitewake.element_wake(dict(settings, core_radius=2 + h)).element_velocities(points, elements, 1.5, own, "T")
+        minus = kitewake.element_wake(dict(settings, core_radius=2 - h)).element_velocities(points, elements, 1.5, own, "T")
+        np.testing.assert_allclose(J[..., 14], (plus - minus) / (2 * h), atol=1e-6 * scale)
+        assert np.any(J[..., 14] != 0)
+
+
+def test_a_kite_models_jacobian_against_central_differences_and_identities():
+    m = kitewake.dynamics({"type": "single_kite"})
+    L = m.layout
+    assert L["states"]["names"][:6] == ["q.x", "q.y", "q.z", "dq.x", "dq.y", "dq.z"]
+    g = m.guess(0.3)
+    args = dict(xdot=np.linspace(-1, 1, len(g["x"])), x=g["x"], u=g["u"], z=g["z"], theta=g["theta"],
+                w=np.array([[-1.5, 0.4, 0.2]]))
+    J = m.jacobian(**args)
+    r = m.residual(**args)
+    np.testing.assert_array_equal(J["value"], r)
+    assert J["x"].shape == (len(L["residuals"]), len(L["states"]["names"])) and J["w"].shape == (len(r), 3)
+    for name in ("xdot", "x", "u", "z", "theta", "w"):
+        base = np.asarray(args[name], dtype=float).ravel()
+        for c in range(base.size):
+            h = 1e-6 * max(1.0, abs(base[c]))
+            plus, minus = dict(args), dict(args)
+            plus[name], minus[name] = base.copy(), base.copy()
+            plus[name][c] += h
+            minus[name][c] -= h
+            fd = (m.residual(**plus) - m.residual(**minus)) / (2 * h)
+            scale = np.maximum(1.0, np.max(np.abs(J[name]), axis=1))
+            assert np.all(np.abs(J[name][:, c] - fd) <= 1e-6 * scale), (name, c)
+    # Kinematics (q' = dq): d F / d q' and d F / d dq are -+ the identity.
+    k = J["xdot"][0:3, 0:3]
+    np.testing.assert_array_equal(np.abs(k), np.eye(3))
+    np.testing.assert_array_equal(J["x"][0:3, 3:6], -k)
+    # The airspeed |u_inf + w - dq|: its gradient by w is a unit vector, by dq its opposite.
+    o = m.jacobian(**args, of="outputs")
+    a = L["outputs"].index("airspeed")
+    assert np.linalg.norm(o["w"][a]) == pytest.approx(1, abs=1e-12)
+    np.testing.assert_allclose(o["x"][a, 3:6], -o["w"][a], atol=1e-12)
+    with pytest.raises(kitewake.InputError, match="x: 2 values, the model's layout has 8"):
+        m.residual(x=[1.0, 2.0])
+    with pytest.raises(kitewake.InputError, match="did you mean"):
+        kitewake.dynamics({"type": "single_kite", "wing_mas": 1})
+
+
+def test_independent_runs_in_threads_equal_the_same_runs_one_after_the_other(tmp_path):
+    # Each run has its own scenario, NLP and output directory; the solver's
+    # turns are serialized inside (MUMPS), everything else runs at once.
+    import threading
+    examples = os.path.join(SOURCE, "models", "examples")
+    probe_file = os.path.join(examples, "probe_circle.yaml")
+    points = np.array([[10.0, 20.0, 150.0], [-30.0, 0.0, 250.0]])
+    serial = kitewake.optimize(_small(tmp_path))
+    serial_probe = kitewake.probe(kitewake.load(probe_file), points)
+    results, errors = {}, []
+
+    def run(i):
+        try:
+            results[i] = kitewake.optimize(_small(tmp_path)) if i % 2 == 0 else kitewake.probe(
+                kitewake.load(probe_file), points)
+        except Exception as e:  # noqa: BLE001 (reported below)
+            errors.append(e)
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
+    outs = {results[i]["out"] for i in (0, 2)}
+    assert len(outs) == 2 and str(serial["out"]) not in outs  # each its own directory
+    for i in (0, 2):
+        np.testing.assert_array_equal(results[i]["solution"]["values"], serial["solution"]["values"])
+    for i in (1, 3):
+        np.testing.assert_array_equal(results[i], serial_probe)

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <optional>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -245,7 +246,7 @@ class HomotopyRun {
 
   // The warm start of optimize.warm_start; false if it was not used (with
   // the fallback: the file does not fit, or its solve failed).
-  bool warm_start(const fs::path& file);
+  bool warm_start(const WarmStartSource& source);
   // The homotopy (homotopy_schedule.hpp): each step's changes, in order, then its solve.
   void run_schedule();
   void report() const {
@@ -287,6 +288,7 @@ class HomotopyRun {
     r.variable_names.clear();
     for (const auto& v : ocp.nlp().variables()) r.variable_names.push_back(v.name);
     r.solution = x;
+    r.solution_json = read_input_file(out_ / "solution.json", "solution", {kMaxInputFileBytes, 0});
   }
   void solve(PeriodicOcp& ocp, const std::string& name);
   void enter_wake_nlp();
@@ -378,17 +380,18 @@ void HomotopyRun::enter_wake_nlp() {
   warm_.barrier = pr_.settings.wake_barrier;
 }
 
-bool HomotopyRun::warm_start(const fs::path& wf) {
+bool HomotopyRun::warm_start(const WarmStartSource& source) {
   const bool fallback = pr_.settings.warm_start_fallback;
-  warm_report_ = RunWarmStart{wf.string(), std::nullopt, ""};
+  const std::string& wf = source.origin;
+  warm_report_ = RunWarmStart{wf, std::nullopt, ""};
   PeriodicOcp& o = pr_.final_ocp();
-  if (pr_.full) o.nlp().autoscale_rows(read_warm_start(wf, o.nlp()).x);  // the wake rows, as in the homotopy
-  auto w = read_warm_start(wf, o.nlp());
+  if (pr_.full) o.nlp().autoscale_rows(read_warm_start(source, o.nlp()).x);  // the wake rows, as in the homotopy
+  auto w = read_warm_start(source, o.nlp());
   if (fallback && (w.missing > 0 || !w.has_multipliers)) {
     warm_report_->used = false;
     warm_report_->note = w.missing > 0 ? fmt::format("{} variables of this problem are not in it", w.missing)
                                        : std::string("its rows differ from this problem's (no multipliers for them)");
-    fmt::print("warm start from {} not used ({}); running the homotopy\n", wf.string(), warm_report_->note);
+    fmt::print("warm start from {} not used ({}); running the homotopy\n", wf, warm_report_->note);
     return false;
   }
   const std::vector<double> guess = x_;
@@ -463,15 +466,19 @@ void run_optimize(const Scenario& sc, const fs::path& out, Stage stage, const Op
   const auto& section = sc.root.get_component("optimize");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'optimize:' section");
   OptimizeProblem pr = plan_problem(sc, section, stage);
-  const fs::path warm_file = pr.settings.warm_start;  // absolute: the loader resolves it against the scenario file
+  // The caller's solution, else optimize.warm_start's file (absolute: the
+  // loader resolves it against the scenario file), else none.
+  std::optional<WarmStartSource> warm;
+  if (!hooks.warm_start_solution.empty()) warm = WarmStartSource{"the given solution", hooks.warm_start_solution};
+  else if (!pr.settings.warm_start.empty()) warm = warm_start_file(pr.settings.warm_start);
   if (stage == Stage::check) {
-    if (!warm_file.empty()) read_warm_start(warm_file, pr.final_ocp().nlp());
+    if (warm) read_warm_start(*warm, pr.final_ocp().nlp());
     return;
   }
   fs::create_directories(out);
   HomotopyRun run(sc, pr, out, hooks);
   run.hold_period_if_asked();
-  if (warm_file.empty() || !run.warm_start(warm_file)) run.run_schedule();
+  if (!warm || !run.warm_start(*warm)) run.run_schedule();
   run.report();
 }
 

@@ -36,17 +36,29 @@ std::vector<std::string> names_of(const BlockNlp& nlp) {
   return n;
 }
 
-WarmStartFile read_warm_start(const fs::path& file, const BlockNlp& nlp) {
+WarmStartSource warm_start_file(const fs::path& file) {
   // A solution is one compact JSON line: no line limit.
-  const std::string text = read_input_file(file, "optimize.warm_start", {kMaxInputFileBytes, 0});
+  return {file.string(), read_input_file(file, "optimize.warm_start", {kMaxInputFileBytes, 0})};
+}
+
+WarmStartPoint read_warm_start(const WarmStartSource& source, const BlockNlp& nlp) {
+  const std::string& origin = source.origin;
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = nlohmann::json::parse(source.text);
   } catch (const std::exception& e) {
-    throw InputError("optimize.warm_start: " + file.string() + " is not JSON: " + e.what());
+    throw InputError("optimize.warm_start: " + origin + " is not JSON: " + e.what());
   }
-  if (!j.contains("names") || !j.contains("values") || j["names"].size() != j["values"].size())
-    throw InputError("optimize.warm_start: " + file.string() + " is not a kitewake solution file");
+  auto is_array_of = [&](const char* key, auto test) {
+    if (!j.contains(key) || !j[key].is_array()) return false;
+    for (const auto& v : j[key])
+      if (!test(v)) return false;
+    return true;
+  };
+  if (!j.is_object() || !is_array_of("names", [](const auto& v) { return v.is_string(); }) ||
+      !is_array_of("values", [](const auto& v) { return v.is_number(); }) || j["names"].size() != j["values"].size())
+    throw InputError("optimize.warm_start: " + origin +
+                     " is not a kitewake solution (names and values, equally many: strings and numbers)");
   std::vector<std::string> names;
   std::vector<double> values;
   for (std::size_t i = 0; i < j["names"].size(); ++i)
@@ -55,15 +67,21 @@ WarmStartFile read_warm_start(const fs::path& file, const BlockNlp& nlp) {
   std::string first_missing;
   const int missing = by_name(names, values, nlp, x, &first_missing);
   if (missing == static_cast<int>(nlp.variables().size()))
-    throw InputError("optimize.warm_start: " + file.string() + " shares no variable with this problem");
+    throw InputError("optimize.warm_start: " + origin + " shares no variable with this problem");
   if (missing > 0)
-    fmt::print("warm start: {} variables not in {} (first: {}); those keep the guess\n", missing, file.string(),
+    fmt::print("warm start: {} variables not in {} (first: {}); those keep the guess\n", missing, origin,
                first_missing);
-  WarmStartFile w;
+  WarmStartPoint w;
   w.missing = missing;
   w.x = std::move(x);
-  w.objective_reference = j.value("objective_reference", 0.0);
-  if (missing == 0 && j.contains("lambda") && j.contains("constraint_names")) {
+  if (j.contains("objective_reference") && j["objective_reference"].is_number())
+    w.objective_reference = j["objective_reference"].get<double>();
+  // Multipliers only when they are whole: else the point alone is used.
+  const auto numbers = [](const nlohmann::json& v) { return v.is_number(); };
+  const bool row_multipliers = is_array_of("lambda", numbers) &&
+                               is_array_of("constraint_names", [](const auto& v) { return v.is_string(); }) &&
+                               j["lambda"].size() == j["constraint_names"].size();
+  if (missing == 0 && row_multipliers) {
     std::unordered_map<std::string, double> lam;
     for (std::size_t k = 0; k < j["lambda"].size(); ++k) lam[j["constraint_names"][k].get<std::string>()] = j["lambda"][k].get<double>();
     const auto& C = nlp.constraints_info();
@@ -77,7 +95,7 @@ WarmStartFile read_warm_start(const fs::path& file, const BlockNlp& nlp) {
     // The bounds' multipliers by variable name as well: the file may hold
     // variables this problem does not have (a setting carried as a parameter
     // only where its sensitivity was asked for), in another order.
-    const bool bound_multipliers = j.contains("z_lower") && j.contains("z_upper") &&
+    const bool bound_multipliers = is_array_of("z_lower", numbers) && is_array_of("z_upper", numbers) &&
                                    j["z_lower"].size() == names.size() && j["z_upper"].size() == names.size();
     if (all && bound_multipliers) {
       std::unordered_map<std::string, std::size_t> at;

@@ -1,6 +1,6 @@
 #pragma once
-// A solution file (solution.json of an earlier run) read onto an NLP by
-// variable name: the point, and the multipliers when every row matches.
+// A solution (solution.json of an earlier run) read onto an NLP by variable
+// name: the point, and the multipliers when every row matches.
 
 #include <filesystem>
 #include <string>
@@ -17,16 +17,25 @@ int by_name(const std::vector<std::string>& names, const std::vector<double>& va
             std::vector<double>& x, std::string* first_missing = nullptr);
 std::vector<std::string> names_of(const BlockNlp& nlp);
 
-struct WarmStartFile {
+// A solution's text and where it came from, for messages: solution.json of
+// an earlier run (optimize.warm_start), or a solution handed over in code
+// (the Python module's optimize(warm_start=...)).
+struct WarmStartSource {
+  std::string origin;  // the file, or a description
+  std::string text;
+};
+WarmStartSource warm_start_file(const std::filesystem::path& file);
+
+struct WarmStartPoint {
   std::vector<double> x;
   double objective_reference = 0;
-  int missing = 0;  // variables of this problem not in the file
+  int missing = 0;  // variables of this problem not in the solution
   bool has_multipliers = false;
   NlpWarmStart warm;  // scaled for `nlp`
 };
 
-// InputError (naming optimize.warm_start) for a file that is not a solution
+// InputError (naming optimize.warm_start) for a text that is not a solution
 // or shares no variable with `nlp`.
-WarmStartFile read_warm_start(const std::filesystem::path& file, const BlockNlp& nlp);
+WarmStartPoint read_warm_start(const WarmStartSource& source, const BlockNlp& nlp);
 
 }  // namespace kitewake

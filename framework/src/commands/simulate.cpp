@@ -20,6 +20,7 @@
 #include "kitewake/sim/wake_marcher.hpp"
 #include "scenario_components.hpp"
 #include "wake_series.hpp"
+#include "simulate_results.hpp"
 #include "simulate_settings.hpp"
 
 namespace fs = std::filesystem;
@@ -146,12 +147,13 @@ struct OrbitRun {
   // with a steady wake only at the wing itself (paper T's model has no field).
   std::function<Vec3<double>(const Vec3<double>&, double, int)> induced;
   std::chrono::steady_clock::time_point t0;
+  SimulateResult* result;  // or null
 };
 
 // wake_buildup: the wake marched from a vortex-free start beside the periodic
 // wake (paper B Fig. 6): buildup.csv, buildup.png.
 void write_wake_buildup(const OrbitRun& run, nlohmann::json& summary) {
-  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, pw, wings, induced, t0] = run;
+  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, pw, wings, induced, t0, result] = run;
   const PeriodicWake& w = *pw;
   const int steps = p.steps_per_period;
   const double dt = period / steps;
@@ -182,14 +184,12 @@ void write_wake_buildup(const OrbitRun& run, nlohmann::json& summary) {
     }
     rows.push_back(row);
   }
-  write_csv(out / "buildup.csv", cols, rows);
   summary["steps_per_period"] = steps;
   if (series) summary["vtk_snapshots"] = series->written();
   summary["elements"] = m.elements();
   summary["last_period_max_difference_mps"] = last_period_diff;
   summary["last_period_max_difference_over_wind"] = last_period_diff / wind_speed;
-  summary["cpu_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  write_simulate_results(out, "buildup.csv", {cols, rows}, summary, t0, result);
   PlotFigure fig;
   fig.title = "Wake build-up from a vortex-free start (solid) and the periodic wake (dashed)";
   fig.xlabel = "t [s]";
@@ -212,7 +212,7 @@ void write_wake_buildup(const OrbitRun& run, nlohmann::json& summary) {
 
 // field_map: induction factors on a plane at one instant: field.csv, field.vtk, field.png.
 void write_field_map(const OrbitRun& run, nlohmann::json& summary) {
-  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, pw, wings, induced, t0] = run;
+  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, pw, wings, induced, t0, result] = run;
   const PeriodicWake& w = *pw;
   const Vec3<double> o = vec(p.plane_origin), du = vec(p.plane_u), dv = vec(p.plane_v);
   const int nu = p.resolution_u, nv = p.resolution_v;
@@ -228,13 +228,11 @@ void write_field_map(const OrbitRun& run, nlohmann::json& summary) {
       rows.push_back({q.x, q.y, q.z, u.x, u.y, u.z});
       progress.update(pts.size(), static_cast<std::size_t>(nu) * nv);
     }
-  write_csv(out / "field.csv", {"x", "y", "z", "a_x", "a_y", "a_z"}, rows);
   std::vector<double> ax, az;
   for (const auto& v : a) ax.push_back(v.x), az.push_back(v.z);
   write_vtk_grid(out / "field.vtk", fmt::format("kitewake induction factors at t = {} s", t_snap), nu, nv, pts,
                  {{"induction", {}, a}, {"a_x", ax, {}}, {"a_z", az, {}}});
-  summary["cpu_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  write_simulate_results(out, "field.csv", {{"x", "y", "z", "a_x", "a_y", "a_z"}, rows}, summary, t0, result);
   PlotFigure fig;
   fig.title = fmt::format("Induction factors at t = {} s", t_snap);
   fig.xlabel = "along plane_u [m]";
@@ -247,7 +245,7 @@ void write_field_map(const OrbitRun& run, nlohmann::json& summary) {
 // periodic_orbit: induced velocities at the wings and pitot probes and the
 // loads over one period: timeseries.csv, wake.vtk, induced_velocity.png, loads.png.
 void write_periodic_orbit(const OrbitRun& run, nlohmann::json& summary) {
-  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, pw, wings, induced, t0] = run;
+  const auto& [p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, pw, wings, induced, t0, result] = run;
   const int n = p.samples;
   const double lp = p.pitot_length * wp.span(), rho = p.air_density;
   std::vector<std::string> cols{"t"};
@@ -276,7 +274,6 @@ void write_periodic_orbit(const OrbitRun& run, nlohmann::json& summary) {
     rows.push_back(row);
     progress.update(k + 1, n);
   }
-  write_csv(out / "timeseries.csv", cols, rows);
   if (pw) write_wake_vtk(out / "wake.vtk", *pw, t_snap);  // a steady wake has no elements
   const std::size_t per = 10;
   for (int i = 0; i < static_cast<int>(wings.size()); ++i) {
@@ -288,8 +285,7 @@ void write_periodic_orbit(const OrbitRun& run, nlohmann::json& summary) {
     }
     summary["wing" + std::to_string(i + 1)] = wing;
   }
-  summary["cpu_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  write_simulate_results(out, "timeseries.csv", {cols, rows}, summary, t0, result);
 
   auto column = [&](std::size_t c) {
     std::vector<double> v;
@@ -324,13 +320,13 @@ void write_periodic_orbit(const OrbitRun& run, nlohmann::json& summary) {
 
 // simulate_marching.cpp; `keys` gives the settings' file locations.
 void run_time_marching(const Scenario& sc, const SimulateSettings& p, const Parameters& keys, const fs::path& out,
-                       Stage stage);
+                       Stage stage, SimulateResult* result);
 
-void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
+void run_simulate(const Scenario& sc, const fs::path& out, Stage stage, SimulateResult* result) {
   const auto& section = sc.root.get_component("simulate");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'simulate:' section");
   const SimulateSettings p = simulate_binding().read(*section.parameters);
-  if (!p.orbit_mode()) return run_time_marching(sc, p, *section.parameters, out, stage);
+  if (!p.orbit_mode()) return run_time_marching(sc, p, *section.parameters, out, stage, result);
   // The mode's keys and components are required by the spec (simulate_spec, simulate_scenario_rules).
 
   kernels::WingProperties wp;
@@ -397,7 +393,7 @@ void run_simulate(const Scenario& sc, const fs::path& out, Stage stage) {
     summary["convection"] = sc.root.get_component("convection").type;
   }
 
-  const OrbitRun run{p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w.get(), wings, induced, t0};
+  const OrbitRun run{p, out, wp, info, wake, conv, s, period, wind_speed, t_snap, w.get(), wings, induced, t0, result};
   const std::string& mode = p.mode;
   if (mode == "wake_buildup") write_wake_buildup(run, summary);
   else if (mode == "field_map") write_field_map(run, summary);

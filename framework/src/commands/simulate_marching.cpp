@@ -22,6 +22,7 @@
 #include "kitewake/sim/dae_integrator.hpp"
 #include "kitewake/sim/wake_marcher.hpp"
 #include "scenario_components.hpp"
+#include "simulate_results.hpp"
 #include "simulate_settings.hpp"
 #include "wake_series.hpp"
 
@@ -72,7 +73,7 @@ class ControlSeries {
 }  // namespace
 
 void run_time_marching(const Scenario& sc, const SimulateSettings& p, const Parameters& keys, const fs::path& out,
-                       Stage stage) {
+                       Stage stage, SimulateResult* result) {
   auto key = [&](const std::string& name) {
     const auto& loc = keys.location(name);
     return (loc.file.empty() ? sc.file.string() : loc.to_string()) + ": simulate." + name;
@@ -216,14 +217,12 @@ void run_time_marching(const Scenario& sc, const SimulateSettings& p, const Para
   if (coupled) summary["wake_step_s"] = wake_step;
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](const std::string& status) {
-    write_csv(out / "timeseries.csv", cols, rows);
     summary["status"] = status;
     summary["final_time_s"] = t;
     summary["steps"] = steps;
     summary["elements"] = marched ? marched->elements().size() : 0;
     summary["max_constraint_drift_m"] = max_drift;
-    summary["cpu_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+    write_simulate_results(out, "timeseries.csv", {cols, rows}, summary, t0, result);
   };
   try {
     if (!coupled) {

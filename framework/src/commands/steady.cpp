@@ -85,7 +85,7 @@ std::shared_ptr<SteadyWakeModel> model(const Scenario& sc, const std::string& ya
 
 ParameterSpec steady_spec() { return binding().spec(); }
 
-void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stage, SteadyTable* table) {
+void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stage, NumberTable* table) {
   const auto& section = sc.root.get_component("steady");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'steady:' section");
   const SteadySettings p = binding().read(*section.parameters);  // its rules ran in the loader

@@ -338,6 +338,7 @@ void PeriodicOcp::build_wake() {
     const WingInfo& w = L.wings[i];
     SheddingInput<double> probe{{0, 0, 0}, {50, 0, 0}, {0, 0, 1}, 1.0, w.span, w.aspect_ratio, w.span_efficiency};
     widths[i] = wake_->shed(probe).width;
+    element_width_.push_back(widths[i]);
     auto shed = std::make_shared<SheddingBlock>(model_, wake_, conv_, ns, i, inv_m, s_.induction_in_shedding);
     const char* names[kElementSize] = {"p.x", "p.y", "p.z", "strength", "n.x", "n.y", "n.z",
                                        "c.x", "c.y", "c.z", "D.x",      "D.y", "D.z"};
@@ -573,6 +574,13 @@ OcpTrajectory PeriodicOcp::trajectory(std::span<const double> x) const {
       model_->outputs(na.a, o);
       t.outputs.push_back(o);
     }
+  for (const auto& wing : EL_) {
+    t.elements.emplace_back();
+    for (const auto& e : wing) t.elements.back().push_back(get(e));
+  }
+  if (!EL_.empty())
+    for (double s : shed_time_) t.shed_time.push_back(s * t.period);
+  t.element_width = element_width_;
   return t;
 }
 

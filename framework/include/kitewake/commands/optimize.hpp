@@ -59,7 +59,8 @@ struct OptimizeResult {
   OcpTrajectory trajectory;  // every collocation node of the final iterate
   std::vector<std::string> state_names, control_names, algebraic_names, parameter_names, output_names;
   std::vector<std::string> variable_names;  // solution.json's: every NLP variable
-  std::vector<double> solution;             // SI, in that order (a warm start)
+  std::vector<double> solution;             // SI, in that order
+  std::string solution_json;                // solution.json's text, with the multipliers (a warm start)
 };
 
 // What a caller in code hands a run: where to put what it computed (also
@@ -70,6 +71,9 @@ struct OptimizeResult {
 struct OptimizeHooks {
   OptimizeResult* result = nullptr;
   std::function<bool(const std::string& step, const IterationInfo& info)> on_iteration;
+  // A solution.json's text to start from instead of optimize.warm_start's
+  // file (the same rules: by variable name, multipliers when whole).
+  std::string warm_start_solution;
 };
 
 // Stage::check returns once the settings are read, the components created,

@@ -19,11 +19,23 @@
 // points away from, e.g. the dual kite's junction node).
 
 #include <filesystem>
+#include <string>
 
 #include "kitewake/commands/stage.hpp"
 #include "kitewake/config/scenario.hpp"
+#include "kitewake/io/csv.hpp"
 
 namespace kitewake {
+
+// What a run computed, for callers in code (the Python module): the mode's
+// table as written to its CSV file and summary.json's text; filled also when
+// a time-marching run fails part way (its rows up to then).
+struct SimulateResult {
+  std::string mode;
+  std::string table_file;  // "timeseries.csv", "field.csv" or "buildup.csv"
+  NumberTable table;
+  std::string summary_json;
+};
 
 KITEWAKE_API ParameterSpec simulate_spec();
 // The components a mode needs (wake and convection for the orbit's modes),
@@ -33,6 +45,6 @@ KITEWAKE_API void simulate_scenario_rules(ParameterSpec& scenario);
 // Stage::check returns once the mode's keys are checked, the components
 // created and the orbit (or the initial state and controls) read.
 KITEWAKE_API void run_simulate(const Scenario& scenario, const std::filesystem::path& out_dir,
-                               Stage stage = Stage::run);
+                               Stage stage = Stage::run, SimulateResult* result = nullptr);
 
 }  // namespace kitewake

@@ -13,21 +13,16 @@
 
 #include "kitewake/commands/stage.hpp"
 #include "kitewake/config/scenario.hpp"
+#include "kitewake/io/csv.hpp"
 
 namespace kitewake {
 
 KITEWAKE_API ParameterSpec steady_spec();
 
-// steady.csv's table, for callers in code (the Python module).
-struct SteadyTable {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;  // one per C_L
-};
-
 // Stage::check returns once the lift coefficients and the models are built.
-// `table`, if given, receives steady.csv's rows (those computed before a
+// `table`, if given, receives steady.csv's rows (one per C_L) (those computed before a
 // failure too).
 KITEWAKE_API void run_steady(const Scenario& scenario, const std::filesystem::path& out_dir,
-                             Stage stage = Stage::run, SteadyTable* table = nullptr);
+                             Stage stage = Stage::run, NumberTable* table = nullptr);
 
 }  // namespace kitewake

@@ -40,4 +40,11 @@ class KITEWAKE_API CsvTable {
 KITEWAKE_API void write_csv(const std::filesystem::path& file, const std::vector<std::string>& columns,
                             const std::vector<std::vector<double>>& rows);
 
+// A command's table of numbers as it writes it to a CSV file, for callers in
+// code (the Python module): the header and the rows.
+struct NumberTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+
 }  // namespace kitewake

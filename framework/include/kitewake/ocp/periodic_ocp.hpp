@@ -98,6 +98,14 @@ struct OcpTrajectory {
   std::vector<double> x0;  // the state at t = 0
   // The piecewise-constant controls: u of interval k on [k, k + 1) T / N.
   std::vector<std::vector<double>> interval_controls;
+  // An element wake's lifted elements (empty otherwise), [wing][shedding
+  // point][13]: position at shedding (3), strength Gamma |u_a| dtau, normal
+  // (3), chord (3), convection displacement over one period (3) (Eq. 20-33;
+  // an element of age a periods sits at position + a displacement); their
+  // shedding times in s and each wing's element width in m.
+  std::vector<std::vector<std::vector<double>>> elements;
+  std::vector<double> shed_time;
+  std::vector<double> element_width;
 };
 
 class KITEWAKE_API PeriodicOcp {
@@ -174,6 +182,7 @@ class KITEWAKE_API PeriodicOcp {
   std::vector<std::vector<int>> XS_, ZS_, WS_;
   std::vector<std::vector<std::vector<int>>> EL_;  // [wing][s][13]
   std::vector<double> shed_time_;                  // sigma_s in units of T
+  std::vector<double> element_width_;              // per wing
   std::vector<std::pair<int, int>> lift_interp_;   // (variable, row): row = var - f(others)
   std::vector<std::pair<int, int>> lift_element_, lift_w_;
   // steady wake: the loop averages, then the quantities computed from them

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "kitewake/core/dense_jacobian.hpp"
 #include "kitewake/core/scalar.hpp"
 
 namespace kitewake::testing {
@@ -61,26 +62,6 @@ std::vector<double> eval_double(const F& f, const std::vector<double>& x) {
   return f.template operator()<double>(std::span<const double>(x));
 }
 
-// Jacobian columns [c0, c0 + kDualDirections) by Dual1; rows = outputs.
-template <class F>
-std::vector<std::vector<double>> dual1_columns(const F& f, const std::vector<double>& x, int c0,
-                                               std::vector<double>* values = nullptr) {
-  const int n = static_cast<int>(x.size());
-  std::vector<Dual1> xd(n);
-  for (int i = 0; i < n; ++i) {
-    xd[i] = Dual1(x[i]);
-    if (i >= c0 && i < c0 + kDualDirections) xd[i].d[i - c0] = 1.0;
-  }
-  const std::vector<Dual1> y = f.template operator()<Dual1>(std::span<const Dual1>(xd));
-  std::vector<std::vector<double>> cols(y.size());
-  if (values) values->resize(y.size());
-  for (std::size_t r = 0; r < y.size(); ++r) {
-    if (values) (*values)[r] = y[r].v;
-    for (int j = c0; j < std::min(n, c0 + kDualDirections); ++j) cols[r].push_back(y[r].d[j - c0]);
-  }
-  return cols;
-}
-
 }  // namespace detail
 
 template <class F>
@@ -102,7 +83,7 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
   std::vector<std::vector<double>> J(m, std::vector<double>(n));
   for (int c0 = 0; c0 < n; c0 += kDualDirections) {
     std::vector<double> v;
-    auto cols = detail::dual1_columns(f, x, c0, &v);
+    auto cols = jacobian_columns(f, std::span<const double>(x), c0, &v);
     if (cols.size() != m) {
       fail("Dual1 evaluation returns a different number of outputs than double");
       return rep;
@@ -169,7 +150,8 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
         std::vector<double> xp = x, xm = x;
         xp[i] += h;
         xm[i] -= h;
-        const auto gp = detail::dual1_columns(f, xp, B0), gm = detail::dual1_columns(f, xm, B0);
+        const auto gp = jacobian_columns(f, std::span<const double>(xp), B0),
+                   gm = jacobian_columns(f, std::span<const double>(xm), B0);
         for (std::size_t r = 0; r < m; ++r) {
           if (a == 0 && b == 0 && detail::rel_err(y2[r].v.v, y[r], std::max(1.0, std::abs(y[r]))) > opt.value_rtol)
             fail("output " + std::to_string(r) + ": Dual2 value differs from double");
