@@ -1,7 +1,8 @@
 # `import kitewake`: the framework from Python (pybind11, NumPy arrays out).
 # Built into build/python (PYTHONPATH=build/python), installed into the
 # prefix's Python path by `cmake --install`.
-pybind11_add_module(kitewake_python kitewake_module.cpp)
+pybind11_add_module(kitewake_python module.cpp module_support.cpp errors.cpp scenarios.cpp commands.cpp
+  element_wake.cpp dynamics.cpp)
 set_target_properties(kitewake_python PROPERTIES OUTPUT_NAME kitewake
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python
   # The framework library next to the module's install, and in the build tree.
