@@ -75,6 +75,8 @@ cli_test(check_names_the_library_a_plugin_failed_in 2
   ${_kw} --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/string_abi_mismatch check ${_cfg}/needs_bad_plugin.yaml)
 cli_test(check_ipopt_rejects_option 2 "option 'mu_inti' = 0.01 is rejected by Ipopt"
   ${_kw} check ${_cfg}/ipopt_bad_option.yaml)
+cli_test(check_ipopt_refuses_a_missing_hsl 2 "linear_solver: ma57 needs libhsl.so, which cannot be loaded"
+  ${_kw} check ${_cfg}/ipopt_hsl_missing.yaml)
 cli_test(conformance_kit_fails_on_wrong_derivatives 1 "FAILED.*wake/wrong_derivative.element_velocity_scalar_types_and_derivatives"
   $<TARGET_FILE:kitewake-conformance> --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/wrong_derivative
   --only-plugin-path --gtest_brief=1)

@@ -105,7 +105,23 @@ ParameterSpec IpoptBackend::parameters() {
                 "iteration from the complementarity; on paper B's OCPs it needs about half the iterations of "
                 "`monotone` (Fiacco-McCormick, Ipopt's own default): NI 98 against 217, the hybrid reference 321 "
                 "against 554 (docs/performance.md).");
-  s.string("linear_solver", "mumps", "Sparse linear solver (Debian's Ipopt has MUMPS only).");
+  s.enumeration("linear_solver", {"mumps", "ma27", "ma57", "ma77", "ma86", "ma97", "pardiso"}, "mumps",
+                "Sparse symmetric indefinite solver of the KKT systems. MUMPS is the one Debian ships. The HSL "
+                "solvers (ma27, ma57, ...; free for academic use, not redistributable) and Pardiso are loaded by "
+                "Ipopt at run time from libhsl.so or libpardiso.so on the library path (HSL's `coinhsl` build, "
+                "installed under that name); kitewake refuses them when the library cannot be loaded.");
+  s.integer("mumps_permuting_scaling", 0,
+            "MUMPS' permutation and scaling before the ordering (ICNTL(6), Ipopt 'mumps_permuting_scaling'; "
+            "Ipopt's default 7 chooses one). 0, none: the hybrid reference's wake KKT factorizes in about half "
+            "the time per iteration (0.30 against 0.56 s), NI and case A unchanged (docs/performance.md).")
+      .at_least(0)
+      .at_most(7);
+  s.integer("mumps_scaling", 0,
+            "MUMPS' scaling of the KKT matrix at each factorization (ICNTL(8), Ipopt 'mumps_scaling'; Ipopt's "
+            "default 77 chooses one). 0, none: the NLP's variables and rows are scaled already, and MUMPS' scaling "
+            "cost time without saving pivots on paper B's OCPs.")
+      .at_least(-2)
+      .at_most(77);
   s.integer("blas_threads", 1,
             "Threads of the (Open)BLAS under MUMPS. 1 makes results independent of the machine's core count: a "
             "threaded BLAS sums in another order, and on the non-convex wake problems that can change the local "
@@ -116,6 +132,29 @@ ParameterSpec IpoptBackend::parameters() {
   return s;
 }
 
+namespace {
+
+// Ipopt loads the HSL solvers and Pardiso with dlopen when a solve starts
+// and fails there with a bare message; asked for one, check it loads now.
+void require_loadable_solver(const std::string& solver) {
+  const char* library = solver == "pardiso" ? "libpardiso.so" : "libhsl.so";
+  void* h = ::dlopen(library, RTLD_NOW | RTLD_LOCAL);
+  if (h) {
+    ::dlclose(h);
+    return;
+  }
+  const char* why = ::dlerror();
+  throw InputError(fmt::format(
+      "linear_solver: {} needs {}, which cannot be loaded ({}). {} Debian's Ipopt ships MUMPS only: "
+      "linear_solver: mumps (the default).",
+      solver, library, why ? why : "not found",
+      solver == "pardiso" ? "Install Pardiso's library under that name on the library path."
+                          : "HSL's solvers (free for academic use) come from https://www.hsl.rl.ac.uk/ipopt/: build "
+                            "coinhsl and install libcoinhsl.so as libhsl.so on the library path."));
+}
+
+}  // namespace
+
 IpoptBackend::IpoptBackend(const Parameters& p)
     : exact_hessian_(p.get_string("hessian") == "exact"), blas_threads_(static_cast<int>(p.get_int("blas_threads"))) {
   options_ = {{"tol", p.get_real("tol")},
@@ -124,6 +163,13 @@ IpoptBackend::IpoptBackend(const Parameters& p)
               {"linear_solver", p.get_string("linear_solver")},
               {"mu_strategy", p.get_string("mu_strategy")},
               {"sb", std::string("yes")}};  // no banner
+  const std::string solver = p.get_string("linear_solver");
+  if (solver == "mumps") {
+    options_.emplace_back("mumps_permuting_scaling", p.get_int("mumps_permuting_scaling"));
+    options_.emplace_back("mumps_scaling", p.get_int("mumps_scaling"));
+  } else {
+    require_loadable_solver(solver);
+  }
   for (const auto& [name, value] : p.get_options("options")) {
     const bool named = std::any_of(options_.begin(), options_.end(), [&](auto& o) { return o.first == name; });
     if (named && name != "sb")

@@ -201,14 +201,15 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
       f.series.push_back(s);
     }
     f.title += " (seen from downwind)";
-    write_plot_png(out / "orbit.png", f);
+    std::vector<PlotJob> plots{{out / "orbit.png", f}};
     if (!w1x.empty()) {
       PlotFigure g;
       g.title = "Induced velocity at wing 1 (x), over one loop";
       g.xlabel = "t [s]", g.ylabel = "w_x [m/s]";
       g.series.push_back(PlotSeries{"wing 1", loop_t, w1x, "line"});
-      write_plot_png(out / "induced_velocity.png", g);
+      plots.push_back({out / "induced_velocity.png", g});
     }
+    write_plot_pngs(plots);
   } catch (const RunError& e) {
     fmt::print(stderr, "warning: {}\n", e.what());
   }

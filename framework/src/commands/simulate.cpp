@@ -312,8 +312,7 @@ void write_periodic_orbit(const OrbitRun& run, nlohmann::json& summary) {
     iv.panels.push_back(a);
     ld.panels.push_back(f);
   }
-  write_plot_png(out / "induced_velocity.png", iv);
-  write_plot_png(out / "loads.png", ld);
+  write_plot_pngs({{out / "induced_velocity.png", iv}, {out / "loads.png", ld}});
 }
 
 }  // namespace

@@ -16,13 +16,14 @@ extern char** environ;
 namespace kitewake {
 
 namespace {
-// Reads the figure from argv[1] and saves the PNG to argv[2].
+// Reads a list of jobs {"figure": ..., "png": path} from argv[1] and saves
+// each PNG: one interpreter for all of a run's figures (starting one and
+// importing Matplotlib takes about 0.5 s).
 constexpr const char* kScript = R"PY(
 import json, sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-fig = json.load(open(sys.argv[1]))
 styles = {"line": dict(linestyle="-"), "dashed": dict(linestyle="--"), "dotted": dict(linestyle=":"),
           "markers": dict(linestyle="none", marker="s", markersize=7, markerfacecolor="none", markeredgewidth=1.5)}
 def draw(ax, series):
@@ -30,35 +31,37 @@ def draw(ax, series):
         ax.plot(s["x"], s["y"], label=s["label"], **styles.get(s["style"], {}))
     ax.grid(True, alpha=0.3)
     if series: ax.legend(fontsize=8)
-if fig["images"]:
-    n = len(fig["images"])
-    f, axes = plt.subplots(1, n, figsize=(5.5 * n, 4.6), squeeze=False)
-    for ax, im in zip(axes[0], fig["images"]):
-        import numpy as np
-        v = np.array(im["values"]).reshape(im["nv"], im["nu"])
-        # Symmetric colour limits at the 98th percentile: points next to a
-        # vortex filament would otherwise wash out the rest of the map.
-        lim = float(np.percentile(np.abs(v), 98)) or 1.0
-        h = ax.imshow(v, origin="lower", extent=[im["u0"], im["u1"], im["v0"], im["v1"]], cmap="RdBu_r",
-                      aspect="equal", vmin=-lim, vmax=lim, interpolation="bilinear")
-        f.colorbar(h, ax=ax, label=im["label"]); ax.set_xlabel(fig["xlabel"]); ax.set_ylabel(fig["ylabel"])
-        ax.set_title(im["label"])
-    f.suptitle(fig["title"])
-elif fig["panels"]:
-    n = len(fig["panels"])
-    f, axes = plt.subplots(n, 1, figsize=(8, 2.6 * n), sharex=True, squeeze=False)
-    for ax, p in zip(axes[:, 0], fig["panels"]):
-        draw(ax, p["series"]); ax.set_ylabel(p["ylabel"])
-    axes[-1, 0].set_xlabel(fig["xlabel"]); axes[0, 0].set_title(fig["title"])
-else:
-    f, ax = plt.subplots(figsize=(7, 4.8))
-    draw(ax, fig["series"])
-    ax.set_title(fig["title"]); ax.set_xlabel(fig["xlabel"]); ax.set_ylabel(fig["ylabel"])
-f.tight_layout(); f.savefig(sys.argv[2], dpi=120, format="png")
+def plot(fig, png):
+    if fig["images"]:
+        n = len(fig["images"])
+        f, axes = plt.subplots(1, n, figsize=(5.5 * n, 4.6), squeeze=False)
+        for ax, im in zip(axes[0], fig["images"]):
+            import numpy as np
+            v = np.array(im["values"]).reshape(im["nv"], im["nu"])
+            # Symmetric colour limits at the 98th percentile: points next to a
+            # vortex filament would otherwise wash out the rest of the map.
+            lim = float(np.percentile(np.abs(v), 98)) or 1.0
+            h = ax.imshow(v, origin="lower", extent=[im["u0"], im["u1"], im["v0"], im["v1"]], cmap="RdBu_r",
+                          aspect="equal", vmin=-lim, vmax=lim, interpolation="bilinear")
+            f.colorbar(h, ax=ax, label=im["label"]); ax.set_xlabel(fig["xlabel"]); ax.set_ylabel(fig["ylabel"])
+            ax.set_title(im["label"])
+        f.suptitle(fig["title"])
+    elif fig["panels"]:
+        n = len(fig["panels"])
+        f, axes = plt.subplots(n, 1, figsize=(8, 2.6 * n), sharex=True, squeeze=False)
+        for ax, p in zip(axes[:, 0], fig["panels"]):
+            draw(ax, p["series"]); ax.set_ylabel(p["ylabel"])
+        axes[-1, 0].set_xlabel(fig["xlabel"]); axes[0, 0].set_title(fig["title"])
+    else:
+        f, ax = plt.subplots(figsize=(7, 4.8))
+        draw(ax, fig["series"])
+        ax.set_title(fig["title"], fontsize=10); ax.set_xlabel(fig["xlabel"]); ax.set_ylabel(fig["ylabel"])
+    f.tight_layout(); f.savefig(png, dpi=120, format="png"); plt.close(f)
+for job in json.load(open(sys.argv[1])):
+    plot(job["figure"], job["png"])
 )PY";
-}  // namespace
 
-void write_plot_png(const std::filesystem::path& file, const PlotFigure& figure) {
+nlohmann::json figure_json(const PlotFigure& figure) {
   nlohmann::json j;
   j["title"] = figure.title;
   j["xlabel"] = figure.xlabel;
@@ -75,29 +78,50 @@ void write_plot_png(const std::filesystem::path& file, const PlotFigure& figure)
   for (const auto& im : figure.images)
     j["images"].push_back({{"nu", im.nu}, {"nv", im.nv}, {"values", im.values}, {"u0", im.u0}, {"u1", im.u1},
                            {"v0", im.v0}, {"v1", im.v1}, {"label", im.label}});
+  return j;
+}
+
+// ".NAME.PID.TAG" beside `file`: private to this process and call.
+std::filesystem::path hidden_beside(const std::filesystem::path& file, const std::string& tag) {
   const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : ".";
-  std::filesystem::create_directories(dir);
-  const std::string stem = fmt::format(".{}.{}", file.filename().string(), ::getpid());
-  const std::filesystem::path json_file = dir / (stem + ".json"), png_tmp = dir / (stem + ".png");
-  std::ofstream(json_file) << j.dump();
-  const std::string json_s = json_file.string(), png_s = png_tmp.string();
+  return dir / fmt::format(".{}.{}.{}", file.filename().string(), ::getpid(), tag);
+}
+
+}  // namespace
+
+void write_plot_pngs(const std::vector<PlotJob>& jobs) {
+  if (jobs.empty()) return;
+  nlohmann::json list = nlohmann::json::array();
+  std::vector<std::filesystem::path> tmp;
+  for (const auto& job : jobs) {
+    std::filesystem::create_directories(job.file.has_parent_path() ? job.file.parent_path() : ".");
+    tmp.push_back(hidden_beside(job.file, "png"));
+    list.push_back({{"figure", figure_json(job.figure)}, {"png", tmp.back().string()}});
+  }
+  const std::filesystem::path json_file = hidden_beside(jobs.front().file, "json");
+  std::ofstream(json_file) << list.dump();
+  const std::string json_s = json_file.string();
   // Debian's interpreter first: python3-matplotlib is installed for it, and
   // another python3 earlier on PATH (pyenv, venv) may lack matplotlib.
   const char* python = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
   char* argv[] = {const_cast<char*>(python), const_cast<char*>("-c"), const_cast<char*>(kScript),
-                  const_cast<char*>(json_s.c_str()), const_cast<char*>(png_s.c_str()), nullptr};
+                  const_cast<char*>(json_s.c_str()), nullptr};
   pid_t pid = 0;
   int status = -1;
   const int rc = posix_spawnp(&pid, python, nullptr, nullptr, argv, environ);
   if (rc == 0) waitpid(pid, &status, 0);
   std::remove(json_s.c_str());
   if (rc != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::remove(png_s.c_str());
+    std::string names;
+    for (const auto& t : tmp) std::remove(t.c_str());
+    for (const auto& job : jobs) names += (names.empty() ? "" : ", ") + job.file.string();
     throw RunError(fmt::format("{}: the plot could not be drawn (python3 with matplotlib {}); the CSV results are "
                                "written. Run ./install-deps.sh to install python3-matplotlib",
-                               file.string(), rc != 0 ? "not found" : "failed"));
+                               names, rc != 0 ? "not found" : "failed"));
   }
-  std::filesystem::rename(png_tmp, file);
+  for (std::size_t k = 0; k < jobs.size(); ++k) std::filesystem::rename(tmp[k], jobs[k].file);
 }
+
+void write_plot_png(const std::filesystem::path& file, const PlotFigure& figure) { write_plot_pngs({{file, figure}}); }
 
 }  // namespace kitewake

@@ -2,7 +2,7 @@
 // PNG plots of line and marker series, drawn by Matplotlib (python3, from
 // Debian's python3-matplotlib, installed by install-deps.sh) from a JSON
 // description, and written atomically. A plot that cannot be drawn is a
-// RunError naming the file; callers write their CSV results first.
+// RunError naming the files; callers write their CSV results first.
 
 #include <filesystem>
 #include <string>
@@ -39,5 +39,13 @@ struct PlotFigure {
 };
 
 KITEWAKE_API void write_plot_png(const std::filesystem::path& file, const PlotFigure& figure);
+
+// Several figures drawn by one interpreter (a run's figures together: each
+// interpreter costs about 0.5 s to start with Matplotlib); all or none.
+struct PlotJob {
+  std::filesystem::path file;
+  PlotFigure figure;
+};
+KITEWAKE_API void write_plot_pngs(const std::vector<PlotJob>& jobs);
 
 }  // namespace kitewake
