@@ -19,17 +19,11 @@ std::string fmt_arg(const std::string& call, const char* arg) { return call + ":
 // A kite model made from its plugin and settings, for testing it in
 // isolation: the DAE's residual, path constraints and outputs at given
 // arguments, and their exact Jacobians.
-struct PyDynamics {
-  std::shared_ptr<Scenario> scenario;  // keeps the plugin library loaded
-  std::shared_ptr<const KiteDynamics> model;
-};
+using PyDynamics = PyComponent<KiteDynamics>;
 
 PyDynamics dynamics(const py::dict& settings, const std::vector<fs::path>& plugin_path) {
-  py::dict root;
-  root["dynamics"] = settings;
-  const PyScenario s = from_dict(root, fs::path(), "<dynamics>.yaml", plugin_path);
-  return {s.scenario, s.scenario->registry->create_as<KiteDynamics>(s.scenario->root.get_component("dynamics"),
-                                                                     ComponentKind::dynamics, "kite dynamics")};
+  return component_from_dict<KiteDynamics>(settings, "dynamics", ComponentKind::dynamics, "kite dynamics",
+                                           plugin_path);
 }
 
 enum class DaeOutput { residual, path_constraints, outputs };

@@ -13,18 +13,10 @@ namespace {
 
 // An element wake made from its plugin and settings, for testing it in
 // isolation: one element's velocity per unit wake length at points.
-struct PyElementWake {
-  std::shared_ptr<Scenario> scenario;  // keeps the plugin library loaded
-  std::shared_ptr<const ElementWakeModel> model;
-};
+using PyElementWake = PyComponent<ElementWakeModel>;
 
 PyElementWake element_wake(const py::dict& settings, const std::vector<fs::path>& plugin_path) {
-  py::dict root;
-  root["wake"] = settings;
-  const PyScenario s = from_dict(root, fs::path(), "<wake>.yaml", plugin_path);
-  auto model = s.scenario->registry->create_as<ElementWakeModel>(s.scenario->root.get_component("wake"),
-                                                                 ComponentKind::wake, "element wake");
-  return {s.scenario, model};
+  return component_from_dict<ElementWakeModel>(settings, "wake", ComponentKind::wake, "element wake", plugin_path);
 }
 
 AgeUnit age_unit(const std::string& u) {

@@ -14,6 +14,7 @@
 
 #include "kitewake/config/scenario.hpp"
 #include "kitewake/io/csv.hpp"
+#include "kitewake/plugin/registry.hpp"
 
 namespace kitewake::python {
 
@@ -30,6 +31,24 @@ struct PyScenario {
 // standing at base_dir/name (scenarios.cpp; also makes single components).
 PyScenario from_dict(const py::dict& d, const fs::path& base_dir, const std::string& name,
                      const std::vector<fs::path>& plugin_path);
+
+// One component alone, made from its settings as a scenario's `key:`
+// section would be (the same validation and errors); the scenario keeps
+// the plugin library loaded while Python holds the component.
+template <class T>
+struct PyComponent {
+  std::shared_ptr<Scenario> scenario;
+  std::shared_ptr<const T> model;
+};
+
+template <class T>
+PyComponent<T> component_from_dict(const py::dict& settings, const std::string& key, ComponentKind kind,
+                                   const char* what, const std::vector<fs::path>& plugin_path) {
+  py::dict root;
+  root[py::str(key)] = settings;
+  const PyScenario s = from_dict(root, fs::path(), "<" + key + ">.yaml", plugin_path);
+  return {s.scenario, s.scenario->registry->create_as<T>(s.scenario->root.get_component(key), kind, what)};
+}
 
 // Rows of equal length into a (rows, columns) float64 array.
 py::array_t<double> matrix(const std::vector<std::vector<double>>& rows);
