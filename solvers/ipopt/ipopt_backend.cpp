@@ -110,16 +110,17 @@ ParameterSpec IpoptBackend::parameters() {
                 "solvers (ma27, ma57, ...; free for academic use, not redistributable) and Pardiso are loaded by "
                 "Ipopt at run time from libhsl.so or libpardiso.so on the library path (HSL's `coinhsl` build, "
                 "installed under that name); kitewake refuses them when the library cannot be loaded.");
-  s.integer("mumps_permuting_scaling", 0,
-            "MUMPS' permutation and scaling before the ordering (ICNTL(6), Ipopt 'mumps_permuting_scaling'; "
-            "Ipopt's default 7 chooses one). 0, none: the hybrid reference's wake KKT factorizes in about half "
-            "the time per iteration (0.30 against 0.56 s), NI and case A unchanged (docs/performance.md).")
+  s.integer("mumps_permuting_scaling", 7,
+            "MUMPS' permutation and scaling before the ordering (ICNTL(6), Ipopt 'mumps_permuting_scaling'). "
+            "7, MUMPS' automatic choice, as Ipopt: without it (0) the reference's wake KKT factorized 1.8x slower "
+            "(docs/performance.md).")
       .at_least(0)
       .at_most(7);
   s.integer("mumps_scaling", 0,
             "MUMPS' scaling of the KKT matrix at each factorization (ICNTL(8), Ipopt 'mumps_scaling'; Ipopt's "
-            "default 77 chooses one). 0, none: the NLP's variables and rows are scaled already, and MUMPS' scaling "
-            "cost time without saving pivots on paper B's OCPs.")
+            "default 77 chooses one). 0, none: the NLP's variables and rows are scaled already, and on paper B's "
+            "OCPs MUMPS' scaling made Ipopt's inertia corrections factorize 1.2-1.8x as often (whole runs 1.2-2.2x "
+            "faster without it; docs/performance.md).")
       .at_least(-2)
       .at_most(77);
   s.integer("blas_threads", 1,
