@@ -21,7 +21,8 @@ endfunction()
 kitewake_test(unit_tests unit/dual_test.cpp unit/parameter_spec_test.cpp unit/yaml_config_test.cpp
   unit/vortex_kernels_test.cpp unit/numerics_test.cpp unit/trevisi_test.cpp unit/radau_iia_tableau_test.cpp)
 # The commands' private pieces, tested beside the public ones.
-kitewake_test(command_unit_tests unit/run_summary_test.cpp unit/sweep_plan_test.cpp unit/homotopy_schedule_test.cpp)
+kitewake_test(command_unit_tests unit/run_summary_test.cpp unit/sweep_plan_test.cpp unit/homotopy_schedule_test.cpp
+  unit/plot_test.cpp)
 target_include_directories(command_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/framework/src)
 target_link_libraries(command_unit_tests PRIVATE nlohmann_json::nlohmann_json)
 # One binary per subject: the loader's refusals, the shipped plugins' physics,

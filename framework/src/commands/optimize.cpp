@@ -240,7 +240,7 @@ OptimizeProblem plan_problem(const Scenario& sc, const ComponentConfig& section,
 class HomotopyRun {
  public:
   HomotopyRun(const Scenario& sc, OptimizeProblem& pr, fs::path out, const OptimizeHooks& hooks)
-      : sc_(sc), pr_(pr), out_(std::move(out)), hooks_(hooks), x_(pr.ni->initial()) {
+      : sc_(sc), pr_(pr), out_(std::move(out)), hooks_(hooks), plots_(out_), x_(pr.ni->initial()) {
     for (const auto& u : pr.model->layout().controls) has_fictitious_ = has_fictitious_ || u.homotopy;
   }
 
@@ -271,7 +271,7 @@ class HomotopyRun {
   // The outputs of an iterate (solved or the last of a failed step), and the
   // caller's result from the same iterate.
   void write(const PeriodicOcp& ocp, const std::vector<double>& x, const std::string& status) const {
-    write_outputs(out_, ocp, x, steps_, elapsed(), status, warm_report_);
+    write_outputs(out_, ocp, x, steps_, elapsed(), status, warm_report_, &plots_);
     if (!hooks_.result) return;
     const DaeLayout& L = ocp.model().layout();
     auto names = [](const std::vector<VariableInfo>& v) {
@@ -298,6 +298,7 @@ class HomotopyRun {
   OptimizeProblem& pr_;
   fs::path out_;
   const OptimizeHooks& hooks_;
+  mutable PlotProcess plots_;  // started now, draws the figures at the end
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
   std::vector<double> x_;
   std::vector<StepReport> steps_;

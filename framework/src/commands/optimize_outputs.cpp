@@ -139,7 +139,7 @@ void write_summary_json(const fs::path& out, const PeriodicOcp& ocp, const std::
 
 // orbit.csv (simulate's trajectory format, from the layout's roles), orbit.png
 // and induced_velocity.png (paper B Fig. 10 and 12).
-void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
+void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x, PlotProcess* plots,
                        const OcpTrajectory& t) {
   const DaeLayout& L = ocp.model().layout();
   // orbit.csv in simulate's format over the full loop (role reversal: the
@@ -201,15 +201,15 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
       f.series.push_back(s);
     }
     f.title += " (seen from downwind)";
-    std::vector<PlotJob> plots{{out / "orbit.png", f}};
+    std::vector<PlotJob> figures{{out / "orbit.png", f}};
     if (!w1x.empty()) {
       PlotFigure g;
       g.title = "Induced velocity at wing 1 (x), over one loop";
       g.xlabel = "t [s]", g.ylabel = "w_x [m/s]";
       g.series.push_back(PlotSeries{"wing 1", loop_t, w1x, "line"});
-      plots.push_back({out / "induced_velocity.png", g});
+      figures.push_back({out / "induced_velocity.png", g});
     }
-    write_plot_pngs(plots);
+    write_plot_pngs(figures, plots);
   } catch (const RunError& e) {
     fmt::print(stderr, "warning: {}\n", e.what());
   }
@@ -219,12 +219,12 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
 
 void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
                    const std::vector<StepReport>& steps, double wall_s, const std::string& status,
-                   const std::optional<RunWarmStart>& warm_start) {
+                   const std::optional<RunWarmStart>& warm_start, PlotProcess* plots) {
   const OcpTrajectory t = ocp.trajectory(x);
   write_trajectory_csv(out, ocp.model().layout(), t);
   write_solution_json(out, ocp, x, steps);
   write_summary_json(out, ocp, x, t, steps, wall_s, status, warm_start);
-  write_orbit_files(out, ocp, x, t);
+  write_orbit_files(out, ocp, x, plots, t);
 }
 
 }  // namespace kitewake

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "kitewake/io/plot.hpp"
 #include "kitewake/ocp/periodic_ocp.hpp"
 #include "run_summary.hpp"
 
@@ -24,9 +25,9 @@ struct StepReport {
 };
 
 // Every output file of a run from the iterate x on `ocp` (the NLP of the
-// last step).
+// last step); the figures by `plots` when it is given and unused.
 void write_outputs(const std::filesystem::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
                    const std::vector<StepReport>& steps, double wall_s, const std::string& status,
-                   const std::optional<RunWarmStart>& warm_start);
+                   const std::optional<RunWarmStart>& warm_start, PlotProcess* plots = nullptr);
 
 }  // namespace kitewake

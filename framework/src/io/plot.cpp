@@ -1,10 +1,13 @@
 #include "kitewake/io/plot.hpp"
 
 #include <fmt/format.h>
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -16,9 +19,11 @@ extern char** environ;
 namespace kitewake {
 
 namespace {
-// Reads a list of jobs {"figure": ..., "png": path} from argv[1] and saves
-// each PNG: one interpreter for all of a run's figures (starting one and
-// importing Matplotlib takes about 0.5 s).
+// Imports Matplotlib, waits for the end of its standard input, then reads a
+// list of jobs {"figure": ..., "png": path} from the file argv[1] (none
+// there: nothing to draw) and saves each PNG. One interpreter for all of a
+// run's figures, started ahead of them: starting python3 and importing
+// Matplotlib takes about 0.5 s, which then overlaps with the computation.
 constexpr const char* kScript = R"PY(
 import json, sys
 import matplotlib
@@ -57,8 +62,11 @@ def plot(fig, png):
         draw(ax, fig["series"])
         ax.set_title(fig["title"], fontsize=10); ax.set_xlabel(fig["xlabel"]); ax.set_ylabel(fig["ylabel"])
     f.tight_layout(); f.savefig(png, dpi=120, format="png"); plt.close(f)
-for job in json.load(open(sys.argv[1])):
-    plot(job["figure"], job["png"])
+sys.stdin.read()
+import os
+if os.path.exists(sys.argv[1]):
+    for job in json.load(open(sys.argv[1])):
+        plot(job["figure"], job["png"])
 )PY";
 
 nlohmann::json figure_json(const PlotFigure& figure) {
@@ -89,7 +97,48 @@ std::filesystem::path hidden_beside(const std::filesystem::path& file, const std
 
 }  // namespace
 
-void write_plot_pngs(const std::vector<PlotJob>& jobs) {
+PlotProcess::PlotProcess(const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  static std::atomic<int> count{0};
+  jobs_ = dir / fmt::format(".plots.{}.{}.json", ::getpid(), count++);
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return;  // drawing will say it could not start
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], 0);  // its stdin: our pipe (CLOEXEC cleared by dup2)
+  // Debian's interpreter first: python3-matplotlib is installed for it, and
+  // another python3 earlier on PATH (pyenv, venv) may lack matplotlib.
+  const char* python = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+  const std::string jobs = jobs_.string();
+  char* argv[] = {const_cast<char*>(python), const_cast<char*>("-c"), const_cast<char*>(kScript),
+                  const_cast<char*>(jobs.c_str()), nullptr};
+  pid_t pid = -1;
+  const int rc = posix_spawnp(&pid, python, &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[0]);
+  if (rc != 0) {
+    ::close(fds[1]);
+    return;
+  }
+  pid_ = pid;
+  input_ = fds[1];  // CLOEXEC: other children (a sweep's cases) do not hold it open
+}
+
+// Closing its input lets the interpreter go on; it exits at once without a
+// job file.
+int PlotProcess::finish() {
+  if (pid_ < 0) return -1;
+  ::close(input_);
+  int status = -1;
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+PlotProcess::~PlotProcess() { finish(); }
+
+void PlotProcess::draw(const std::vector<PlotJob>& jobs) {
   if (jobs.empty()) return;
   nlohmann::json list = nlohmann::json::array();
   std::vector<std::filesystem::path> tmp;
@@ -98,28 +147,27 @@ void write_plot_pngs(const std::vector<PlotJob>& jobs) {
     tmp.push_back(hidden_beside(job.file, "png"));
     list.push_back({{"figure", figure_json(job.figure)}, {"png", tmp.back().string()}});
   }
-  const std::filesystem::path json_file = hidden_beside(jobs.front().file, "json");
-  std::ofstream(json_file) << list.dump();
-  const std::string json_s = json_file.string();
-  // Debian's interpreter first: python3-matplotlib is installed for it, and
-  // another python3 earlier on PATH (pyenv, venv) may lack matplotlib.
-  const char* python = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
-  char* argv[] = {const_cast<char*>(python), const_cast<char*>("-c"), const_cast<char*>(kScript),
-                  const_cast<char*>(json_s.c_str()), nullptr};
-  pid_t pid = 0;
-  int status = -1;
-  const int rc = posix_spawnp(&pid, python, nullptr, nullptr, argv, environ);
-  if (rc == 0) waitpid(pid, &status, 0);
-  std::remove(json_s.c_str());
-  if (rc != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  const bool started = pid_ >= 0;
+  std::ofstream(jobs_) << list.dump();
+  const int code = finish();
+  std::remove(jobs_.c_str());
+  if (code != 0) {
     std::string names;
     for (const auto& t : tmp) std::remove(t.c_str());
     for (const auto& job : jobs) names += (names.empty() ? "" : ", ") + job.file.string();
     throw RunError(fmt::format("{}: the plot could not be drawn (python3 with matplotlib {}); the CSV results are "
                                "written. Run ./install-deps.sh to install python3-matplotlib",
-                               names, rc != 0 ? "not found" : "failed"));
+                               names, started ? "failed" : "not found"));
   }
   for (std::size_t k = 0; k < jobs.size(); ++k) std::filesystem::rename(tmp[k], jobs[k].file);
+}
+
+void write_plot_pngs(const std::vector<PlotJob>& jobs, PlotProcess* started) {
+  if (jobs.empty()) return;
+  if (started && !started->used()) return started->draw(jobs);
+  const std::filesystem::path& f = jobs.front().file;
+  PlotProcess now(f.has_parent_path() ? f.parent_path() : ".");
+  now.draw(jobs);
 }
 
 void write_plot_png(const std::filesystem::path& file, const PlotFigure& figure) { write_plot_pngs({{file, figure}}); }

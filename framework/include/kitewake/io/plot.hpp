@@ -40,12 +40,33 @@ struct PlotFigure {
 
 KITEWAKE_API void write_plot_png(const std::filesystem::path& file, const PlotFigure& figure);
 
-// Several figures drawn by one interpreter (a run's figures together: each
-// interpreter costs about 0.5 s to start with Matplotlib); all or none.
 struct PlotJob {
   std::filesystem::path file;
   PlotFigure figure;
 };
-KITEWAKE_API void write_plot_pngs(const std::vector<PlotJob>& jobs);
+
+// A Matplotlib interpreter started ahead of the figures it will draw, in
+// `dir` (starting python3 and importing Matplotlib takes about 0.5 s, which
+// then overlaps with the computation). Draws once; unused, it exits when
+// destroyed.
+class KITEWAKE_API PlotProcess {
+ public:
+  explicit PlotProcess(const std::filesystem::path& dir);
+  ~PlotProcess();
+  PlotProcess(const PlotProcess&) = delete;
+  PlotProcess& operator=(const PlotProcess&) = delete;
+  // All of the figures, or none and a RunError naming them.
+  void draw(const std::vector<PlotJob>& jobs);
+  bool used() const { return pid_ < 0; }
+
+ private:
+  int finish();  // its exit code, -1 if it never ran
+  std::filesystem::path jobs_;
+  int pid_ = -1, input_ = -1;
+};
+
+// Several figures drawn by one interpreter (a run's figures together), by
+// `started` if it is given and unused, else by one started now.
+KITEWAKE_API void write_plot_pngs(const std::vector<PlotJob>& jobs, PlotProcess* started = nullptr);
 
 }  // namespace kitewake
