@@ -14,3 +14,9 @@ add_dependencies(kitewake_benchmarks dual_kite single_kite vortex_wake convectio
 # `cmake --build build --target benchmarks` builds it; tests/benchmarks/run_all.sh runs it.
 add_custom_target(benchmarks)
 add_dependencies(benchmarks kitewake_benchmarks)
+# A stand-in for MUMPS' C entry point that counts and times Ipopt's
+# analyses, factorizations and solves; whole_runs.sh preloads it.
+add_library(mumps_call_counter MODULE mumps_call_counter.cpp)
+target_link_libraries(mumps_call_counter PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(mumps_call_counter PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+add_dependencies(benchmarks mumps_call_counter)

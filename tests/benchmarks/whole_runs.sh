@@ -4,7 +4,8 @@
 # other on an otherwise idle machine, each under /usr/bin/time. Prints per
 # case: Ipopt iterations, wall time of the whole run, wall per iteration, and
 # where it went per iteration (from summary.json: Hessian, Jacobian, linear
-# solver, the rest), and the peak memory. CASES: ni, reference, case_a
+# solver, the rest), the peak memory, and with the benchmarks built, MUMPS'
+# factorizations (how many per iteration, the cost of each). CASES: ni, reference, case_a
 # (default all three). OpenBLAS's AVX2 kernels are pinned as in the test
 # suite, so that the runs take the path the documented figures take.
 set -euo pipefail
@@ -15,6 +16,8 @@ cases=("$@")
 [ ${#cases[@]} -gt 0 ] || cases=(ni reference case_a)
 src=$(cd "$(dirname "$0")/../.." && pwd)
 kw=$build/bin/kitewake
+# Built by `cmake --build build --target benchmarks`: counts MUMPS' factorizations.
+counter=$build/lib/mumps_call_counter.so
 [ -x "$kw" ] || { echo "whole_runs.sh: $kw not built" >&2; exit 1; }
 export OPENBLAS_CORETYPE=${OPENBLAS_CORETYPE:-Haswell}
 mkdir -p "$out"
@@ -26,8 +29,14 @@ for c in "${cases[@]}"; do
     case_a) file=$src/models/dual_kite_paper_a.yaml ;;
     *) echo "whole_runs.sh: unknown case '$c' (ni, reference, case_a)" >&2; exit 2 ;;
   esac
-  /usr/bin/time -f '%e %M' -o "$out/$c.time" "$kw" optimize "$file" --out "$out/$c" > "$out/$c.log" 2>&1 || true
-  python3 - "$out/$c/summary.json" "$out/$c.time" "$c" <<'PY'
+  rm -f "$out/$c.mumps"
+  if [ -f "$counter" ]; then
+    LD_PRELOAD=$counter MUMPS_CALLS_OUT=$out/$c.mumps /usr/bin/time -f '%e %M' -o "$out/$c.time" \
+      "$kw" optimize "$file" --out "$out/$c" > "$out/$c.log" 2>&1 || true
+  else
+    /usr/bin/time -f '%e %M' -o "$out/$c.time" "$kw" optimize "$file" --out "$out/$c" > "$out/$c.log" 2>&1 || true
+  fi
+  python3 - "$out/$c/summary.json" "$out/$c.time" "$c" "$out/$c.mumps" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
 wall, rss_kb = open(sys.argv[2]).read().split()[-2:]
@@ -40,8 +49,15 @@ for st in s["steps"] if have else []:
         tot[k] += st["time_breakdown"].get(k, 0.0)
 other = tot["other_s"] + tot["constraints_s"] + tot["objective_and_gradient_s"]
 f = (lambda v: f"{v / it:10.4f}") if have else (lambda v: f"{'-':>10}")
+mumps = ""
+try:  # the MUMPS calls, when the counter was preloaded
+    calls = {line.split()[0]: (int(line.split()[1]), float(line.split()[2])) for line in open(sys.argv[4])}
+    n, secs = calls["factorization"]
+    mumps = f"   factorizations {n} ({n / it:.2f} per iteration, {1e3 * secs / max(1, n):.1f} ms each)"
+except OSError:
+    pass
 print(f"{sys.argv[3]:<10} {s['iterations']:6d} {float(wall):9.1f} {float(wall) / it:10.4f} {f(tot['hessian_s'])} "
       f"{f(tot['jacobian_s'])} {f(tot['linear_solver_s'])} {f(other)} {int(rss_kb) / 1024:8.0f}"
-      f"   ({s['status']}, {s['avg_tether_force_N'] / 1e3:.1f} kN)")
+      f"   ({s['status']}, {s['avg_tether_force_N'] / 1e3:.1f} kN){mumps}")
 PY
 done
