@@ -78,6 +78,14 @@ cli_test(check_ipopt_rejects_option 2 "option 'mu_inti' = 0.01 is rejected by Ip
   ${_kw} check ${_cfg}/ipopt_bad_option.yaml)
 cli_test(check_ipopt_refuses_a_missing_hsl 2 "linear_solver: ma57 needs libhsl.so, which cannot be loaded"
   ${_kw} check ${_cfg}/ipopt_hsl_missing.yaml)
+cli_test(check_ipopt_refuses_metis 2 "mumps_pivot_order: metis: Debian's MUMPS is built without METIS"
+  ${_kw} check ${_cfg}/ipopt_metis.yaml)
+# The ordering asked for is the one MUMPS uses (its own report, INFOG(7)).
+# (PORD's fallback on tiny KKT systems is what lets the solver tests'
+# three-row problems run at all: PORD would end the process there.)
+add_test(NAME ipopt.mumps_ordering_reaches_mumps
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/mumps_ordering_reaches_mumps.sh ${_kw}
+    $<TARGET_FILE:mumps_call_counter> ${_cfg}/optimize_small_ipopt.yaml ${CMAKE_CURRENT_BINARY_DIR}/mumps_ordering)
 cli_test(conformance_kit_fails_on_wrong_derivatives 1 "FAILED.*wake/wrong_derivative.element_velocity_scalar_types_and_derivatives"
   $<TARGET_FILE:kitewake-conformance> --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/wrong_derivative
   --only-plugin-path --gtest_brief=1)
@@ -314,6 +322,13 @@ add_test(NAME cli.optimize_single_kite_hybrid_wake_costs_force
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3/wake\" && sed 's/  induction: true/  induction: false/' \"$2\" > \"$3/ni.yaml\" && \"$1\" optimize \"$3/ni.yaml\" --out \"$3/ni\" && python3 -c \"import json,sys; w=json.load(open(sys.argv[1]))['avg_tether_force_N']; n=json.load(open(sys.argv[2]))['avg_tether_force_N']; print(w, n, (w-n)/n); sys.exit(0 if -0.035 < (w-n)/n < -0.015 else 1)\" \"$3/wake/summary.json\" \"$3/ni/summary.json\"" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/single_kite_hybrid.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite)
 set_tests_properties(cli.optimize_single_kite_hybrid_wake_costs_force PROPERTIES FIXTURES_SETUP optimized_single_kite)
+# An induction step that does not converge within its iteration cap is
+# retried in halves and reaches the fixed-step run's optimum (we get 1e-14).
+add_test(NAME cli.optimize_halves_an_induction_step
+  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" && python3 \"$4\" \"$3/summary.json\" \"$5/wake/summary.json\"" _
+    ${_kw} ${_cfg}/optimize_induction_halving.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_halving
+    ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_halving.py ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite)
+set_tests_properties(cli.optimize_halves_an_induction_step PROPERTIES FIXTURES_REQUIRED optimized_single_kite)
 
 # The steady wake (paper T's Gaunaa far wake at the loop's operating point)
 # costs force against the same kite without induction, and the optimizer

@@ -116,6 +116,14 @@ ParameterSpec IpoptBackend::parameters() {
             "(docs/performance.md).")
       .at_least(0)
       .at_most(7);
+  s.enumeration("mumps_pivot_order", {"pord", "auto", "amd", "amf", "scotch", "qamd", "metis"}, "pord",
+                "MUMPS' fill-reducing ordering of the KKT matrix (ICNTL(7), Ipopt 'mumps_pivot_order'). PORD, a "
+                "nested dissection with minimum-degree leaves: on the wake OCPs its factors are up to 2.5x smaller "
+                "than those of MUMPS' automatic choice (AMF or QAMD there) and Fig. 11's sweep ran 1.3x faster "
+                "(docs/performance.md). PORD ends the process when a graph has no vertex separators (a small or "
+                "dense KKT matrix), so for KKT systems under 100 rows or with more than 5 % of their entries "
+                "nonzero `pord` means MUMPS' automatic choice. `metis` is refused: Debian's MUMPS is built without "
+                "METIS and, asked for it, silently uses QAMD.");
   s.integer("mumps_scaling", 0,
             "MUMPS' scaling of the KKT matrix at each factorization (ICNTL(8), Ipopt 'mumps_scaling'; Ipopt's "
             "default 77 chooses one). 0, none: the NLP's variables and rows are scaled already, and on paper B's "
@@ -134,6 +142,29 @@ ParameterSpec IpoptBackend::parameters() {
 }
 
 namespace {
+
+// MUMPS' number for an ordering (ICNTL(7) in its user guide).
+std::int64_t mumps_ordering_code(const std::string& name) {
+  if (name == "amd") return 0;
+  if (name == "amf") return 2;
+  if (name == "scotch") return 3;
+  if (name == "pord") return 4;
+  if (name == "metis") return 5;
+  if (name == "qamd") return 6;
+  return 7;  // auto
+}
+
+// PORD (MUMPS 5.5) calls exit() instead of returning an error when its
+// multisector has more stages than the graph has vertices, which happens on
+// graphs without vertex separators: a tiny or dense KKT matrix (Ipopt's
+// augmented system: variables and constraints, the Jacobian, the Hessian's
+// lower triangle and the diagonal). Those get MUMPS' automatic choice.
+bool pord_can_order(const NlpProblem& problem, bool exact_hessian) {
+  const double n = problem.num_variables() + problem.num_constraints();
+  const double entries = n + static_cast<double>(problem.jacobian_pattern().nnz()) +
+                         (exact_hessian ? static_cast<double>(problem.hessian_pattern().nnz()) : 0.0);
+  return n >= 100 && entries <= 0.05 * n * (n + 1) / 2;
+}
 
 // Ipopt loads the HSL solvers and Pardiso with dlopen when a solve starts
 // and fails there with a bare message; asked for one, check it loads now.
@@ -165,9 +196,14 @@ IpoptBackend::IpoptBackend(const Parameters& p)
               {"mu_strategy", p.get_string("mu_strategy")},
               {"sb", std::string("yes")}};  // no banner
   const std::string solver = p.get_string("linear_solver");
+  pord_ = solver == "mumps" && p.get_string("mumps_pivot_order") == "pord";
   if (solver == "mumps") {
+    if (p.get_string("mumps_pivot_order") == "metis")
+      throw InputError("mumps_pivot_order: metis: Debian's MUMPS is built without METIS (asked for it, MUMPS "
+                       "silently orders with QAMD instead); use pord (the default), scotch, amf, amd, qamd or auto");
     options_.emplace_back("mumps_permuting_scaling", p.get_int("mumps_permuting_scaling"));
     options_.emplace_back("mumps_scaling", p.get_int("mumps_scaling"));
+    options_.emplace_back("mumps_pivot_order", mumps_ordering_code(p.get_string("mumps_pivot_order")));
   } else {
     require_loadable_solver(solver);
   }
@@ -197,6 +233,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> IpoptBackend::application(bool exact_he
 NlpResult IpoptBackend::solve(NlpProblem& problem, const NlpWarmStart* warm) const {
   const bool exact = exact_hessian_ && problem.has_hessian();
   auto app = application(exact, warm != nullptr);
+  if (pord_ && !pord_can_order(problem, exact)) app->Options()->SetIntegerValue("mumps_pivot_order", 7);
   if (warm && warm->barrier > 0) {
     auto& o = *app->Options();
     o.SetNumericValue("mu_init", warm->barrier);

@@ -23,6 +23,7 @@ class IpoptBackend final : public NlpBackend {
 
   OptionMap options_;  // typed parameters first, then the pass-through map
   bool exact_hessian_;
+  bool pord_ = false;  // mumps_pivot_order: pord (MUMPS' automatic choice where PORD cannot order)
   int blas_threads_;
 };
 

@@ -5,6 +5,7 @@
 // each costs are the figures the linear-solver settings are judged by
 // (docs/performance.md). Written at exit to $MUMPS_CALLS_OUT (default stderr).
 #include <dlfcn.h>
+#include <dmumps_c.h>
 #include <link.h>
 
 #include <chrono>
@@ -15,12 +16,7 @@
 
 namespace {
 
-// The first members of DMUMPS_STRUC_C (dmumps_c.h): sym, par, job.
-struct MumpsHead {
-  int sym, par, job;
-};
-
-using Entry = void (*)(void*);
+using Entry = void (*)(DMUMPS_STRUC_C*);
 
 // Ipopt's plugin loads MUMPS into a local scope, out of RTLD_NEXT's reach:
 // find the loaded library whose name says it is MUMPS' double precision.
@@ -49,6 +45,12 @@ Entry real_entry() {
 struct Tally {
   long calls[4] = {};
   double seconds[4] = {};
+  // Of the last factorization (MUMPS' INFOG/RINFOG, 1-based in its manual):
+  // the matrix's order and entries, the ordering it used (INFOG(7)), the
+  // entries of its factors (INFOG(29)) and its floating-point operations
+  // (RINFOG(3)), summed over all factorizations too.
+  long order = 0, entries = 0, ordering = -1, factor_entries = 0;
+  double flops = 0.0, flops_sum = 0.0;
   ~Tally() {
     // The preload reaches every process of the run (the timer, the plotting
     // interpreter); only the one that called MUMPS writes.
@@ -58,6 +60,9 @@ struct Tally {
     if (!f) return;
     const char* names[4] = {"other", "analysis", "factorization", "solve"};
     for (int k = 0; k < 4; ++k) std::fprintf(f, "%s %ld %.6f\n", names[k], calls[k], seconds[k]);
+    std::fprintf(f, "last_factorization order %ld entries %ld ordering %ld factor_entries %ld flops %.4g\n", order,
+                 entries, ordering, factor_entries, flops);
+    std::fprintf(f, "flops_all_factorizations %.4g\n", flops_sum);
     if (f != stderr) std::fclose(f);
   }
 } tally;
@@ -65,11 +70,19 @@ struct Tally {
 }  // namespace
 
 // Exported whatever the build's default visibility: it must interpose.
-extern "C" __attribute__((visibility("default"))) void dmumps_c(void* id) {
-  const int job = static_cast<MumpsHead*>(id)->job;
+extern "C" __attribute__((visibility("default"))) void dmumps_c(DMUMPS_STRUC_C* id) {
+  const int job = id->job;
   const int k = job >= 1 && job <= 3 ? job : 0;
   const auto t0 = std::chrono::steady_clock::now();
   real_entry()(id);
   tally.seconds[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++tally.calls[k];
+  if (k == 2) {
+    tally.order = id->n;
+    tally.entries = id->nnz > 0 ? static_cast<long>(id->nnz) : id->nz;
+    tally.ordering = id->infog[6];
+    tally.factor_entries = id->infog[28];
+    tally.flops = id->rinfog[2];
+    tally.flops_sum += id->rinfog[2];
+  }
 }

@@ -51,9 +51,13 @@ other = tot["other_s"] + tot["constraints_s"] + tot["objective_and_gradient_s"]
 f = (lambda v: f"{v / it:10.4f}") if have else (lambda v: f"{'-':>10}")
 mumps = ""
 try:  # the MUMPS calls, when the counter was preloaded
-    calls = {line.split()[0]: (int(line.split()[1]), float(line.split()[2])) for line in open(sys.argv[4])}
+    rows = [line.split() for line in open(sys.argv[4])]
+    calls = {r[0]: (int(r[1]), float(r[2])) for r in rows if r[0] in ("analysis", "factorization", "solve")}
     n, secs = calls["factorization"]
-    mumps = f"   factorizations {n} ({n / it:.2f} per iteration, {1e3 * secs / max(1, n):.1f} ms each)"
+    last = dict(zip(*[iter(next(r for r in rows if r[0] == "last_factorization")[1:])] * 2))
+    mumps = (f"   factorizations {n} ({n / it:.2f} per iteration, {1e3 * secs / max(1, n):.1f} ms each, "
+             f"{float(last['flops']) / 1e6:.0f} Mflop and {int(last['factor_entries']) / 1e3:.0f}k factor entries "
+             f"for {int(last['order'])} rows)")
 except OSError:
     pass
 print(f"{sys.argv[3]:<10} {s['iterations']:6d} {float(wall):9.1f} {float(wall) / it:10.4f} {f(tot['hessian_s'])} "

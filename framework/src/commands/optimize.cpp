@@ -102,6 +102,17 @@ const BoundSpec<OptimizeSettings>& binding() {
     b.real("fictitious_penalty", &S::fictitious_penalty, "1",
            "Weight on the squared scaled fictitious forces in the power step.")
         .at_least(0);
+    b.integer("induction_halvings", &S::induction_halvings,
+              "An induction step that does not converge (e.g. the power curve's 8 m/s case from the circular "
+              "guess, 0.6 -> 1) is retried from the last solved step with the wake factor raised halfway first, "
+              "each half again up to this many times over. 0: a step that does not converge ends the run.")
+        .at_least(0)
+        .at_most(8);
+    b.integer("induction_step_max_iter", &S::induction_step_max_iter,
+              "Iterations after which an induction step with halvings left counts as not converged and is "
+              "halved (the solver's own limit for the last try). Paper B's cases take 3-65 per step, the 8 m/s "
+              "power-curve case 150-170 in its halved steps.")
+        .at_least(1);
     b.string("warm_start", &S::warm_start,
              "A solution.json of the same problem to start from (skips the homotopy); relative to this file.")
         .relative_to_file();
@@ -290,7 +301,14 @@ class HomotopyRun {
     r.solution = x;
     r.solution_json = read_input_file(out_ / "solution.json", "solution", {kMaxInputFileBytes, 0});
   }
-  void solve(PeriodicOcp& ocp, const std::string& name);
+  // One solve. Not converged: with an iteration cap (> 0), the attempt is
+  // reported (stopped at the cap if it got there) and false returned; without
+  // one, the last iterate is written and a RunError thrown. A stop asked for
+  // by the caller's observer always ends the run.
+  bool solve(PeriodicOcp& ocp, const std::string& name, int iteration_cap = 0);
+  // The wake factor from `from` (the solved iterate in x_) to `to`, halving
+  // the step when it does not converge (optimize.induction_halvings).
+  void raise_induction(PeriodicOcp& ocp, double from, double to, const std::string& name, int halvings);
   void enter_wake_nlp();
   void run_steps();
 
@@ -309,17 +327,31 @@ class HomotopyRun {
   std::vector<double> last_x_;
 };
 
-void HomotopyRun::solve(PeriodicOcp& ocp, const std::string& name) {
+bool HomotopyRun::solve(PeriodicOcp& ocp, const std::string& name, int iteration_cap) {
   ocp.set_initial(x_);
   fmt::print("---- homotopy step: {} ----\n", name);
   ocp.nlp().reset_timing();
-  ocp.nlp().iteration_callback = nullptr;
-  if (hooks_.on_iteration)
-    ocp.nlp().iteration_callback = [this, &name](const IterationInfo& info) { return hooks_.on_iteration(name, info); };
+  bool caller_stopped = false, capped = false;
+  ocp.nlp().iteration_callback = [&](const IterationInfo& info) {
+    if (hooks_.on_iteration && !hooks_.on_iteration(name, info)) return !(caller_stopped = true);
+    if (iteration_cap > 0 && info.iteration >= iteration_cap) return !(capped = true);
+    return true;
+  };
   const auto w0 = std::chrono::steady_clock::now();
   NlpResult r = pr_.solver->solve(ocp.nlp(), have_warm_ ? &warm_ : nullptr);
   ocp.nlp().iteration_callback = nullptr;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  if (capped && !converged(r.status)) {
+    r.status = NlpStatus::iteration_limit;
+    r.solver_status = fmt::format("stopped at optimize.induction_step_max_iter ({})", iteration_cap);
+  }
+  const bool may_fail = iteration_cap > 0 && !caller_stopped;
+  if (!converged(r.status) && may_fail) {
+    fmt::print("step {}: {} ({}), {} iterations, {:.2f} s wall: retried in halves\n", name, to_string(r.status),
+               r.solver_status, r.iterations, wall);
+    steps_.push_back({name, r, wall, &ocp == &pr_.final_ocp(), ocp.nlp().timing()});
+    return false;
+  }
   if (!r.x.empty()) x_ = ocp.nlp().to_si(r.x);
   warm_.lambda = r.lambda, warm_.z_lower = r.z_lower, warm_.z_upper = r.z_upper;
   warm_.barrier = &ocp == pr_.full.get() ? pr_.settings.wake_barrier : 0.0;
@@ -344,6 +376,22 @@ void HomotopyRun::solve(PeriodicOcp& ocp, const std::string& name) {
   }
   last_solved_ = &ocp;
   last_x_ = x_;
+  return true;
+}
+
+void HomotopyRun::raise_induction(PeriodicOcp& ocp, double from, double to, const std::string& name, int halvings) {
+  const std::vector<double> x0 = x_;
+  const NlpWarmStart warm0 = warm_;
+  const bool have_warm0 = have_warm_;
+  ocp.weights().induction = to;
+  ocp.lift_wake(x_);
+  fmt::print("induction factor {:g}: largest induced velocity at a wing {:.3g} m/s\n", to, ocp.max_induced_velocity(x_));
+  if (solve(ocp, name, halvings > 0 ? pr_.settings.induction_step_max_iter : 0)) return;
+  // Back to the solved iterate, then the two halves (homotopy step-size control).
+  x_ = x0, warm_ = warm0, have_warm_ = have_warm0;
+  const double mid = 0.5 * (from + to);
+  raise_induction(ocp, from, mid, fmt::format("induction {:g}", mid), halvings - 1);
+  raise_induction(ocp, mid, to, name, halvings - 1);
 }
 
 // Onto the wake NLP by name: variables, bound multipliers, row scales and
@@ -437,6 +485,7 @@ void HomotopyRun::run_schedule() {
 
 void HomotopyRun::run_steps() {
   pr_.ni->set_objective_reference(x_);
+  double factor = 0;  // the wake factor of the last solved step
   for (const HomotopyStep& step : homotopy_schedule(pr_.settings, has_fictitious_)) {
     if (step.enter_wake_nlp) enter_wake_nlp();
     PeriodicOcp& ocp = step.wake_nlp ? *pr_.full : *pr_.ni;
@@ -450,12 +499,16 @@ void HomotopyRun::run_steps() {
       const HomotopyWeights& w = *step.weights;
       ocp.weights() = weights(w.power, w.tracking, w.fictitious, w.induction);
     }
-    if (step.lift_wake) ocp.lift_wake(x_);
-    if (!step.solve) continue;
-    if (step.lift_wake)
-      fmt::print("induction factor {:g}: largest induced velocity at a wing {:.3g} m/s\n", step.weights->induction,
-                 ocp.max_induced_velocity(x_));
-    solve(ocp, step.name);
+    if (!step.solve) {
+      if (step.lift_wake) ocp.lift_wake(x_);
+      continue;
+    }
+    if (step.lift_wake) {
+      raise_induction(ocp, factor, step.weights->induction, step.name, pr_.settings.induction_halvings);
+      factor = step.weights->induction;
+    } else {
+      solve(ocp, step.name);
+    }
   }
 }
 

@@ -35,6 +35,11 @@ struct OptimizeSettings {
   double design_regularization = 0;
   double wake_barrier = 1e-4;
   double fictitious_penalty = 1000;
+  // An induction step that does not converge is retried from the last
+  // solved step in two halves, up to this many times over; it counts as not
+  // converged after induction_step_max_iter iterations while halvings are left.
+  int induction_halvings = 3;
+  int induction_step_max_iter = 250;
   std::string warm_start;
   bool warm_start_fallback = false;
   // Settings the components carry as parameters (the dynamics' and an
