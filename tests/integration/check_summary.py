@@ -35,6 +35,8 @@ TABLE4 = {  # paper B Table 4 (published values)
 #           (three homotopy paths: monotone barrier, AVX2 and AVX-512 BLAS kernels; adaptive barrier)
 #   hybrid: force -0.77/-0.79/-0.84 %, airspeed -1.8/-1.8/-1.6 %, T +8.2/+8.6/+7.9 %, l_t 0,
 #           l_s +4.9/+4.8/+4.8 %, d_s -1.1/-0.8/-1.5 %; E without d_t 5.0-5.1 % on every path
+#           (session 9, MUMPS' PORD ordering: force -0.93 %, airspeed -1.8 %, T +8.5 %, l_s +4.7 %,
+#           d_s -1.0 %, E without d_t 4.87 %; case A against it 3.41 %; paper_code 2.57 %)
 #           (d_t 46.6-47.0 mm or 55.8-57.1 mm: not asserted, see above)
 #   case A against our reference: E without d_t 3.4-3.5 % (the paper's bound is 5 % on E).
 #   paper_code (dual_kite_paper_code.yaml, the hybrid column with every choice of the paper's own
