@@ -96,8 +96,10 @@ const BoundSpec<OptimizeSettings>& binding() {
            "the main tether's diameter above its stress bound.")
         .at_least(0);
     b.real("wake_barrier", &S::wake_barrier, "1",
-           "The barrier parameter a warm-started wake step starts from (Ipopt's mu_init there): small, since the "
-           "iterate is already near the wake optimum; a larger value moves it further from the carried-over point.")
+           "The barrier parameter a warm-started wake step starts from (Ipopt's mu_init there); such a step also "
+           "starts 1e-9 from the bounds, which is what keeps it near the carried-over point. Under the adaptive "
+           "barrier update (ipopt's default) Ipopt then sets mu from the complementarity itself: mu_init from 1e-4 "
+           "to 10 changed no iteration of a warm start (docs/performance.md); with `mu_strategy: monotone` it is the barrier the step starts from.")
         .above(0);
     b.real("fictitious_penalty", &S::fictitious_penalty, "1",
            "Weight on the squared scaled fictitious forces in the power step.")
