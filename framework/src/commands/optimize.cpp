@@ -99,7 +99,8 @@ const BoundSpec<OptimizeSettings>& binding() {
            "The barrier parameter a warm-started wake step starts from (Ipopt's mu_init there); such a step also "
            "starts 1e-9 from the bounds, which is what keeps it near the carried-over point. Under the adaptive "
            "barrier update (ipopt's default) Ipopt then sets mu from the complementarity itself: mu_init from 1e-4 "
-           "to 10 changed no iteration of a warm start (docs/performance.md); with `mu_strategy: monotone` it is the barrier the step starts from.")
+           "to 10 changed no iteration of a warm start (docs/performance.md); with `mu_strategy: monotone` it is "
+           "the barrier the step starts from.")
         .above(0);
     b.real("fictitious_penalty", &S::fictitious_penalty, "1",
            "Weight on the squared scaled fictitious forces in the power step.")
