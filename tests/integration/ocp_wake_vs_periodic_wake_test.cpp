@@ -1,0 +1,288 @@
+// The OCP's wake transcription against the independent periodic wake of
+// `simulate periodic_orbit` on the same orbit, at every collocation node of a
+// stored optimum (tests/integration/optima/, made by make_optima.sh).
+//
+// The OCP lifts M elements per wing and period, shed at interval midpoints,
+// with N_d + 1 copies each and a window of influence (paper B Eq. 48, 51,
+// 56-58), and with role reversal each tracked element stands for both wings'
+// elements (copy m was shed by wing (i + m) mod 2). PeriodicWake integrates
+// Eq. 19 by adaptive quadrature over the wake's age on splines through the
+// nodes: no element, copy or window in it. So the two agree only when the
+// transcription picks the right copies, shedders, ages, strengths and
+// convection, and they converge as M grows (midpoint rule with the own near
+// wake's cut at an age between two elements: first order in 1/M).
+//
+// The window (Eq. 56-57) is the one piece the periodic wake has no notion
+// of: with plain periodicity N_w = 1, N_f = 0 is the whole loop; with role
+// reversal the loop has 2 N_w intervals and the window at most 2 N_w - 1, so
+// the elements the window leaves out (those shed in the interval opposite the
+// observer) are summed here from PeriodicWake's own elements by a fine
+// midpoint rule and taken off its total.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include <fmt/format.h>
+
+#include "components.hpp"
+#include "kitewake/ocp/periodic_ocp.hpp"
+#include "kitewake/ocp/radau.hpp"
+#include "kitewake/sim/periodic_wake.hpp"
+#include "kitewake/sim/steady_orbit_wake.hpp"
+#include "test_paths.hpp"
+
+using namespace kitewake;
+
+namespace {
+
+// A stored optimum: its variables by name (every non-wake variable of the
+// NLP; the wake's are lifted again from them).
+std::map<std::string, double> stored_optimum(const std::string& name) {
+  const std::string file = std::string(test_paths::source_dir) + "/tests/integration/optima/" + name;
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot open " + file);
+  const auto j = nlohmann::json::parse(in);
+  std::map<std::string, double> v;
+  for (const auto& [k, value] : j.at("variables").items()) v[k] = value.get<double>();
+  return v;
+}
+
+// The OCP's point: the stored values where the names match, then the wake
+// lifted from them (twice over, so the far-wake convection's fixed point in
+// the lift has converged).
+std::vector<double> point_from(const PeriodicOcp& ocp, const std::map<std::string, double>& stored, int* matched) {
+  auto x = ocp.initial();
+  const auto& V = ocp.nlp().variables();
+  *matched = 0;
+  for (std::size_t i = 0; i < V.size(); ++i)
+    if (const auto it = stored.find(V[i].name); it != stored.end()) x[i] = it->second, ++*matched;
+  for (int k = 0; k < 3; ++k) ocp.lift_wake(x);
+  return x;
+}
+
+// The loop flown: the collocation polynomials of x (through x at the
+// interval's start and its d nodes) sampled `per_interval` times an interval,
+// as splines (so the splines' own error, O(h^4) in the sampling step, stays
+// below the wake's); with role reversal the second half period is the first
+// with the wings swapped (Eq. 60).
+std::vector<PeriodicWing> loop_of(const PeriodicOcp& ocp, const OcpTrajectory& t, int per_interval) {
+  const DaeLayout& L = ocp.model().layout();
+  const int nw = static_cast<int>(L.wings.size()), N = ocp.settings().intervals, d = ocp.settings().degree;
+  const int halves = ocp.settings().role_reversal ? 2 : 1;
+  const auto rc = radau_collocation(d);
+  std::vector<double> nodes{0.0};
+  nodes.insert(nodes.end(), rc.points.begin(), rc.points.end());
+  std::vector<std::vector<double>> rows;  // the state at each sample
+  std::vector<double> times;
+  for (int k = 0; k < N; ++k)
+    for (int r = 0; r < per_interval; ++r) {
+      const double tau = static_cast<double>(r) / per_interval;
+      const auto b = lagrange_basis(nodes, tau);
+      std::vector<double> x(t.x0.size(), 0.0);
+      for (int j = 0; j <= d; ++j) {
+        const auto& xj = j == 0 ? (k == 0 ? t.x0 : t.x[k * d - 1]) : t.x[k * d + j - 1];
+        for (std::size_t c = 0; c < x.size(); ++c) x[c] += b[j] * xj[c];
+      }
+      times.push_back((k + tau) / N * t.period), rows.push_back(std::move(x));
+    }
+  const std::size_t half = rows.size();
+  std::vector<PeriodicWing> wings;
+  for (int i = 0; i < nw; ++i) {
+    std::vector<Vec3<double>> q, anchor;
+    std::vector<double> cl, psi, ts;
+    for (int h = 0; h < halves; ++h)
+      for (std::size_t r = 0; r < half; ++r) {
+        const WingInfo& w = L.wings[halves == 2 ? (i + h) % 2 : i];
+        const auto& x = rows[r];
+        ts.push_back(times[r] + h * t.period);
+        q.push_back({x[w.position_index], x[w.position_index + 1], x[w.position_index + 2]});
+        cl.push_back(x[w.lift_coefficient_index]), psi.push_back(x[w.roll_index]);
+        const int a = L.anchor_position_index;
+        anchor.push_back(a >= 0 ? Vec3<double>{x[a], x[a + 1], x[a + 2]} : Vec3<double>{});
+      }
+    PeriodicWing pw{PrescribedTrajectory(ts, q, cl, psi, halves * t.period), L.wings[i]};
+    if (L.anchor_position_index >= 0) pw.trajectory.set_anchor(ts, anchor, halves * t.period);
+    else pw.trajectory.set_anchor(Vec3<double>{});
+    wings.push_back(std::move(pw));
+  }
+  return wings;
+}
+
+struct Case {
+  std::string optimum;    // file in optima/
+  std::string dynamics;   // YAML of the dynamics, as in the scenario that made it
+  std::string convection;
+  // The hybrid's ages in units of T (optimize's clock); the periodic wake
+  // gets the same times in seconds.
+  double near_wake, own_loop, other_loop, core_radius;
+  OcpSettings settings;  // N, d, periodicity, phase fix of the scenario
+};
+
+std::string hybrid_yaml(const Case& c, double unit) {
+  auto age = [&](double a) { return std::isfinite(a) ? fmt::format("{}", a * unit) : std::string(".inf"); };
+  return fmt::format("{{type: hybrid, near_wake_time: {}, own_loop_time: {}, other_loop_time: {}, core_radius: {}}}",
+                     age(c.near_wake), age(c.own_loop), age(c.other_loop), c.core_radius);
+}
+
+// The OCP of a case with M elements per wing and period, at the stored
+// optimum, with the widest window: the whole loop (plain periodicity), all
+// but the opposite interval (role reversal).
+struct OcpAtOptimum {
+  std::unique_ptr<kitewake::testing::YamlComponents> components;
+  std::unique_ptr<PeriodicOcp> ocp;
+  OcpTrajectory t;
+};
+std::string components_yaml(const Case& c) {
+  return "dynamics: " + c.dynamics + "\nconvection: " + c.convection + "\n";
+}
+OcpAtOptimum ocp_at_optimum(const Case& c, int M) {
+  OcpSettings s = c.settings;
+  s.induction = true, s.wake_elements = M;
+  s.window_intervals = s.role_reversal ? s.intervals : 1;
+  s.window_neighbours = s.role_reversal ? s.window_intervals - 1 : 0;
+  OcpAtOptimum o;
+  o.components = std::make_unique<kitewake::testing::YamlComponents>(components_yaml(c) + "wake: " + hybrid_yaml(c, 1.0) + "\n");
+  auto& oc = *o.components;
+  o.ocp = std::make_unique<PeriodicOcp>(oc.make<KiteDynamics>("dynamics", ComponentKind::dynamics),
+                                        oc.make<ElementWakeModel>("wake", ComponentKind::wake),
+                                        oc.make<ConvectionLaw>("convection", ComponentKind::convection), s);
+  int matched = 0;
+  const auto x = point_from(*o.ocp, stored_optimum(c.optimum), &matched);
+  EXPECT_GT(matched, 0);
+  o.t = o.ocp->trajectory(x);
+  return o;
+}
+
+// The periodic wake's induced velocity at each wing and node of the loop
+// `o` flies, less what the OCP's window leaves out: [node][3 wing + c].
+std::vector<std::vector<double>> periodic_wake_at_nodes(const Case& c, const OcpAtOptimum& o) {
+  const PeriodicOcp& ocp = *o.ocp;
+  const OcpSettings& s = ocp.settings();
+  const OcpTrajectory& t = o.t;
+  const double T = t.period;
+  const DaeLayout& L = ocp.model().layout();
+  const int nw = static_cast<int>(L.wings.size());
+  kitewake::testing::YamlComponents sc(components_yaml(c) + "wake: " + hybrid_yaml(c, T) + "\n");
+  auto wake = sc.make<ElementWakeModel>("wake", ComponentKind::wake);
+  PeriodicWakeSettings ps;
+  {  // the model's wind at the first node (uniform in these cases)
+    std::vector<WingState<double>> ws(nw);
+    DaeArguments<double> a;
+    const std::vector<double> xd(t.x[0].size(), 0.0);
+    std::vector<Vec3<double>> w(nw);
+    a.xdot = xd, a.x = t.x[0], a.u = t.u[0], a.z = t.z[0], a.theta = t.theta, a.induced = w;
+    ocp.model().wing_states(a, ws);
+    ps.wind = ws[0].wind;
+  }
+  // Every copy the OCP can keep: ages up to (N_d + 1) T; the model's forms
+  // decide the rest (the own near wake is `ignored`).
+  ps.history = (s.duplicates + 1) * T;
+  ps.near_wake_cutoff = 0, ps.other_wake_start = 0;
+  ps.quadrature.rel_tol = 1e-8, ps.quadrature.abs_tol = 1e-9;
+  ps.fixed_point_tolerance = 1e-8;
+  const PeriodicWake ref(loop_of(ocp, t, 8), wake, sc.make<ConvectionLaw>("convection", ComponentKind::convection), ps);
+
+  const int Nw = s.window_intervals, Nf = s.window_neighbours, loop = (s.role_reversal ? 2 : 1) * Nw;
+  std::vector<std::vector<double>> out;
+  for (std::size_t n = 0; n < t.time.size(); ++n) {
+    const double tn = t.time[n] / T;  // node time in T
+    const int k = static_cast<int>(n) / s.degree, kw = k * Nw / s.intervals;
+    out.emplace_back();
+    for (int l = 0; l < nw; ++l) {
+      const int p = L.wings[l].position_index;
+      const Vec3<double> q{t.x[n][p], t.x[n][p + 1], t.x[n][p + 2]};
+      Vec3<double> w = ref.induced_velocity(q, t.time[n], l);
+      // Take off what the window leaves out (paper B Eq. 56-57, written here
+      // again): tracked wing i's elements shed in window interval ke of the
+      // loop, when ke is more than N_f intervals from the observer's; copy m
+      // of them was shed by wing (i + m) mod 2 (role reversal).
+      const int obs = s.role_reversal ? kw + l * Nw : kw;
+      for (int i = 0; i < nw; ++i)
+        for (int j = 0; j < Nw; ++j) {
+          const int ke = j + (s.role_reversal ? i * Nw : 0);
+          int dist = std::abs(ke - obs) % loop;
+          dist = std::min(dist, loop - dist);
+          if (dist <= Nf) continue;
+          const int fine = 400;
+          for (int f = 0; f < fine; ++f) {
+            const double sigma = (j + (f + 0.5) / fine) / Nw;  // shedding time in T
+            const int m0 = sigma <= tn ? 0 : 1;
+            for (int m = m0; m <= m0 + s.duplicates; ++m) {
+              const int shedder = s.role_reversal ? (i + m) % 2 : i;
+              const double age = (tn - sigma + m) * T;
+              const WakeElement<double> e = ref.element(shedder, t.time[n], age);
+              const double ds = norm(ref.apparent_wind(shedder, t.time[n] - age)) * T / (Nw * fine);
+              w -= wake->element_velocity(q, e, ElementTag{age, shedder == l, AgeUnit::seconds}) * ds;
+            }
+          }
+        }
+      out.back().insert(out.back().end(), {w.x, w.y, w.z});
+    }
+  }
+  return out;
+}
+
+// The OCP's induced velocity converges to the periodic wake's as M grows:
+// each doubling at least 3x closer from M = 8 to 32 (we get 3.5-16x), and
+// at M = 32 within `bound` of max |w|. What stays (0.1-0.3 % of max |w| at
+// M = 64-128, falling slowly) is the collocation's own error: the OCP sheds
+// with the interpolated velocity state, the periodic wake with the
+// derivative of the interpolated position.
+void expect_convergence(const Case& c, const char* what, double bound) {
+  const auto ref = periodic_wake_at_nodes(c, ocp_at_optimum(c, 8));
+  double scale = 0;
+  for (const auto& r : ref)
+    for (std::size_t k = 0; k + 2 < r.size(); k += 3) scale = std::max(scale, std::hypot(r[k], r[k + 1], r[k + 2]));
+  ASSERT_GT(scale, 0.1) << what;  // the wake is felt (m/s)
+  std::vector<double> errors;
+  for (int M : {8, 16, 32}) {
+    const OcpAtOptimum o = ocp_at_optimum(c, M);
+    double e = 0;
+    for (std::size_t n = 0; n < ref.size(); ++n)
+      for (std::size_t k = 0; k + 2 < ref[n].size(); k += 3)
+        e = std::max(e, std::hypot(o.t.w[n][k] - ref[n][k], o.t.w[n][k + 1] - ref[n][k + 1], o.t.w[n][k + 2] - ref[n][k + 2]));
+    errors.push_back(e);
+    std::printf("%s: M = %2d: max |w_ocp - w_periodic| = %.4g m/s (%.3g of max |w| %.4g m/s)\n", what, M, e,
+                e / scale, scale);
+  }
+  for (std::size_t k = 1; k < errors.size(); ++k) EXPECT_LT(errors[k], errors[k - 1] / 3) << what << " M step " << k;
+  EXPECT_LT(errors.back(), bound * scale) << what;
+}
+
+Case single_kite_plain() {
+  Case c;
+  c.optimum = "single_kite_hybrid.json";
+  c.dynamics = "{type: single_kite, fictitious_forces: true, min_height: 50}";
+  c.convection = "far";
+  c.near_wake = 0.5, c.own_loop = 0.5, c.other_loop = INFINITY, c.core_radius = 1.4;
+  c.settings.intervals = 8, c.settings.degree = 4, c.settings.role_reversal = false;
+  c.settings.period_min = 4, c.settings.period_max = 60, c.settings.phase_fix = "dq.z";
+  c.settings.duplicates = 2;
+  return c;
+}
+
+Case dual_kite_role_reversal() {
+  Case c;
+  c.optimum = "dual_kite_case_a.json";
+  c.dynamics = "{type: dual_kite, fictitious_forces: true}";
+  c.convection = "far";
+  c.near_wake = 1, c.own_loop = 1, c.other_loop = 2, c.core_radius = 4.5;
+  c.settings.intervals = 8, c.settings.degree = 4, c.settings.role_reversal = true;
+  c.settings.period_min = 1, c.settings.period_max = 10, c.settings.phase_fix = "dq0.y";
+  c.settings.duplicates = 2;
+  return c;
+}
+
+}  // namespace
+
+TEST(OcpWakeAgainstPeriodicWake, PlainPeriodicitySingleKiteHybridConvergesToTheQuadrature) {
+  expect_convergence(single_kite_plain(), "single kite, periodic", 0.01);
+}
+
+TEST(OcpWakeAgainstPeriodicWake, RoleReversalDualKiteCaseAConvergesToTheQuadrature) {
+  expect_convergence(dual_kite_role_reversal(), "dual kite, role reversal", 0.01);
+}
