@@ -28,7 +28,8 @@ target_link_libraries(command_unit_tests PRIVATE nlohmann_json::nlohmann_json)
 # One binary per subject: the loader's refusals, the shipped plugins' physics,
 # the simulation commands' engines, the optimal-control transcription.
 kitewake_test(plugin_loader_tests integration/plugin_loader_test.cpp)
-kitewake_test(plugin_physics_tests integration/wake_plugins_test.cpp integration/dynamics_test.cpp)
+kitewake_test(plugin_physics_tests integration/wake_plugins_test.cpp integration/dynamics_test.cpp
+  integration/dynamics_rows_by_hand_test.cpp)
 kitewake_test(simulation_tests integration/probe_test.cpp integration/simulate_test.cpp integration/steady_vs_element_wake_test.cpp)
 kitewake_test(ocp_tests integration/ocp_test.cpp integration/nlp_sensitivity_test.cpp
   integration/ocp_wake_vs_periodic_wake_test.cpp integration/ocp_steady_wake_vs_steady_orbit_wake_test.cpp)
