@@ -101,6 +101,23 @@ cli_test(conformance_kit_fails_on_a_dropped_core_derivative 1
   "FAILED.*wake/dropped_core_derivative.element_velocity_scalar_types_and_derivatives.*FAILED.*wake/renamed_copy.element_velocity_scalar_types_and_derivatives"
   $<TARGET_FILE:kitewake-conformance> --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/dropped_core_derivative
   --only-plugin-path --gtest_brief=1)
+# A failed derivative prints both values with %g, the absolute and relative
+# error and the tolerance, a few times per check and then a count (a wrong
+# derivative repeats at every sample: 5,650 disagreements here).
+add_test(NAME cli.conformance_kit_prints_a_few_disagreements_and_a_count
+  COMMAND sh -c "\"$1\" --plugin-path \"$2\" --only-plugin-path > \"$3\" 2>&1; test $? -eq 1 && grep -q 'AD 0, finite differences .* (absolute error .*, relative error .*, tolerance 1e-05)' \"$3\" && grep -q 'and [0-9]* more disagreements of this check not shown' \"$3\" && test $(grep -c 'finite differences' \"$3\") -le 10 && test $(wc -c < \"$3\") -lt 20000" _
+    $<TARGET_FILE:kitewake-conformance> ${KITEWAKE_BAD_PLUGIN_DIR}/wrong_derivative ${CMAKE_CURRENT_BINARY_DIR}/kit_wrong_derivative.txt)
+# A model that passes every value and derivative check but ignores an input
+# the optimizer gives it: a carried setting (the dynamics), the orbit's wing
+# speed ratio (a steady wake).
+cli_test(conformance_kit_fails_a_dynamics_model_that_ignores_a_carried_setting 1
+  "FAILED.*dynamics/ignores_carried_setting.carried_settings_change_the_residual"
+  $<TARGET_FILE:kitewake-conformance> --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/ignores_carried_setting
+  --only-plugin-path --gtest_brief=1)
+cli_test(conformance_kit_fails_a_steady_wake_that_ignores_the_speed_ratio 1
+  "FAILED.*wake/ignores_speed_ratio.steady_induction_at_the_equilibrium_speed_ratio_is_the_equilibrium"
+  $<TARGET_FILE:kitewake-conformance> --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/ignores_speed_ratio
+  --only-plugin-path --gtest_brief=1)
 # The parameter sets the kit checks: each real at the closed ends of its range
 # (hybrid's separation of one span, the dual kite without wind) and the
 # author's own sets; a set of the author's that the plugin rejects fails the

@@ -125,10 +125,23 @@ void for_each_variant(const PluginRegistry& registry, const PluginRecord& record
 }
 
 namespace {
+// What one check may print of derivative disagreements: the first few, then
+// a count (a wrong derivative repeats at every sample and parameter set).
+constexpr std::size_t kFailuresShownPerCheck = 5;
+struct FailureBudget {
+  std::size_t shown = 0, withheld = 0;
+};
+thread_local FailureBudget budget;
+
 class FunctionTest : public ::testing::Test {
  public:
   explicit FunctionTest(std::function<void()> body) : body_(std::move(body)) {}
-  void TestBody() override { body_(); }
+  void TestBody() override {
+    budget = {};
+    body_();
+    if (budget.withheld > 0)
+      ADD_FAILURE() << "... and " << budget.withheld << " more disagreements of this check not shown";
+  }
 
  private:
   std::function<void()> body_;
@@ -145,7 +158,11 @@ std::shared_ptr<Component> create_example(const PluginRegistry& registry, const 
 }
 
 void expect_ok(const DerivativeReport& report, const std::string& where) {
-  for (const auto& f : report.failures) ADD_FAILURE() << where << ": " << f;
+  for (const auto& f : report.failures) {
+    if (budget.shown < kFailuresShownPerCheck) ADD_FAILURE() << where << ": " << f, ++budget.shown;
+    else ++budget.withheld;
+  }
+  budget.withheld += report.more_failures;
   // One note per distinct reason, not per sample.
   static thread_local std::string last_note;
   for (const auto& n : report.notes)

@@ -27,17 +27,19 @@ void register_convection_checks(const PluginRegistry& registry, const PluginReco
                                 const std::string& suite) {
   const PluginRecord* r = &record;
   const PluginRegistry* reg = &registry;
+  // At every parameter set (each enumeration choice and boolean, one at a time).
   add_test(suite, "velocity_scalar_types_and_derivatives", [r, reg] {
-    auto c = create_example(*reg, *r);
-    auto* law = dynamic_cast<const ConvectionLaw*>(c.get());
-    ASSERT_TRUE(law);
-    auto g = rng_for("velocity");
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (int k = 0; k < 8; ++k) {
-      const std::vector<double> x{12 + 4 * u(g), 2 * u(g), 1 * u(g), -3 + 2 * u(g), u(g), u(g),
-                                  1 + 0.5 * u(g), 80 + 40 * u(g)};
-      expect_ok(check_derivatives(Convection{law}, x), "sample " + std::to_string(k));
-    }
+    for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& variant) {
+      auto* law = dynamic_cast<const ConvectionLaw*>(&c);
+      ASSERT_TRUE(law);
+      auto g = rng_for("velocity");
+      std::uniform_real_distribution<double> u(-1.0, 1.0);
+      for (int k = 0; k < 8; ++k) {
+        const std::vector<double> x{12 + 4 * u(g), 2 * u(g), 1 * u(g), -3 + 2 * u(g), u(g), u(g),
+                                    1 + 0.5 * u(g), 80 + 40 * u(g)};
+        expect_ok(check_derivatives(Convection{law}, x), variant.label + ", sample " + std::to_string(k));
+      }
+    });
   });
 }
 

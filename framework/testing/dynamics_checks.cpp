@@ -56,6 +56,19 @@ struct DaeFn {
   }
 };
 
+// A point near the model's nominal values: xdot small, every other input
+// within 1 % of its scale from its nominal, induced velocities of 1 m/s.
+std::vector<double> sample_inputs(const KiteDynamics& m, std::mt19937_64& g) {
+  const DaeLayout& l = m.layout();
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> v;
+  for (const auto& x : l.states) v.push_back(0.05 * x.scale * u(g));  // xdot
+  for (const auto* group : {&l.states, &l.controls, &l.algebraics, &l.parameters})
+    for (const auto& x : *group) v.push_back(x.nominal + 0.01 * x.scale * u(g));
+  for (std::size_t i = 0; i < 3 * l.wings.size(); ++i) v.push_back(u(g));  // induced velocity, m/s
+  return v;
+}
+
 void check_variables(const std::vector<VariableInfo>& vars, const char* what, std::set<std::string>& names) {
   for (const auto& v : vars) {
     EXPECT_FALSE(v.name.empty()) << what << ": a variable without a name";
@@ -123,23 +136,52 @@ void register_dynamics_checks(const PluginRegistry& registry, const PluginRecord
     }
   });
 
+  // At every parameter set (each enumeration choice, each boolean flipped,
+  // the ends of the real ranges, the author's sets).
   add_test(suite, "dae_scalar_types_and_derivatives", [r, reg] {
-    auto c = create_example(*reg, *r);
-    auto* m = dynamic_cast<const KiteDynamics*>(c.get());
-    ASSERT_TRUE(m);
-    const DaeLayout& l = m->layout();
-    const Sizes s = sizes_of(l);
-    auto g = rng_for("dae");
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (int k = 0; k < 3; ++k) {
-      std::vector<double> v;
-      for (const auto& x : l.states) v.push_back(0.05 * x.scale * u(g));  // xdot
-      for (const auto* group : {&l.states, &l.controls, &l.algebraics, &l.parameters})
-        for (const auto& x : *group) v.push_back(x.nominal + 0.01 * x.scale * u(g));
-      for (std::size_t i = 0; i < 3 * s.nw; ++i) v.push_back(u(g));  // induced velocity, m/s
-      ASSERT_EQ(v.size(), s.inputs());
-      expect_ok(check_derivatives(DaeFn{m}, v), "sample " + std::to_string(k));
-    }
+    for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& variant) {
+      auto* m = dynamic_cast<const KiteDynamics*>(&c);
+      ASSERT_TRUE(m);
+      auto g = rng_for("dae");
+      for (int k = 0; k < 3; ++k)
+        expect_ok(check_derivatives(DaeFn{m}, sample_inputs(*m, g)), variant.label + ", sample " + std::to_string(k));
+    });
+  });
+
+  // A setting carried as a parameter (VariableInfo::setting: what
+  // optimize.sensitivities differentiates the optimum by) must reach the
+  // residual: a model that kept using its member value would pass every value
+  // and derivative check, with both derivatives zero.
+  add_test(suite, "carried_settings_change_the_residual", [r, reg] {
+    int carried = 0;
+    for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& variant) {
+      auto* m = dynamic_cast<const KiteDynamics*>(&c);
+      ASSERT_TRUE(m);
+      const DaeLayout& l = m->layout();
+      const Sizes s = sizes_of(l);
+      auto g = rng_for("carried");
+      const std::vector<double> v = sample_inputs(*m, g);
+      const std::size_t theta0 = 2 * s.nx + s.nu + s.nz;
+      const DaeFn f{m};
+      const auto base = f(std::span<const double>(v));
+      for (std::size_t k = 0; k < s.np; ++k) {
+        const VariableInfo& p = l.parameters[k];
+        if (p.setting.empty()) continue;
+        ++carried;
+        EXPECT_EQ(p.lower, p.upper) << variant.label << ": carried setting '" << p.name
+                                    << "' must be held at its value (lower = upper)";
+        std::vector<double> moved = v;
+        moved[theta0 + k] += 0.05 * std::max(std::abs(v[theta0 + k]), p.scale);
+        const auto after = f(std::span<const double>(moved));
+        double change = 0, scale = 0;
+        for (std::size_t i = 0; i < l.residuals.size(); ++i)
+          change = std::max(change, std::abs(after[i] - base[i])), scale = std::max(scale, std::abs(base[i]));
+        EXPECT_GT(change, 1e-9 * std::max(1.0, scale))
+            << variant.label << ": the residual does not depend on the carried value of '" << p.name
+            << "' (theta[" << k << "]): the model uses its own setting instead";
+      }
+    });
+    if (carried == 0) GTEST_SKIP() << "the model carries no settings";
   });
 }
 

@@ -221,6 +221,17 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
             EXPECT_NEAR(at[i], eq[i], 1e-9 * std::max(1.0, std::abs(eq[i])))
                 << v.label << ": " << names[i] << " at C_L " << x[0] << ", kappa_0 " << x[1] << ", lambda = G = "
                 << eq[2];
+          // ... and it must take the orbit's lambda: away from G the wake
+          // moves at another speed, so the axial induction differs (a model
+          // that ignores lambda and returns the equilibrium passes the check
+          // above).
+          for (const double f : {0.8, 1.25}) {
+            const std::vector<double> xo{x[0], x[1], f * eq[2]};
+            const auto off = SteadyFn{m, 0.2}(std::span<const double>(xo));
+            EXPECT_GT(std::abs(off[0] - eq[0]), 1e-6 * std::abs(eq[0]))
+                << v.label << ": axial_induction at lambda = " << f << " G equals the equilibrium's (" << eq[0]
+                << ") at C_L " << x[0] << ", kappa_0 " << x[1] << ": the model ignores the orbit's wing speed ratio";
+          }
         }
       });
     });

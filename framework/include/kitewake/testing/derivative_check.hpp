@@ -35,7 +35,11 @@ struct DerivativeCheckOptions {
 };
 
 struct DerivativeReport {
+  // The first few disagreements, each with both values, the absolute and
+  // relative error and the tolerance; the rest are only counted.
+  static constexpr std::size_t kShownFailures = 3;
   std::vector<std::string> failures;  // empty: all agree
+  std::size_t more_failures = 0;      // beyond those shown
   std::vector<std::string> notes;     // what was not checked, and why
   double max_jacobian_error = 0;      // relative, worst entry
   double max_hessian_error = 0;
@@ -57,6 +61,18 @@ inline std::string num(double v) {
   return b;
 }
 
+// "WHAT: A_NAME a, B_NAME b (absolute error |a - b|, relative error
+// |a - b| / scale, tolerance tol)": what a failed comparison prints.
+inline std::string mismatch(const std::string& what, const char* a_name, double a, const char* b_name, double b,
+                            double scale, double tol) {
+  char tail[160];
+  std::snprintf(tail, sizeof tail, " (absolute error %.3g, relative error %.3g, tolerance %.3g)", std::abs(a - b),
+                rel_err(a, b, scale), tol);
+  return what + ": " + a_name + " " + num(a) + ", " + b_name + " " + num(b) + tail;
+}
+
+inline std::string output_name(std::size_t r) { return "output " + std::to_string(r); }
+
 template <class F>
 std::vector<double> eval_double(const F& f, const std::vector<double>& x) {
   return f.template operator()<double>(std::span<const double>(x));
@@ -72,10 +88,13 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
   const std::vector<double> y = detail::eval_double(f, x);
   const std::size_t m = y.size();
   auto fail = [&](std::string s) {
-    if (rep.failures.size() < 20) rep.failures.push_back(std::move(s));
+    if (rep.failures.size() < DerivativeReport::kShownFailures) rep.failures.push_back(std::move(s));
+    else ++rep.more_failures;
   };
+  using detail::mismatch;
+  using detail::output_name;
   for (std::size_t r = 0; r < m; ++r)
-    if (!std::isfinite(y[r])) fail("output " + std::to_string(r) + " is not finite: " + std::to_string(y[r]));
+    if (!std::isfinite(y[r])) fail(output_name(r) + " is not finite: " + detail::num(y[r]));
   if (!rep.ok()) return rep;
   if (detail::eval_double(f, x) != y) fail("two evaluations at the same point differ (not deterministic)");
 
@@ -90,8 +109,8 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
     }
     for (std::size_t r = 0; r < m; ++r) {
       if (detail::rel_err(v[r], y[r], std::max(1.0, std::abs(y[r]))) > opt.value_rtol)
-        fail("output " + std::to_string(r) + ": Dual1 value " + std::to_string(v[r]) +
-             " differs from double " + std::to_string(y[r]));
+        fail(mismatch(output_name(r) + ": value", "Dual1", v[r], "double", y[r], std::max(1.0, std::abs(y[r])),
+                      opt.value_rtol));
       for (std::size_t j = 0; j < cols[r].size(); ++j) J[r][c0 + j] = cols[r][j];
     }
   }
@@ -120,8 +139,8 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
       const double e = detail::rel_err(J[r][j], Jfd[r][j], scale);
       rep.max_jacobian_error = std::max(rep.max_jacobian_error, e);
       if (e > opt.jacobian_rtol)
-        fail("d output " + std::to_string(r) + " / d input " + std::to_string(j) + ": AD " +
-             std::to_string(J[r][j]) + ", finite differences " + std::to_string(Jfd[r][j]));
+        fail(mismatch("d output " + std::to_string(r) + " / d input " + std::to_string(j), "AD", J[r][j],
+                      "finite differences", Jfd[r][j], scale, opt.jacobian_rtol));
     }
   }
   if (!opt.check_hessian) return rep;
@@ -154,7 +173,8 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
                    gm = jacobian_columns(f, std::span<const double>(xm), B0);
         for (std::size_t r = 0; r < m; ++r) {
           if (a == 0 && b == 0 && detail::rel_err(y2[r].v.v, y[r], std::max(1.0, std::abs(y[r]))) > opt.value_rtol)
-            fail("output " + std::to_string(r) + ": Dual2 value differs from double");
+            fail(mismatch(output_name(r) + ": value", "Dual2", y2[r].v.v, "double", y[r],
+                          std::max(1.0, std::abs(y[r])), opt.value_rtol));
           // Floor: finite differences of a gradient carry noise of about
           // eps |grad| / h, so Hessian entries below 1e-4 |grad| / |x| count as zero.
           double scale = 1e-4 * row_scale[r] / std::max(1.0, std::abs(x[i]));
@@ -168,12 +188,13 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
             const double e = detail::rel_err(ad, fd, scale);
             rep.max_hessian_error = std::max(rep.max_hessian_error, e);
             if (!std::isfinite(ad) || e > opt.hessian_rtol)
-              fail("d2 output " + std::to_string(r) + " / d input " + std::to_string(i) + " d input " +
-                   std::to_string(B0 + j) + ": AD " + std::to_string(ad) + ", finite differences " +
-                   std::to_string(fd));
+              fail(mismatch("d2 output " + std::to_string(r) + " / d input " + std::to_string(i) + " d input " +
+                                std::to_string(B0 + j),
+                            "AD", ad, "finite differences", fd, scale, opt.hessian_rtol));
             // The first-order parts of Dual2 must equal the Dual1 Jacobian.
             if (detail::rel_err(y2[r].v.d[j], J[r][B0 + j], row_scale[r]) > 1e-10)
-              fail("output " + std::to_string(r) + ": Dual2 first derivative differs from Dual1");
+              fail(mismatch("d output " + std::to_string(r) + " / d input " + std::to_string(B0 + j), "Dual2",
+                            y2[r].v.d[j], "Dual1", J[r][B0 + j], row_scale[r], 1e-10));
           }
         }
       }
@@ -216,10 +237,12 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
       live.assign(tape.size(), 0);
       for (std::size_t r = 0; r < m; ++r) {
         if (detail::rel_err(ya[r].v.v, y[r], std::max(1.0, std::abs(y[r]))) > opt.value_rtol)
-          fail("output " + std::to_string(r) + ": Adjoint1 value differs from double");
+          fail(mismatch(output_name(r) + ": value", "Adjoint1", ya[r].v.v, "double", y[r],
+                        std::max(1.0, std::abs(y[r])), opt.value_rtol));
         for (int j = c0; j < std::min(n, c0 + kDualDirections); ++j)
           if (detail::rel_err(ya[r].v.d[j - c0], J[r][j], row_scale[r]) > 1e-10)
-            fail("output " + std::to_string(r) + ": Adjoint1 first derivative differs from Dual1");
+            fail(mismatch("d output " + std::to_string(r) + " / d input " + std::to_string(j), "Adjoint1",
+                          ya[r].v.d[j - c0], "Dual1", J[r][j], row_scale[r], 1e-10));
         if (ya[r].recorded() && ya[r].tape == &tape)
           adjoint[static_cast<std::size_t>(ya[r].id)] += Dual1(weight[r]), live[static_cast<std::size_t>(ya[r].id)] = 1;
       }
@@ -232,8 +255,9 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
           const double e = detail::rel_err(got, expected, std::max(lagrangian_scale, 1e-300));
           rep.max_reverse_error = std::max(rep.max_reverse_error, e);
           if (!std::isfinite(got) || e > opt.reverse_rtol)
-            fail("d2 (weighted sum) / d input " + std::to_string(i) + " d input " + std::to_string(j) +
-                 ": forward-over-reverse " + detail::num(got) + ", Dual2 " + detail::num(expected));
+            fail(mismatch("d2 (weighted sum) / d input " + std::to_string(i) + " d input " + std::to_string(j),
+                          "forward-over-reverse", got, "Dual2", expected, std::max(lagrangian_scale, 1e-300),
+                          opt.reverse_rtol));
         }
     }
   }
@@ -247,9 +271,9 @@ DerivativeReport check_derivatives(const F& f, const std::vector<double>& x,
         const double e = detail::rel_err(hij, hji, std::max(hessian_scale[r], 1e-300));
         rep.max_asymmetry = std::max(rep.max_asymmetry, e);
         if (e > opt.symmetry_rtol)
-          fail("d2 output " + std::to_string(r) + ": d input " + std::to_string(i) + " d input " + std::to_string(j) +
-               " = " + detail::num(hij) + " but d input " + std::to_string(j) + " d input " + std::to_string(i) +
-               " = " + detail::num(hji) + " (the Hessian is not symmetric; scale " + detail::num(hessian_scale[r]) + ")");
+          fail(mismatch("d2 output " + std::to_string(r) + " / d input " + std::to_string(i) + " d input " +
+                            std::to_string(j) + " against its transpose (the Hessian is not symmetric)",
+                        "H_ij", hij, "H_ji", hji, std::max(hessian_scale[r], 1e-300), opt.symmetry_rtol));
       }
   return rep;
 }
