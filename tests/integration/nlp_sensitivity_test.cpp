@@ -27,12 +27,16 @@ class Distance final : public NlpBlockT<Distance> {
 };
 class Sum final : public NlpBlockT<Sum> {
  public:
+  explicit Sum(double factor = 1) : factor_(factor) {}
   int num_inputs() const override { return 2; }
   int num_outputs() const override { return 1; }
   template <class S>
   void eval(std::span<const S> in, std::span<S> out) const {
-    out[0] = in[0] + in[1];
+    out[0] = (in[0] + in[1]) * factor_;
   }
+
+ private:
+  double factor_;  // the row written factor times larger (its bound too)
 };
 
 // min exp(x1) - p x1 + (x2 - p)^2 + 2 x3  s.t.  x3^2 - p = 0,  x1 >= 0.5,  x3 >= 0.
@@ -144,4 +148,57 @@ TEST(NlpSensitivity, AFreeVariableIsNotAParameter) {
   nlp.finalize();
   const Solved s = solve(nlp);
   EXPECT_THROW(nlp_sensitivity(nlp, s.x, s.r, std::vector<int>{p}), InputError);
+}
+
+// The same problem at p = 1/3, where the unconstrained optimum (p, 2p) just
+// touches x1 + x2 <= 1 and the multiplier 3p - 1 is zero: weakly active.
+// Above 1/3 the constraint holds x on it, x* = ((1 - p)/2, (1 + p)/2); below
+// it the optimum is (p, 2p). The classification must say weak, the step is
+// the active branch's, and its range must end at once downwards (where the
+// re-solved optima leave the branch) and never upwards; the row written
+// 1000 times larger (and its bound) must change none of it (the test for
+// activity compares the slack with |multiplier| |row|^2).
+TEST(NlpSensitivity, WeaklyActiveInequalityAgainstResolvesOnBothSides) {
+  for (const double factor : {1.0, 1000.0}) {
+    SCOPED_TRACE("row factor " + std::to_string(factor));
+    auto build = [&](BlockNlp& nlp, double p_value, int& x1, int& x2, int& p) {
+      x1 = nlp.add_variable({"x1", -1e20, 1e20, 1, 0.3});
+      x2 = nlp.add_variable({"x2", -1e20, 1e20, 2, 0.2});
+      p = nlp.add_variable({"p", p_value, p_value, 1, p_value});
+      const int row = nlp.add_constraint({"sum", -1e20, factor, 1});
+      nlp.add_block(std::make_shared<Distance>(), {x1, x2, p}, {BlockNlp::kObjective});
+      nlp.add_block(std::make_shared<Sum>(factor), {x1, x2}, {row});
+      nlp.finalize();
+    };
+    const double p0 = 1.0 / 3.0, h = 1e-3;
+    int x1 = 0, x2 = 0, p = 0;
+    BlockNlp nlp;
+    build(nlp, p0, x1, x2, p);
+    const Solved s = solve(nlp);
+    const auto sens = nlp_sensitivity(nlp, s.x, s.r, std::vector<int>{p});
+    EXPECT_EQ(sens.weakly_active, 1);
+    EXPECT_EQ(sens.active_rows, 1);  // a weak row is held, as an active one
+    const auto& d = sens.parameters[0];
+    // Re-solved at p0 + h, p0 + 2h and p0 - h, p0 - 2h: slopes on each side
+    // from the re-solves alone (at p0 itself the interior point converges
+    // slowly, as at any degenerate optimum: we get x off by 4e-7).
+    auto resolved = [&](double q_value) {
+      BlockNlp other;
+      int a = 0, b = 0, q = 0;
+      build(other, q_value, a, b, q);
+      return solve(other).x;
+    };
+    const auto u1 = resolved(p0 + h), u2 = resolved(p0 + 2 * h), l1 = resolved(p0 - h), l2 = resolved(p0 - 2 * h);
+    const double up1 = (u2[x1] - u1[x1]) / h, up2 = (u2[x2] - u1[x2]) / h;
+    const double down1 = (l1[x1] - l2[x1]) / h, down2 = (l1[x2] - l2[x2]) / h;
+    EXPECT_NEAR(up1, -0.5, 1e-5);  // the active branch above
+    EXPECT_NEAR(up2, 0.5, 1e-5);
+    EXPECT_NEAR(down1, 1.0, 1e-5);  // the free optimum below
+    EXPECT_NEAR(down2, 2.0, 1e-5);
+    EXPECT_NEAR(d.dx[x1], up1, 1e-5);  // the active branch's step
+    EXPECT_NEAR(d.dx[x2], up2, 1e-5);
+    EXPECT_TRUE(std::isinf(d.valid_up));
+    EXPECT_LT(d.valid_down, 1e-4);  // the multiplier is (about) zero: the range ends at once below
+    EXPECT_EQ(d.limit_down, "sum (multiplier)");
+  }
 }
