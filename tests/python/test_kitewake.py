@@ -161,6 +161,11 @@ def test_an_interrupted_solve_returns_its_last_iterate(tmp_path):
     # Ctrl-C: the interrupt arrives while the solver runs (here sent from the
     # progress callback itself); the solve stops cleanly and the last
     # iterate, with its files, comes back.
+    # Python turns SIGINT into KeyboardInterrupt only if SIGINT was not
+    # ignored when it started; a shell starts background jobs (`cmd &`, a
+    # CI script's children) with SIGINT ignored, where the signal sent here
+    # would vanish. Python's own handler is installed for the test, so the
+    # interrupt arrives wherever the suite runs.
     import signal
 
     def progress(step, iteration, objective, infeasibility):
@@ -168,7 +173,11 @@ def test_an_interrupted_solve_returns_its_last_iterate(tmp_path):
             os.kill(os.getpid(), signal.SIGINT)
         return True
 
-    r = kitewake.optimize(_small(tmp_path), out=tmp_path, progress=progress)
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        r = kitewake.optimize(_small(tmp_path), out=tmp_path, progress=progress)
+    finally:
+        signal.signal(signal.SIGINT, previous)
     assert r["interrupted"] and r["status"] == "stopped"
     assert r["summary"]["steps"][-1]["step"] == "power (fictitious forces penalized)"
     assert np.all(np.isfinite(r["trajectory"]["x"]))
