@@ -49,6 +49,10 @@ struct Model {
 };
 
 // The physical constants both models are given (none left at its default).
+// The four settings the models carry as parameters (wind speed, wing mass,
+// tether density, C_D0) get other values in the YAML than in theta: the
+// residual must use theta's, the optimizer's (a model that reverts to its
+// member value anywhere fails).
 struct Physics {
   double area = 22, ar = 9, e = 0.85, cd0 = 0.013, mass = 45, rho = 1.21, g = 9.8, rho_t = 960, kappa = 4;
   double u_ref = 11, z_ref = 90, alpha = 0.17;
@@ -57,7 +61,7 @@ struct Physics {
         "{{type: {}, fictitious_forces: true, wing_area: {}, aspect_ratio: {}, span_efficiency: {}, cd0: {}, "
         "wing_mass: {}, air_density: {}, gravity: {}, tether_density: {}, baumgarte: {}, wind_profile: power, "
         "wind_speed: {}, wind_reference_height: {}, wind_exponent: {}, tether_drag_coefficient: {}}}",
-        type, area, ar, e, cd0, mass, rho, g, rho_t, kappa, u_ref, z_ref, alpha, tether_cd);
+        type, area, ar, e, 2 * cd0, 0.7 * mass, rho, g, 0.9 * rho_t, kappa, 0.6 * u_ref, z_ref, alpha, tether_cd);
   }
   V wind(const V& q) const { return {u_ref * std::pow(q.z / z_ref, alpha), 0, 0}; }
   // Lift and drag of a wing at q moving with v, its tether pulling towards
