@@ -167,11 +167,12 @@ cli_test(probe_without_section 2 "good.yaml: no 'probe:' section"
 
 # ---- kitewake steady end to end ----
 set(_tv ${PROJECT_SOURCE_DIR}/models/trevisi)
-# Paper T Fig. 15: each model's glide ratio against the QBlade values to the
-# digits docs/validation.md prints; App. B's ordering (implicit closure below
-# Gaunaa above C_L = 0.4) in Fig. 15 and B1-B7, with the values quoted at
-# C_L = 1.4 for Fig. 15, B2, B4 and B6.
-add_test(NAME cli.steady_fig15
+# Paper T Fig. 15: each model's glide ratio equal to its earlier output, the
+# table docs/validation.md prints beside the QBlade values (the QBlade column
+# itself is paper T's); App. B's ordering (implicit closure below Gaunaa above
+# C_L = 0.4, a published statement) in Fig. 15 and B1-B7, with the values
+# quoted at C_L = 1.4 for Fig. 15, B2, B4 and B6 (earlier output again).
+add_test(NAME cli.steady_fig15_equals_its_earlier_output_and_paper_t_ordering
   COMMAND sh -c "\"$1\" steady \"$2\" --out \"$3\" && test -s \"$3/glide_ratio.png\" && python3 \"$4/check_finite.py\" \"$3/steady.csv\" \"$3/reference.csv\" && python3 \"$4/check_steady.py\" fig15 \"$3\" && python3 \"$4/check_steady.py\" appendix_b \"$3\" 14.04 15.45" _
     ${_kw} ${_tv}/fig15.yaml ${CMAKE_CURRENT_BINARY_DIR}/steady_fig15 ${_it})
 foreach(case b1 b2 b3 b4 b5 b6 b7)

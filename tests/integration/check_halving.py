@@ -6,7 +6,8 @@ Asserts: some attempt stopped at optimize.induction_step_max_iter; every
 attempt that did not converge is followed by a solved step at a wake factor
 between the last solved one and the attempt's (the half); the solved wake
 factors rise to 1; the optimum is the fixed-step run's (another homotopy path
-to the same KKT point: the average tether force to 1e-6 relative)."""
+to the same KKT point: the average tether force to 1e-10 relative; we get
+1e-14, and another optimum of this problem differs by far more)."""
 import json
 import sys
 
@@ -29,4 +30,4 @@ for k, s in enumerate(steps):
 assert solved == 1.0, f"the last solved wake factor is {solved}"
 a, b = halved["avg_tether_force_N"], plain["avg_tether_force_N"]
 print(f"{len(capped)} attempt(s) cut short, {len(steps)} induction steps; force {a} against {b} ({(a - b) / b:.2e})")
-sys.exit(0 if abs(a - b) <= 1e-6 * abs(b) else 1)
+sys.exit(0 if abs(a - b) <= 1e-10 * abs(b) else 1)

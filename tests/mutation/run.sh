@@ -1,24 +1,43 @@
 #!/usr/bin/env bash
 # run.sh [BUILD_DIR]: the mutation check of docs/validation.md.
 #
-# Applies five deliberate faults to the source tree one at a time, rebuilds
-# incrementally, runs the tests named to catch each fault and expects them to
-# FAIL; then restores the file (also on interrupt) and rebuilds. A fault that
-# no named test catches is reported and makes the script exit 1. Not part of
-# ctest (five rebuilds take minutes); run it by hand after changing a test.
+# Applies deliberate one-line faults to the source tree one at a time,
+# rebuilds incrementally, runs the tests named to catch each fault (all of the
+# fast subset, ctest -E "$slow") and expects them to FAIL; then restores the
+# file (also on interrupt) and rebuilds. A fault that no named test catches is
+# reported and makes the script exit 1. Not part of ctest (a rebuild per
+# fault: about 6 minutes on 2 cores, docs/validation.md); README says when
+# to run it.
 set -uo pipefail
 src=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$src/build}
 [ -f "$build/CMakeCache.txt" ] || { echo "run.sh: $build is not a configured build directory" >&2; exit 2; }
 
 # name | file | perl substitution | ctest regex of the tests that must fail
+# (each a test of the fast subset: none matches the slow pattern below).
 mutations=(
   "one Radau IIA coefficient (a13: /225 -> /226)|framework/include/kitewake/sim/radau_iia_tableau.hpp|s{\(-2 \+ 3 \* s6\) / 225}{(-2 + 3 * s6) / 226}|^(RadauIIATableau\.|DaeIntegrator\.FixedSteps)"
-  "tether drag dropped|models/kite_physics/tether_drag.hpp|s{const Vec3<S> d = ua \* \(cd}{const Vec3<S> d = ua * (0.0 * cd}|^TetherDrag\."
+  "tether drag dropped|models/kite_physics/tether_drag.hpp|s{const Vec3<S> d = ua \* \(cd}{const Vec3<S> d = ua * (0.0 * cd}|^(TetherDrag\.|DynamicsRowsByHand\.SingleKiteTetherDrag)"
   "dipole sign flipped (m = +Gamma w e_n)|framework/include/kitewake/kernels/vortex_dipole.hpp|s{e.normal \* \(-e.circulation \* e.width\)}{e.normal * (e.circulation * e.width)}|^(VortexDipole\.|VortexLoop\.ElementApproaches)"
-  "wind-profile exponent ignored (power law with alpha = 1)|models/kite_physics/wind_profile.hpp|s{pow\(z / reference_height, exponent\)}{pow(z / reference_height, 1.0)}|^WindProfile\."
+  "wind-profile exponent ignored (power law with alpha = 1)|models/kite_physics/wind_profile.hpp|s{pow\(z / reference_height, exponent\)}{pow(z / reference_height, 1.0)}|^(WindProfile\.|DynamicsRowsByHand\.)"
   "filament core ignored in the Biot-Savart denominator|framework/include/kitewake/kernels/biot_savart.hpp|s{const S denom = f.c2 \+ \(core_radius \* core_radius\) \* f.r02;}{const S denom = f.c2;}|^(BiotSavart\.Regularized|VortexLoop\.Cored)"
+  "role reversal: copy m credited to the tracked wing, not wing (i + m) mod 2|framework/src/ocp/periodic_ocp.cpp|s{const int shedder = s_.role_reversal \? \(i \+ m\) % 2 : i;}{const int shedder = i;}|^OcpWakeAgainstPeriodicWake\.RoleReversal"
+  "element copies one period older than they are|framework/src/ocp/periodic_ocp.cpp|s{ElementCopy cp\{tn - sigma \+ m, shedder == l\};}{ElementCopy cp{tn - sigma + m + 1, shedder == l};}|^OcpWakeAgainstPeriodicWake\."
+  "window of influence without the wrap-around of the loop|framework/src/ocp/periodic_ocp.cpp|s{dist = std::min\(dist, loop - dist\);}{}|^OcpWakeAgainstPeriodicWake\.RoleReversal"
+  "element strength without the period (Gamma u_a / M)|framework/src/ocp/ocp_blocks.hpp|s{g.circulation \* airspeed \* T \* inv_m_}{g.circulation * airspeed * inv_m_}|^OcpWakeAgainstPeriodicWake\."
+  "convection over one second, not one period|framework/src/ocp/ocp_blocks.hpp|s{uc\[0\] \* T,     uc\[1\] \* T,}{uc[0],     uc[1] * T,}|^OcpWakeAgainstPeriodicWake\."
+  "steady wake: the loop's speed from the apparent wind|framework/src/ocp/steady_wake_blocks.hpp|s{w.lift_coefficient, norm\(w.velocity\)}{w.lift_coefficient, norm(w.apparent_wind)}|^(OcpSteadyWakeAgainstSteadyOrbitWake\.|OcpQuadrature\.SteadyWake)"
+  "objective: Radau weights not divided by N|framework/src/ocp/periodic_ocp.cpp|s{objective_output_, rc_.weights\[j - 1\] / N, weights_}{objective_output_, rc_.weights[j - 1], weights_}|^OcpQuadrature\.Objective"
+  "single kite: every carried wind speed reverts to the member value|models/single_kite/single_kite.cpp|s{s.wind_speed = a.theta\[settings_\],}{s.wind_speed = S(wind_.speed),}|^(dynamics/single_kite\.carried_settings_change_the_residual|DynamicsRowsByHand\.SingleKite)"
+  "single kite: tether inertia m_t / 2 instead of m_t / 3|models/single_kite/single_kite.cpp|s{s.wing_mass \+ mt / 3.0}{s.wing_mass + mt / 2.0}|^DynamicsRowsByHand\.SingleKiteEveryRow"
+  "dual kite: the wings' aerodynamics in the wind at node 0|models/dual_kite/dual_kite.cpp|s{wind.at\(qi\), a.induced\[i\]}{wind.at(q0), a.induced[i]}|^DynamicsRowsByHand\.DualKite"
+  "dual kite: Baumgarte's damping term halved on the secondary tethers|models/dual_kite/dual_kite.cpp|s{2.0 \* k \* dot\(ri, vi\)}{k * dot(ri, vi)}|^DynamicsRowsByHand\.DualKite"
+  "dual kite: anticollision sign flipped|models/dual_kite/dual_kite.cpp|s{h\[3\] = dot\(q2 - q1, q2 - q1\) - dmin \* dmin;}{h[3] = dmin * dmin - dot(q2 - q1, q2 - q1);}|^(DynamicsRowsByHand\.PathConstraints|PathConstraints\.)"
+  "sensitivities: activity without the row's norm|framework/src/ocp/nlp_sensitivity.cpp|s{r.lambda\[k\], row_norm2\[k\]\)}{r.lambda[k], 1.0)}|^NlpSensitivity\.WeaklyActive"
+  "gaunaa ignores the orbit's wing speed ratio|plugins/steady_wake/gaunaa.hpp|s{value_of\(op.wing_speed_ratio\) > 0}{false}|^wake/gaunaa\.steady_induction_at_the_equilibrium"
 )
+# The tests the fast subset leaves out (slow end-to-end runs).
+slow='optimize|sweep|replay|table4|case_a|reference|benchmark'
 
 current=""
 # Restores the file and marks it newer than the objects built from the fault
@@ -38,6 +57,9 @@ missed=0
 printf '| fault | file | result |\n|---|---|---|\n' > "$build/mutation_report.md"
 for m in "${mutations[@]}"; do
   IFS='|' read -r name file subst regex <<< "$m"
+  if ctest --test-dir "$build" -N -R "$regex" | grep -qE "Test +#[0-9]+: .*($slow)"; then
+    echo "run.sh: the tests for '$name' include slow ones" >&2; missed=1
+  fi
   current="$src/$file"
   cp "$current" "$current.mutation-backup"
   perl -0pi -e "$subst" "$current"

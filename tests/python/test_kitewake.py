@@ -288,6 +288,29 @@ def test_the_wake_elements_of_an_optimum_are_its_variables(tmp_path):
     np.testing.assert_allclose(np.linalg.norm(chord, axis=1), 1, atol=1e-8)
     np.testing.assert_allclose(np.sum(normal * chord, axis=1), 0, atol=1e-8)
     assert np.all(e[0, :, 3] > 0) and wake["width"][0] > 0
+    # The strength against the shedding law by hand (paper B Eq. 22, 51):
+    # Gamma |u_a| T / M with Gamma = 2 b / (pi AR e) C_L |u_a|, b = sqrt(S AR),
+    # the kinematic apparent wind u_inf - dq/dt (10 m/s along x), C_L and dq/dt
+    # at the shedding time from the collocation polynomial of its interval
+    # (degree d through the interval's start and its d nodes; the shedding rows
+    # hold to the solver's tolerance: we get 4e-8).
+    tr = r["trajectory"]
+    d = 4  # models/single_kite_hybrid.yaml: degree 4 on 8 intervals
+    t_nodes = np.concatenate([[0.0], tr["time"]])
+    x_nodes = np.vstack([tr["x0"], tr["x"]])
+    span, ar, e_span = np.sqrt(20.0 * 10.0), 10.0, 1.0  # single_kite's defaults (S 20 m^2, AR 10, e 1)
+    worst = 0.0
+    for s_index, ts in enumerate(wake["shed_time"]):
+        k = int(ts / (period / 8))
+        idx = range(k * d, k * d + d + 1)
+        ts_local = (ts - t_nodes[k * d]) / (period / 8)
+        tau = (t_nodes[list(idx)] - t_nodes[k * d]) / (period / 8)
+        at = [np.polyval(np.polyfit(tau, x_nodes[list(idx), c], d), ts_local) for c in range(8)]
+        ua2 = (10.0 - at[3]) ** 2 + at[4] ** 2 + at[5] ** 2
+        expected = 2 * span / (np.pi * ar * e_span) * at[6] * ua2 * period / n_shed
+        worst = max(worst, abs(e[0, s_index, 3] / expected - 1))
+    print("strength against the shedding law:", worst)
+    assert worst < 1e-6
     # Shed at the wing: each element lies on the loop through the nodes.
     q = r["trajectory"]["x"][:, 0:3]
     gaps = np.linalg.norm(np.diff(q, axis=0), axis=1).max()
