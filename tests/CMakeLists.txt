@@ -177,6 +177,7 @@ add_test(NAME cli.steady_fig15_equals_its_earlier_output_and_paper_t_ordering
     ${_kw} ${_tv}/fig15.yaml ${CMAKE_CURRENT_BINARY_DIR}/steady_fig15 ${_it})
 foreach(case b1 b2 b3 b4 b5 b6 b7)
   set(_values "")
+  set(_what keeps_paper_t_ordering)
   if(case STREQUAL "b2")
     set(_values 12.73 14.60)
   elseif(case STREQUAL "b4")
@@ -184,7 +185,10 @@ foreach(case b1 b2 b3 b4 b5 b6 b7)
   elseif(case STREQUAL "b6")
     set(_values 8.34 10.71)
   endif()
-  add_test(NAME cli.steady_${case}
+  if(_values)
+    set(_what keeps_paper_t_ordering_and_equals_its_earlier_output)
+  endif()
+  add_test(NAME cli.steady_${case}_${_what}
     COMMAND sh -c "\"$1\" steady \"$2\" --out \"$3\" && python3 \"$4/check_finite.py\" \"$3/steady.csv\" && python3 \"$4/check_steady.py\" appendix_b \"$3\" $5 $6" _
       ${_kw} ${_tv}/${case}.yaml ${CMAKE_CURRENT_BINARY_DIR}/steady_${case} ${_it} ${_values})
 endforeach()

@@ -15,7 +15,7 @@
 #include <numbers>
 #include <vector>
 
-#include "kitewake/config/yaml_config.hpp"
+#include "dynamics_model.hpp"
 #include "kitewake/interfaces/kite_dynamics.hpp"
 #include "kitewake/plugin/registry.hpp"
 
@@ -26,27 +26,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-struct Model {
-  PluginRegistry registry;
-  std::shared_ptr<KiteDynamics> m;
-  explicit Model(const std::string& yaml) {
-    registry.discover(plugin_search_path());
-    ParameterSpec slot("test");
-    slot.component("dynamics", ComponentKind::dynamics, "", "model");
-    const Parameters p = load_yaml_text("dynamics: " + yaml, "test.yaml", slot, registry);
-    m = registry.create_as<KiteDynamics>(p.get_component("dynamics"), ComponentKind::dynamics, "kite dynamics");
-  }
-  std::vector<double> residual(const std::vector<double>& xdot, const std::vector<double>& x,
-                               const std::vector<double>& u, const std::vector<double>& z,
-                               const std::vector<double>& theta) const {
-    const std::vector<V> w(m->layout().wings.size());
-    DaeArguments<double> a;
-    a.xdot = xdot, a.x = x, a.u = u, a.z = z, a.theta = theta, a.induced = w;
-    std::vector<double> r(m->layout().residuals.size());
-    m->residual(a, r);
-    return r;
-  }
-};
+using Model = kitewake::testing::DynamicsModel;
 
 // The physical constants both models are given (none left at its default).
 // The four settings the models carry as parameters (wind speed, wing mass,

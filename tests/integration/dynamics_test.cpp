@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "kitewake/config/yaml_config.hpp"
+#include "dynamics_model.hpp"
 #include "kitewake/interfaces/kite_dynamics.hpp"
 #include "kitewake/plugin/registry.hpp"
 
@@ -13,35 +13,7 @@ using namespace kitewake;
 using V = Vec3<double>;
 
 namespace {
-struct Model {
-  PluginRegistry registry;
-  std::shared_ptr<KiteDynamics> m;
-  explicit Model(const std::string& yaml) {
-    registry.discover(plugin_search_path());
-    ParameterSpec slot("test");
-    slot.component("dynamics", ComponentKind::dynamics, "", "model");
-    const Parameters p = load_yaml_text("dynamics: " + yaml, "test.yaml", slot, registry);
-    m = registry.create_as<KiteDynamics>(p.get_component("dynamics"), ComponentKind::dynamics, "kite dynamics");
-  }
-  // The design parameters given, then the settings the model carries as
-  // parameters (VariableInfo::setting) at their values.
-  std::vector<double> with_settings(std::vector<double> theta) const {
-    const auto& P = m->layout().parameters;
-    for (std::size_t k = theta.size(); k < P.size(); ++k) theta.push_back(P[k].nominal);
-    return theta;
-  }
-  std::vector<double> residual(const std::vector<double>& xdot, const std::vector<double>& x,
-                               const std::vector<double>& u, const std::vector<double>& z,
-                               const std::vector<double>& design) const {
-    const std::vector<V> w(m->layout().wings.size());
-    const std::vector<double> theta = with_settings(design);
-    DaeArguments<double> a;
-    a.xdot = xdot, a.x = x, a.u = u, a.z = z, a.theta = theta, a.induced = w;
-    std::vector<double> r(m->layout().residuals.size());
-    m->residual(a, r);
-    return r;
-  }
-};
+using Model = kitewake::testing::DynamicsModel;
 
 // x for the dual kite: q0, dq0, (q_i, dq_i, CL_i, psi_i) for i = 1, 2.
 std::vector<double> dual_state(const V& q0, const V& v0, const V q[2], const V v[2], double cl) {

@@ -54,6 +54,7 @@ trap 'restore; exit 130' INT TERM
 trap restore EXIT
 
 missed=0
+caught=0
 printf '| fault | file | result |\n|---|---|---|\n' > "$build/mutation_report.md"
 for m in "${mutations[@]}"; do
   IFS='|' read -r name file subst regex <<< "$m"
@@ -70,6 +71,7 @@ for m in "${mutations[@]}"; do
   echo "== $name ($file)"
   if ! cmake --build "$build" -j"$(nproc)" > "$build/mutation_build.log" 2>&1; then
     result="caught by the compiler"
+    caught=$((caught + 1))
   else
     out=$(ctest --test-dir "$build" -R "$regex" 2>&1)
     # The summary lists each failed test as "  NN - NAME (Failed)".
@@ -78,6 +80,7 @@ for m in "${mutations[@]}"; do
     [ -n "$total" ] || total=$(printf '%s\n' "$out" | sed -nE 's/.*tests passed, 0 tests failed out of ([0-9]+).*/\1/p')
     if [ -n "$names" ]; then
       result="caught: $(printf '%s\n' "$names" | wc -l) of ${total:-?} named tests fail: $(printf '%s\n' "$names" | paste -sd, - | sed 's/,/, /g')"
+      caught=$((caught + 1))
     else
       result="NOT CAUGHT (${total:-0} named tests pass)"; missed=1
     fi
@@ -89,4 +92,6 @@ done
 echo "== restoring the build"
 cmake --build "$build" -j"$(nproc)" > "$build/mutation_build.log" 2>&1 || { echo "run.sh: the restored tree does not build" >&2; exit 1; }
 cat "$build/mutation_report.md"
+# One plain closing line: faults caught (passed) and missed (failed).
+echo "mutation: $caught passed, $(( ${#mutations[@]} - caught )) failed"
 exit $missed
