@@ -70,6 +70,9 @@ add_library(kitewake_framework SHARED
   src/ocp/block_nlp.cpp
   src/ocp/nlp_sensitivity.cpp
   src/ocp/periodic_ocp.cpp
+  src/ocp/periodic_ocp_point.cpp
+  src/ocp/periodic_ocp_steady_wake.cpp
+  src/ocp/periodic_ocp_wake.cpp
   src/ocp/radau.cpp
   src/plugin/describe.cpp
   src/plugin/registry.cpp

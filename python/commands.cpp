@@ -66,8 +66,7 @@ py::dict result_dict(const OptimizeResult& r, const fs::path& out) {
   d["trajectory"] = traj;
   if (!t.elements.empty()) {
     py::dict wake;
-    wake["columns"] = std::vector<std::string>{"p.x", "p.y", "p.z", "strength", "n.x", "n.y", "n.z",
-                                               "c.x", "c.y", "c.z", "D.x", "D.y", "D.z"};
+    wake["columns"] = std::vector<std::string>(kElementColumns.begin(), kElementColumns.end());
     wake["elements"] = cube(t.elements);
     wake["shed_time"] = vector(t.shed_time);
     wake["width"] = vector(t.element_width);

@@ -5,6 +5,7 @@
 // NLP structure serves every homotopy step.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "kitewake/interfaces/convection_law.hpp"
@@ -15,6 +16,11 @@
 #include "kitewake/ocp/periodic_ocp.hpp"
 
 namespace kitewake::ocp_blocks {
+
+// A row's name at node (k, j): "NAME[k,j]".
+inline std::string node_name(const std::string& what, int k, int j) {
+  return what + "[" + std::to_string(k) + "," + std::to_string(j) + "]";
+}
 
 // Sizes of one collocation node's arguments.
 struct NodeSizes {
@@ -195,13 +201,7 @@ class CollocationBlock final : public NlpBlockT<CollocationBlock> {
   double inv_n_;
 };
 
-// The lifted state of one wake element (paper B Eq. 20, 22, 31-33), 13 values:
-// position at shedding (3), strength Gamma |u_a| dtau (1; the element velocity
-// is linear in Gamma, so the midpoint weight ds = |u_a| dtau of Eq. 51 rides
-// on it), normal (3), chord (3) and the convection displacement over one
-// period T u_conv (3).
-inline constexpr int kElementSize = 13;
-
+// One element's columns (kElementColumns, periodic_ocp.hpp) at an age in periods.
 template <class S>
 WakeElement<S> element_at(std::span<const S> e, double age_in_periods, double width) {
   WakeElement<S> w;

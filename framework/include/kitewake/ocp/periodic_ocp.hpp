@@ -27,6 +27,7 @@
 // (i + m) mod 2), so the window and the own/other rules follow the physical
 // shedding wing; variable bounds hold at every collocation node.
 
+#include <array>
 #include <memory>
 #include <span>
 #include <string>
@@ -90,6 +91,16 @@ struct OcpWeights {
   double design = 0;          // on the squared (scaled) deviation of theta from its guess
 };
 
+// The lifted state of one wake element (paper B Eq. 20, 22, 31-33): its
+// position at shedding (3), its strength Gamma |u_a| dtau (the midpoint weight
+// ds = |u_a| dtau of Eq. 51 rides on it: the element velocity is linear in
+// Gamma), its normal (3) and chord (3), and the convection displacement over
+// one period T u_conv (3). An element of age a periods sits at position +
+// a displacement. The names are the NLP variables' and the Python module's.
+inline constexpr int kElementSize = 13;
+inline constexpr std::array<const char*, kElementSize> kElementColumns{
+    "p.x", "p.y", "p.z", "strength", "n.x", "n.y", "n.z", "c.x", "c.y", "c.z", "D.x", "D.y", "D.z"};
+
 struct OcpTrajectory {
   double period = 0;
   std::vector<double> theta;
@@ -99,10 +110,8 @@ struct OcpTrajectory {
   // The piecewise-constant controls: u of interval k on [k, k + 1) T / N.
   std::vector<std::vector<double>> interval_controls;
   // An element wake's lifted elements (empty otherwise), [wing][shedding
-  // point][13]: position at shedding (3), strength Gamma |u_a| dtau, normal
-  // (3), chord (3), convection displacement over one period (3) (Eq. 20-33;
-  // an element of age a periods sits at position + a displacement); their
-  // shedding times in s and each wing's element width in m.
+  // point][kElementColumns]; their shedding times in s and each wing's
+  // element width in m.
   std::vector<std::vector<std::vector<double>>> elements;
   std::vector<double> shed_time;
   std::vector<double> element_width;
@@ -137,11 +146,11 @@ class KITEWAKE_API PeriodicOcp {
   // Its derivative along dx (exact: forward mode through the model's outputs).
   double average_output_derivative(std::span<const double> x, std::span<const double> dx, int output) const;
   int output_index(const std::string& name) const;
-  int period_index() const { return T_; }
-  const std::vector<int>& theta_indices() const { return TH_; }
+  int period_index() const { return v_.period; }
+  const std::vector<int>& theta_indices() const { return v_.theta; }
   // The variables of the wake's carried settings (with carry_wake_settings;
   // named "wake.NAME") and their units, in the model's order.
-  const std::vector<int>& wake_setting_indices() const { return WC_; }
+  const std::vector<int>& wake_setting_indices() const { return v_.wake_settings; }
   const std::vector<std::string>& wake_setting_units() const { return wake_setting_units_; }
   std::vector<double> initial() const;
   void set_initial(std::span<const double> x);
@@ -153,10 +162,47 @@ class KITEWAKE_API PeriodicOcp {
   std::size_t wake_copies() const { return wake_copies_; }
 
  private:
-  std::vector<int> node_inputs(int k, int j) const;  // xdot, x, u, z, theta, w at (k, j >= 1)
+  // The NLP's variables by role. Nodes are [interval k][node j][component c]:
+  // j = 0 is the interval's start (the previous interval's end), j = 1..d
+  // its collocation points; a control is constant on its interval.
+  struct Variables {
+    std::vector<std::vector<std::vector<int>>> state;  // [k][0..d][c]; state[k][0] == state[k - 1][d]
+    std::vector<std::vector<std::vector<int>>> state_rate, algebraic, induced;  // [k][j - 1][c]
+    std::vector<std::vector<int>> control;  // [k][c]
+    std::vector<int> theta;
+    int period = -1;
+    // An element wake: the node arguments interpolated at each shedding
+    // point s, the elements shed there ([wing][s][kElementColumns]) and the
+    // wake's carried settings (with carry_wake_settings).
+    std::vector<std::vector<int>> shed_state, shed_algebraic, shed_induced;
+    std::vector<std::vector<std::vector<int>>> element;
+    std::vector<int> wake_settings;
+  };
+  // A lifted variable v and its row  v - f(others) = 0  (lift_wake).
+  using Lift = std::vector<std::pair<int, int>>;
+
+  // The pieces of the transcription, in the order they add to the NLP
+  // (periodic_ocp.cpp; the wakes in periodic_ocp_wake.cpp and
+  // periodic_ocp_steady_wake.cpp).
+  void check_model() const;
+  double initial_period() const;
   void add_variables(std::vector<int>& idx, const std::vector<VariableInfo>& info, const std::string& prefix,
                      double scale_factor = 1.0);
+  void add_node_variables(double T0);
+  std::vector<std::vector<std::vector<double>>> set_guess(double T0);  // returns the tracked states [k][j - 1]
+  void add_node_rows(const std::vector<std::vector<std::vector<double>>>& tracked);
+  void add_interval_and_design_costs();
+  void add_periodicity();
+  void apply_bound_and_phase_options();
+  std::vector<int> node_inputs(int k, int j) const;  // xdot, x, u, z, theta, w at (k, j >= 1)
+  std::vector<VariableInfo> induced_velocity_info() const;  // w per wing (x, y, z), m/s
+  // An element wake (paper B Sect. 5.2-5.3).
   void build_wake();
+  void add_shedding_points();
+  void add_wake_settings();
+  void add_elements();
+  void add_induced_velocity_rows();
+  // A steady wake (paper T at the loop's operating point).
   void build_steady_wake();
 
   std::shared_ptr<const KiteDynamics> model_;
@@ -170,24 +216,15 @@ class KITEWAKE_API PeriodicOcp {
   std::shared_ptr<double> objective_ref_;
   int nx_ = 0, nu_ = 0, nz_ = 0, nth_ = 0, nw_ = 0, nwings_ = 0, objective_output_ = 0;
   double loop_period_guess_ = 0;
-  // variable indices
-  std::vector<std::vector<std::vector<int>>> X_;   // [k][j = 0..d][c]; X_[k][0] == X_[k-1][d]
-  std::vector<std::vector<std::vector<int>>> XD_, Z_, W_;  // [k][j-1][c]
-  std::vector<std::vector<int>> U_;
-  std::vector<int> TH_;
-  std::vector<int> WC_;  // the wake's carried settings
+  Variables v_;
   std::vector<std::string> wake_setting_units_;
-  int T_ = -1;
-  // wake: per shedding point s (N * M/N of them)
-  std::vector<std::vector<int>> XS_, ZS_, WS_;
-  std::vector<std::vector<std::vector<int>>> EL_;  // [wing][s][13]
-  std::vector<double> shed_time_;                  // sigma_s in units of T
-  std::vector<double> element_width_;              // per wing
-  std::vector<std::pair<int, int>> lift_interp_;   // (variable, row): row = var - f(others)
-  std::vector<std::pair<int, int>> lift_element_, lift_w_;
-  // steady wake: the loop averages, then the quantities computed from them
-  // and from the averages (radius, wind along the axis), then the inductions
-  std::vector<std::vector<std::pair<int, int>>> lift_steady_;
+  std::vector<double> shed_time_;      // sigma_s in units of T, per shedding point
+  std::vector<double> element_width_;  // per wing
+  // What lift_wake makes consistent, in this order: the interpolated node
+  // arguments, the elements, the induced velocities; a steady wake's levels
+  // (the loop averages, then what is computed from them, then the inductions).
+  Lift lift_interpolation_, lift_elements_, lift_induced_;
+  std::vector<Lift> lift_steady_;
   std::size_t wake_blocks_ = 0, wake_copies_ = 0;
 };
 

@@ -1,0 +1,205 @@
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "kitewake/ocp/periodic_ocp.hpp"
+#include "ocp_blocks.hpp"
+
+// The element wake of paper B Sect. 5.2-5.3 in the OCP: M elements per wing
+// and period shed at the midpoints of M / N sub-intervals of each interval,
+// each lifted as kElementSize variables fixed by the shedding law at the
+// node arguments interpolated there; the induced velocity at every wing and
+// node lifted too, equal to the sum over the elements in the window of
+// influence and their copies (Eq. 48, 51, 56-58).
+
+namespace kitewake {
+
+using namespace ocp_blocks;
+
+void PeriodicOcp::build_wake() {
+  add_shedding_points();
+  add_wake_settings();
+  add_elements();
+  add_induced_velocity_rows();
+}
+
+// The node arguments (x, z, w) at each shedding time, lifted, with linear
+// rows from the interval's collocation polynomials (x through the interval's
+// start and its nodes, z and w through its nodes).
+void PeriodicOcp::add_shedding_points() {
+  const DaeLayout& L = model_->layout();
+  const int N = s_.intervals, d = s_.degree, per_interval = s_.wake_elements / N;
+  auto& V = nlp_.variables();
+  std::vector<double> nodes{0.0};
+  nodes.insert(nodes.end(), rc_.points.begin(), rc_.points.end());
+  const int S = N * per_interval;
+  v_.shed_state.assign(S, {}), v_.shed_algebraic.assign(S, {}), v_.shed_induced.assign(S, {});
+  shed_time_.assign(S, 0.0);
+  const auto w_info = induced_velocity_info();
+  for (int k = 0; k < N; ++k)
+    for (int e = 0; e < per_interval; ++e) {
+      const int s = k * per_interval + e;
+      const double tau = (e + 0.5) / per_interval;  // within the interval (midpoint rule, Eq. 51)
+      shed_time_[s] = (k + tau) / N;
+      const std::string p = fmt::format("shed[{}] ", s);
+      add_variables(v_.shed_state[s], L.states, p);
+      add_variables(v_.shed_algebraic[s], L.algebraics, p);
+      add_variables(v_.shed_induced[s], w_info, p);
+      if (s_.bounds_at_interval_ends)
+        for (const auto* vars : {&v_.shed_state[s], &v_.shed_algebraic[s]})
+          for (int v : *vars) V[v].lower = -1e20, V[v].upper = 1e20;
+      const auto lx = lagrange_basis(nodes, tau);
+      const auto lz = lagrange_basis(rc_.points, tau);
+      for (int c = 0; c < nx_; ++c) {
+        std::vector<double> coef{1.0};
+        std::vector<int> in{v_.shed_state[s][c]};
+        for (int r = 0; r <= d; ++r) coef.push_back(-lx[r]), in.push_back(v_.state[k][r][c]);
+        const int row = nlp_.add_constraint({p + "interpolation " + L.states[c].name, 0, 0, L.states[c].scale});
+        nlp_.add_block(std::make_shared<LinearBlock>(coef), in, {row});
+        lift_interpolation_.push_back({v_.shed_state[s][c], row});
+      }
+      auto node_rows = [&](const std::vector<int>& target, const std::vector<std::vector<int>>& at_nodes,
+                           const std::string& what) {
+        for (std::size_t c = 0; c < target.size(); ++c) {
+          std::vector<double> coef{1.0};
+          std::vector<int> in{target[c]};
+          for (int r = 0; r < d; ++r) coef.push_back(-lz[r]), in.push_back(at_nodes[r][c]);
+          const int row =
+              nlp_.add_constraint({p + "interpolation " + what + std::to_string(c), 0, 0, V[target[c]].scale});
+          nlp_.add_block(std::make_shared<LinearBlock>(coef), in, {row});
+          lift_interpolation_.push_back({target[c], row});
+        }
+      };
+      node_rows(v_.shed_algebraic[s], v_.algebraic[k], "z");
+      node_rows(v_.shed_induced[s], v_.induced[k], "w");
+    }
+}
+
+// The wake's own settings as parameters, when asked (optimize.sensitivities:
+// [wake.core_radius]): constants of the NLP that its element velocities take
+// as arguments, so the optimum can be differentiated by them.
+void PeriodicOcp::add_wake_settings() {
+  if (!s_.carry_wake_settings) return;
+  for (const auto& c : wake_->carried_settings()) {
+    NlpVariable v;
+    v.name = "wake." + c.name;
+    v.lower = v.upper = v.initial = c.value;
+    v.parameter = true;
+    v_.wake_settings.push_back(nlp_.add_variable(v));
+    wake_setting_units_.push_back(c.unit);
+  }
+}
+
+// Each wing's elements, fixed by the shedding law at their shedding point
+// (the jump of Eq. 45-46): element - g(node arguments, T) = 0.
+void PeriodicOcp::add_elements() {
+  const DaeLayout& L = model_->layout();
+  const int per_interval = s_.wake_elements / s_.intervals, S = static_cast<int>(shed_time_.size());
+  const NodeSizes ns{nx_, nu_, nz_, nth_, nw_, nwings_};
+  v_.element.assign(nwings_, std::vector<std::vector<int>>(S));
+  for (int i = 0; i < nwings_; ++i) {
+    const WingInfo& w = L.wings[i];
+    const SheddingInput<double> probe{{0, 0, 0}, {50, 0, 0}, {0, 0, 1}, 1.0, w.span, w.aspect_ratio, w.span_efficiency};
+    element_width_.push_back(wake_->shed(probe).width);
+    const auto shed = std::make_shared<SheddingBlock>(model_, wake_, conv_, ns, i, 1.0 / s_.wake_elements,
+                                                      s_.induction_in_shedding);
+    for (int s = 0; s < S; ++s) {
+      const std::string p = fmt::format("element[{},{}] ", w.name, s);
+      std::vector<int> in = v_.shed_state[s];
+      const auto& u = v_.control[s / per_interval];
+      in.insert(in.end(), u.begin(), u.end());
+      in.insert(in.end(), v_.shed_algebraic[s].begin(), v_.shed_algebraic[s].end());
+      in.insert(in.end(), v_.theta.begin(), v_.theta.end());
+      in.insert(in.end(), v_.shed_induced[s].begin(), v_.shed_induced[s].end());
+      in.push_back(v_.period);
+      std::vector<int> rows;
+      for (int c = 0; c < kElementSize; ++c) {
+        NlpVariable v;
+        v.name = p + kElementColumns[c];
+        v.scale = c < 3 ? 100.0 : c == 3 ? 1e4 : c < 10 ? 1.0 : 100.0;
+        v_.element[i][s].push_back(nlp_.add_variable(v));
+        rows.push_back(nlp_.add_constraint({p + "shedding " + kElementColumns[c], 0, 0, v.scale}));
+        lift_elements_.push_back({v_.element[i][s].back(), rows.back()});
+      }
+      in.insert(in.end(), v_.element[i][s].begin(), v_.element[i][s].end());
+      nlp_.add_block(shed, in, rows);
+    }
+  }
+}
+
+namespace {
+// The window of influence (Eq. 56-57) on the loop's window intervals: is an
+// element shed in window interval `shed_at` within `neighbours` of the
+// observer's `observer_at` (both counted round a loop of `loop` intervals)?
+bool in_window(int shed_at, int observer_at, int loop, int neighbours) {
+  int dist = std::abs(shed_at - observer_at) % loop;
+  dist = std::min(dist, loop - dist);
+  return dist <= neighbours;
+}
+
+
+// The copies of one tracked element that an observing wing sees (Eq. 48):
+// m = m0 .. m0 + N_d, at age node time - shedding time + m (in T), each of
+// the form the wake model gives it for its age and origin; with role
+// reversal copy m of tracked wing i's element was shed by wing (i + m) mod 2.
+std::vector<ElementCopy> copies_seen(const ElementWakeModel& wake, const OcpSettings& s, int tracked_wing,
+                                     double sigma, double node_time, int observer) {
+  std::vector<ElementCopy> copies;
+  const int m0 = sigma <= node_time ? 0 : 1;
+  // With duplicates_after_near_wake, on until N_d + 1 copies are kept (the
+  // bound stops a wake that ignores every age).
+  const int last = m0 + s.duplicates + (s.duplicates_after_near_wake ? s.duplicates + 2 : 0);
+  for (int m = m0; m <= last && static_cast<int>(copies.size()) <= s.duplicates; ++m) {
+    const int shedder = s.role_reversal ? (tracked_wing + m) % 2 : tracked_wing;
+    const ElementCopy cp{node_time - sigma + m, shedder == observer};
+    if (wake.element_form(ElementTag{cp.age, cp.own, AgeUnit::periods}) == ElementForm::ignored) continue;
+    copies.push_back(cp);
+  }
+  return copies;
+}
+}  // namespace
+
+// The induced velocity at each wing and node: w - sum(window, copies) = 0.
+void PeriodicOcp::add_induced_velocity_rows() {
+  const DaeLayout& L = model_->layout();
+  const int N = s_.intervals, d = s_.degree, Nw = s_.window_intervals, S = static_cast<int>(shed_time_.size());
+  const int loop = (s_.role_reversal ? 2 : 1) * Nw;
+  auto& V = nlp_.variables();
+  const auto ident = std::make_shared<LinearBlock>(std::vector<double>{1.0});
+  for (int k = 0; k < N; ++k)
+    for (int j = 1; j <= d; ++j) {
+      const double tn = (k + rc_.points[j - 1]) / N;  // node time in units of T
+      const int kw = k * Nw / N;
+      for (int l = 0; l < nwings_; ++l) {
+        std::vector<int> rows;
+        for (int c = 0; c < 3; ++c) {
+          const int var = v_.induced[k][j - 1][3 * l + c];
+          const std::string& name = V[var].name;
+          rows.push_back(nlp_.add_constraint({node_name(name.substr(name.find(' ') + 1), k, j), 0, 0, 1}));
+          nlp_.add_block(ident, {var}, {rows.back()});
+          lift_induced_.push_back({var, rows.back()});
+        }
+        const int observer_at = s_.role_reversal ? kw + l * Nw : kw;
+        const int pos = L.wings[l].position_index;
+        const std::vector<int> q{v_.state[k][j][pos], v_.state[k][j][pos + 1], v_.state[k][j][pos + 2]};
+        for (int i = 0; i < nwings_; ++i)
+          for (int s = 0; s < S; ++s) {
+            const double sigma = shed_time_[s];
+            const int shed_at = static_cast<int>(std::floor(sigma * Nw)) + (s_.role_reversal ? i * Nw : 0);
+            if (!in_window(shed_at, observer_at, loop, s_.window_neighbours)) continue;
+            const auto copies = copies_seen(*wake_, s_, i, sigma, tn, l);
+            if (copies.empty()) continue;
+            std::vector<int> in = q;
+            in.insert(in.end(), v_.element[i][s].begin(), v_.element[i][s].end());
+            in.insert(in.end(), v_.wake_settings.begin(), v_.wake_settings.end());
+            nlp_.add_block(std::make_shared<InducedVelocityBlock>(wake_, copies, element_width_[i], weights_,
+                                                                  static_cast<int>(v_.wake_settings.size())),
+                           in, rows);
+            ++wake_blocks_;
+            wake_copies_ += copies.size();
+          }
+      }
+    }
+}
+
+}  // namespace kitewake
