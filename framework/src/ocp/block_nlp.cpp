@@ -169,12 +169,72 @@ std::vector<HessianSweep> hessian_sweeps(const std::vector<int>& nonlinear, cons
 }
 }  // namespace
 
+namespace {
+// Structurally nonzero entries of a block's Jacobian [o * n + i] and of its
+// Lagrangian Hessian's lower triangle [max(i, j) * n + min(i, j)]: exact
+// derivatives at three random points near the guess; an entry is nonzero if
+// it is nonzero (or not finite) at any of them. Inputs that are parameters
+// (`fixed`) get no derivative structure.
+struct BlockSparsity {
+  std::vector<char> jacobian, hessian;
+};
+
+BlockSparsity probe_sparsity(const NlpBlock& b, const std::vector<double>& x0, const std::vector<double>& scale,
+                             const std::vector<bool>& fixed, std::mt19937& rng,
+                             std::uniform_real_distribution<double>& u) {
+  const int n = b.num_inputs(), m = b.num_outputs();
+  BlockSparsity sp{std::vector<char>(static_cast<std::size_t>(n) * m, 0),
+                   std::vector<char>(static_cast<std::size_t>(n) * n, 0)};
+  std::vector<Dual1> in1(n), out1(m);
+  std::vector<Dual2> in2(n), out2(m);
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<double> x(n);
+    for (int i = 0; i < n; ++i) x[i] = x0[i] + (0.2 * std::abs(x0[i]) + 0.2 * scale[i]) * u(rng);
+    for (int c0 = 0; c0 < n; c0 += K) {
+      for (int i = 0; i < n; ++i) {
+        in1[i] = Dual1(x[i]);
+        if (i >= c0 && i < c0 + K && !fixed[i]) in1[i].d[i - c0] = 1.0;
+      }
+      b.evaluate(std::span<const Dual1>(in1), std::span<Dual1>(out1));
+      for (int o = 0; o < m; ++o)
+        for (int i = c0; i < std::min(n, c0 + K); ++i)
+          if (out1[o].d[i - c0] != 0.0 || !std::isfinite(out1[o].d[i - c0])) sp.jacobian[o * n + i] = 1;
+    }
+    std::vector<double> w(m);
+    for (auto& wi : w) wi = 1.0 + 0.5 * u(rng);
+    for (int ca = 0; ca < n; ca += K)
+      for (int cb = ca; cb < n; cb += K) {
+        for (int i = 0; i < n; ++i) {
+          in2[i] = Dual2(Dual1(x[i]));
+          if (fixed[i]) continue;
+          if (i >= ca && i < ca + K) in2[i].v.d[i - ca] = 1.0;
+          if (i >= cb && i < cb + K) in2[i].d[i - cb] = Dual1(1.0);
+        }
+        b.evaluate(std::span<const Dual2>(in2), std::span<Dual2>(out2));
+        for (int i = ca; i < std::min(n, ca + K); ++i)
+          for (int j = cb; j < std::min(n, cb + K); ++j) {
+            double h = 0;
+            for (int o = 0; o < m; ++o) h += w[o] * out2[o].d[j - cb].d[i - ca];
+            if (h != 0.0 || !std::isfinite(h)) sp.hessian[std::max(i, j) * n + std::min(i, j)] = 1;
+          }
+      }
+  }
+  return sp;
+}
+}  // namespace
+
 void BlockNlp::finalize(unsigned seed) {
   if (finalized_) return;
+  probe_shapes(seed);
+  build_patterns();
+  finalized_ = true;
+}
+
+// One shape per block object and set of parameter inputs (which get no
+// derivative structure: the problem is the one with them as constants).
+void BlockNlp::probe_shapes(unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  // One shape per block object and set of parameter inputs (which get no
-  // derivative structure: the problem is the one with them as constants).
   std::map<std::pair<const NlpBlock*, std::vector<bool>>, BlockShape*> by_block;
   for (auto& inst : instances_) {
     std::vector<bool> fixed(inst.inputs.size());
@@ -185,71 +245,47 @@ void BlockNlp::finalize(unsigned seed) {
       continue;
     }
     const NlpBlock& b = *inst.block;
-    const int n = b.num_inputs(), m = b.num_outputs();
+    const int n = b.num_inputs();
     std::vector<double> x0(n), scale(n);
     for (int i = 0; i < n; ++i) x0[i] = vars_[inst.inputs[i]].initial, scale[i] = vars_[inst.inputs[i]].scale;
-    // Exact derivatives at three random points near the guess; an entry is
-    // structurally nonzero if it is nonzero at any of them.
-    std::vector<char> jac_nz(static_cast<std::size_t>(n) * m, 0), hes_nz(static_cast<std::size_t>(n) * n, 0);
-    std::vector<Dual1> in1(n), out1(m);
-    std::vector<Dual2> in2(n), out2(m);
-    for (int trial = 0; trial < 3; ++trial) {
-      std::vector<double> x(n);
-      for (int i = 0; i < n; ++i) x[i] = x0[i] + (0.2 * std::abs(x0[i]) + 0.2 * scale[i]) * u(rng);
-      for (int c0 = 0; c0 < n; c0 += K) {
-        for (int i = 0; i < n; ++i) {
-          in1[i] = Dual1(x[i]);
-          if (i >= c0 && i < c0 + K && !fixed[i]) in1[i].d[i - c0] = 1.0;
-        }
-        b.evaluate(std::span<const Dual1>(in1), std::span<Dual1>(out1));
-        for (int o = 0; o < m; ++o)
-          for (int i = c0; i < std::min(n, c0 + K); ++i)
-            if (out1[o].d[i - c0] != 0.0 || !std::isfinite(out1[o].d[i - c0])) jac_nz[o * n + i] = 1;
-      }
-      std::vector<double> w(m);
-      for (auto& wi : w) wi = 1.0 + 0.5 * u(rng);
-      for (int ca = 0; ca < n; ca += K)
-        for (int cb = ca; cb < n; cb += K) {
-          for (int i = 0; i < n; ++i) {
-            in2[i] = Dual2(Dual1(x[i]));
-            if (fixed[i]) continue;
-            if (i >= ca && i < ca + K) in2[i].v.d[i - ca] = 1.0;
-            if (i >= cb && i < cb + K) in2[i].d[i - cb] = Dual1(1.0);
-          }
-          b.evaluate(std::span<const Dual2>(in2), std::span<Dual2>(out2));
-          for (int i = ca; i < std::min(n, ca + K); ++i)
-            for (int j = cb; j < std::min(n, cb + K); ++j) {
-              double h = 0;
-              for (int o = 0; o < m; ++o) h += w[o] * out2[o].d[j - cb].d[i - ca];
-              if (h != 0.0 || !std::isfinite(h)) hes_nz[std::max(i, j) * n + std::min(i, j)] = 1;
-            }
-        }
-    }
-    auto shape = std::make_unique<BlockShape>();
-    shape->n_in = n, shape->n_out = m;
-    std::vector<int> active, nonlinear;
-    for (int i = 0; i < n; ++i) {
-      bool a = false, nl = false;
-      for (int o = 0; o < m; ++o) a = a || jac_nz[o * n + i];
-      for (int j = 0; j < n; ++j) nl = nl || hes_nz[std::max(i, j) * n + std::min(i, j)];
-      if (a) active.push_back(i);
-      if (nl) nonlinear.push_back(i);
-    }
-    shape->jac_chunks = chunks_of(active);
-    for (const auto& ch : shape->jac_chunks) {
-      std::vector<BlockShape::JacEntry> e;
-      for (std::size_t k = 0; k < ch.size(); ++k)
-        for (int o = 0; o < m; ++o)
-          if (jac_nz[o * n + ch[k]]) e.push_back({o, ch[k], static_cast<int>(k)});
-      shape->jac_entries.push_back(std::move(e));
-    }
-    shape->nonlinear = nonlinear;
-    shape->hes_sweeps = hessian_sweeps(nonlinear, hes_nz, n);
+    const BlockSparsity sp = probe_sparsity(b, x0, scale, fixed, rng, u);
+    auto shape = shape_of(sp.jacobian, sp.hessian, n, b.num_outputs());
     inst.shape = shape.get();
     by_block.emplace(std::pair{inst.block.get(), fixed}, shape.get());
     shapes_.push_back(std::move(shape));
   }
-  // Global patterns, merging entries that several blocks share.
+}
+
+// The shape from the nonzeros: the active inputs in chunks of K with their
+// Jacobian entries, and the nonlinear inputs with their Hessian sweeps.
+std::unique_ptr<BlockNlp::BlockShape> BlockNlp::shape_of(const std::vector<char>& jacobian_nonzeros,
+                                                         const std::vector<char>& hessian_nonzeros, int n, int m) {
+  auto shape = std::make_unique<BlockShape>();
+  shape->n_in = n, shape->n_out = m;
+  std::vector<int> active, nonlinear;
+  for (int i = 0; i < n; ++i) {
+    bool a = false, nl = false;
+    for (int o = 0; o < m; ++o) a = a || jacobian_nonzeros[o * n + i];
+    for (int j = 0; j < n; ++j) nl = nl || hessian_nonzeros[std::max(i, j) * n + std::min(i, j)];
+    if (a) active.push_back(i);
+    if (nl) nonlinear.push_back(i);
+  }
+  shape->jac_chunks = chunks_of(active);
+  for (const auto& ch : shape->jac_chunks) {
+    std::vector<BlockShape::JacEntry> e;
+    for (std::size_t k = 0; k < ch.size(); ++k)
+      for (int o = 0; o < m; ++o)
+        if (jacobian_nonzeros[o * n + ch[k]]) e.push_back({o, ch[k], static_cast<int>(k)});
+    shape->jac_entries.push_back(std::move(e));
+  }
+  shape->nonlinear = nonlinear;
+  shape->hes_sweeps = hessian_sweeps(nonlinear, hessian_nonzeros, n);
+  return shape;
+}
+
+// The global Jacobian and Hessian patterns, merging entries that several
+// blocks share, and each instance's places in them.
+void BlockNlp::build_patterns() {
   std::unordered_map<std::uint64_t, int> jmap, hmap;
   for (auto& inst : instances_) {
     const BlockShape& s = *inst.shape;
@@ -282,7 +318,6 @@ void BlockNlp::finalize(unsigned seed) {
   for (const auto& inst : instances_) jac_slots.push_back(inst.jac_index), hes_slots.push_back(inst.hes_index);
   jac_sum_.build(jac_slots, jac_.rows.size());
   hes_sum_.build(hes_slots, hes_.rows.size());
-  finalized_ = true;
 }
 
 void BlockNlp::SlotSum::build(const std::vector<std::vector<int>>& entry_of_slot, std::size_t entries) {

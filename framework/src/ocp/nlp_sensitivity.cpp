@@ -69,191 +69,241 @@ class Lu {
   void* numeric_ = nullptr;
 };
 
+// The NLP evaluated at the solution, in the solver's scaled variables.
+struct AtSolution {
+  int n = 0, m = 0;
+  std::vector<double> y, yl, yu, gl, gu, g, grad, jv, hv;
+  const SparsityPattern* jp = nullptr;
+  const SparsityPattern* hp = nullptr;
+};
+
+AtSolution evaluate_at_solution(BlockNlp& nlp, std::span<const double> x, const NlpResult& r) {
+  AtSolution a;
+  a.n = nlp.num_variables(), a.m = nlp.num_constraints();
+  if (static_cast<int>(r.lambda.size()) != a.m || static_cast<int>(r.z_lower.size()) != a.n ||
+      static_cast<int>(r.z_upper.size()) != a.n)
+    throw RunError("sensitivity: the solver returned no multipliers for this problem");
+  a.y = nlp.to_scaled(x);
+  a.yl.resize(a.n), a.yu.resize(a.n), a.gl.resize(a.m), a.gu.resize(a.m), a.g.resize(a.m), a.grad.resize(a.n);
+  nlp.bounds(a.yl, a.yu, a.gl, a.gu);
+  if (!nlp.constraints(a.y, a.g) || !nlp.gradient(a.y, a.grad))
+    throw RunError("sensitivity: the problem cannot be evaluated at the solution: " + nlp.last_error);
+  a.jp = &nlp.jacobian_pattern(), a.hp = &nlp.hessian_pattern();
+  a.jv.resize(a.jp->nnz()), a.hv.resize(a.hp->nnz());
+  if (!nlp.jacobian(a.y, a.jv) || !nlp.hessian(a.y, 1.0, r.lambda, a.hv))
+    throw RunError("sensitivity: no derivatives at the solution: " + nlp.last_error);
+  return a;
+}
+
+// Which bounds and rows are held. At an interior-point solution every
+// inequality has slack * |multiplier| about mu, so neither alone decides: an
+// inequality is active when its slack is small against its multiplier in
+// the same units, slack < |lambda| |J_row|^2 (invariant to the row's
+// scaling), inactive when it is large, and weakly active in between (a
+// factor weak_factor either way), where the two are of one size; a weakly
+// active one is held, as an active one.
+struct ActiveSet {
+  enum class Var { free, parameter, held };
+  std::vector<Var> kind;
+  std::vector<int> column;        // a free variable's index in the KKT system, else -1
+  std::vector<char> lower_held;   // a held variable: at its lower bound (else upper)
+  std::vector<int> row;           // an active row's index in the KKT system, else -1
+  std::vector<char> upper_row;    // an inequality nearer its upper bound
+  int free = 0, active = 0;
+};
+
+ActiveSet classify(const AtSolution& a, const NlpResult& r, const std::set<int>& params,
+                   const SensitivityOptions& opt, NlpSensitivity& out) {
+  enum class Status { inactive, weak, active };
+  const double weak = opt.weak_factor;
+  auto status = [&](double slack, double multiplier, double norm2) {
+    const double ratio = slack / std::max(std::abs(multiplier) * norm2, 1e-300);
+    return ratio < 1 / weak ? Status::active : ratio > weak ? Status::inactive : Status::weak;
+  };
+  std::vector<double> row_norm2(a.m, 0.0);
+  for (std::size_t e = 0; e < a.jp->nnz(); ++e) row_norm2[a.jp->rows[e]] += a.jv[e] * a.jv[e];
+  ActiveSet s;
+  s.kind.assign(a.n, ActiveSet::Var::free), s.column.assign(a.n, -1), s.lower_held.assign(a.n, 0);
+  for (int i = 0; i < a.n; ++i) {
+    if (params.count(i)) s.kind[i] = ActiveSet::Var::parameter;
+    else if (a.yl[i] == a.yu[i]) s.kind[i] = ActiveSet::Var::held;
+    else {
+      const bool lower = a.y[i] - a.yl[i] < a.yu[i] - a.y[i];
+      const Status st = lower ? status(a.y[i] - a.yl[i], r.z_lower[i], 1.0) : status(a.yu[i] - a.y[i], r.z_upper[i], 1.0);
+      if (st != Status::inactive) s.kind[i] = ActiveSet::Var::held, s.lower_held[i] = lower;
+      if (st == Status::weak) ++out.weakly_active;
+    }
+    if (s.kind[i] == ActiveSet::Var::free) s.column[i] = s.free++;
+    else if (s.kind[i] == ActiveSet::Var::held) ++out.fixed_variables;
+  }
+  out.free_variables = s.free;
+  s.row.assign(a.m, -1), s.upper_row.assign(a.m, 0);
+  for (int k = 0; k < a.m; ++k) {
+    Status st = Status::active;
+    if (a.gl[k] != a.gu[k]) {
+      const bool lower = a.g[k] - a.gl[k] < a.gu[k] - a.g[k];
+      st = status(lower ? a.g[k] - a.gl[k] : a.gu[k] - a.g[k], r.lambda[k], row_norm2[k]);
+      s.upper_row[k] = !lower;
+      if (st == Status::weak) ++out.weakly_active;
+    }
+    if (st == Status::inactive) continue;
+    s.row[k] = s.free + s.active++;
+  }
+  out.active_rows = s.active;
+  return s;
+}
+
+// The KKT matrix over (free variables, active rows):
+//   [ H_FF  J_AF^T ]
+//   [ J_AF  -delta ]
+// with -delta on the multipliers' diagonal (Ipopt's delta_c): the OCPs'
+// equality rows are dependent where an invariant and periodicity meet, which
+// leaves the multipliers undetermined but not the step; a tiny delta picks
+// one of them and moves dx by O(delta).
+Csc kkt_matrix(const AtSolution& a, const ActiveSet& s, const SensitivityOptions& opt) {
+  std::vector<int> ri, ci;
+  std::vector<double> vv;
+  auto add = [&](int i, int j, double v) { ri.push_back(i), ci.push_back(j), vv.push_back(v); };
+  // The Hessian's pattern holds one triangle: each entry stands for (a, b) and (b, a).
+  auto hessian_entry = [&](int u, int w, double v) {
+    if (s.column[u] >= 0 && s.column[w] >= 0) add(s.column[u], s.column[w], v);
+  };
+  const SparsityPattern& hp = *a.hp;
+  for (std::size_t e = 0; e < hp.nnz(); ++e) {
+    hessian_entry(hp.rows[e], hp.cols[e], a.hv[e]);
+    if (hp.rows[e] != hp.cols[e]) hessian_entry(hp.cols[e], hp.rows[e], a.hv[e]);
+  }
+  const SparsityPattern& jp = *a.jp;
+  for (std::size_t e = 0; e < jp.nnz(); ++e) {
+    const int k = jp.rows[e], i = jp.cols[e];
+    if (s.row[k] < 0) continue;
+    if (s.column[i] >= 0) add(s.row[k], s.column[i], a.jv[e]), add(s.column[i], s.row[k], a.jv[e]);
+  }
+  const int dim = s.free + s.active;
+  for (int k = s.free; k < dim; ++k) add(k, k, -opt.constraint_regularization);
+  return compress(dim, ri, ci, vv);
+}
+
+// The step of one parameter p: the KKT system's solution for p's columns of
+// H and J (BlockNlp::parameter_columns: a parameter variable has none in the
+// patterns), as dy (scaled) and the active rows' multiplier rates; the
+// largest residual of the solve goes to `residual`.
+struct Step {
+  // kkt_solution: the free variables' steps, then the active rows'
+  // multiplier rates (per unit SI p).
+  std::vector<double> dy, kkt_solution;
+  BlockNlp::ParameterColumns columns;
+  double dyp = 0;  // a unit SI change of p, scaled
+};
+
+Step step_for(BlockNlp& nlp, std::span<const double> x, const NlpResult& r, int p, const AtSolution& a,
+              const ActiveSet& s, const Csc& K, const Lu& lu, double& residual) {
+  Step st;
+  st.dyp = 1.0 / nlp.variables()[p].scale;
+  st.columns = nlp.parameter_columns(x, p, 1.0, r.lambda);
+  const int dim = s.free + s.active;
+  std::vector<double> b(dim, 0.0);
+  for (int i = 0; i < a.n; ++i)
+    if (s.column[i] >= 0) b[s.column[i]] -= st.columns.hessian[i] * st.dyp;
+  for (int k = 0; k < a.m; ++k)
+    if (s.row[k] >= 0) b[s.row[k]] -= st.columns.jacobian[k] * st.dyp;
+  st.kkt_solution = lu.solve(b);
+  std::vector<double> res(dim, 0.0);  // K sol - b
+  for (int c = 0; c < dim; ++c)
+    for (int e = K.start[c]; e < K.start[c + 1]; ++e) res[K.row[e]] += K.value[e] * st.kkt_solution[c];
+  for (int k = 0; k < dim; ++k) residual = std::max(residual, std::abs(res[k] - b[k]));
+  st.dy.assign(a.n, 0.0);
+  for (int i = 0; i < a.n; ++i)
+    if (s.column[i] >= 0) st.dy[i] = st.kkt_solution[s.column[i]];
+  st.dy[p] = st.dyp;
+  return st;
+}
+
+// Where the active set changes, up and down in p: inactive rows and bounds
+// reach their bound at dp = slack / rate; an active row's or held variable's
+// multiplier reaches zero at dp = multiplier / rate.
+void active_set_range(const BlockNlp& nlp, const NlpResult& r, const std::set<int>& params, const AtSolution& a,
+                      const ActiveSet& s, const Step& st, ParameterSensitivity& out) {
+  const auto& V = nlp.variables();
+  const auto& C = nlp.constraints_info();
+  const SparsityPattern& jp = *a.jp;
+  const SparsityPattern& hp = *a.hp;
+  std::vector<double> dg(a.m, 0.0), dz(a.n, 0.0);
+  for (std::size_t e = 0; e < jp.nnz(); ++e)
+    if (!params.count(jp.cols[e])) dg[jp.rows[e]] += a.jv[e] * st.dy[jp.cols[e]];
+  for (int k = 0; k < a.m; ++k) dg[k] += st.columns.jacobian[k] * st.dyp;
+  // d(grad L) for the held variables: H dy + J^T dlambda (their multipliers'
+  // rates; dy and dlambda are per unit SI p, like dg).
+  for (std::size_t e = 0; e < hp.nnz(); ++e) {
+    const int i = hp.rows[e], c = hp.cols[e];
+    if (params.count(i) || params.count(c)) continue;
+    dz[i] += a.hv[e] * st.dy[c];
+    if (i != c) dz[c] += a.hv[e] * st.dy[i];
+  }
+  for (int i = 0; i < a.n; ++i) dz[i] += st.columns.hessian[i] * st.dyp;
+  for (std::size_t e = 0; e < jp.nnz(); ++e)
+    if (s.row[jp.rows[e]] >= 0) dz[jp.cols[e]] += a.jv[e] * st.kkt_solution[s.row[jp.rows[e]]];
+  out.valid_up = out.valid_down = std::numeric_limits<double>::infinity();
+  auto limit = [&](double rate, double room, bool toward_up, const std::string& what) {
+    // `room` >= 0 is how far the quantity may move in the direction that
+    // changes the active set; `rate` its change per unit SI p.
+    if (rate == 0) return;
+    const double dp = room / std::abs(rate);
+    const bool up = (rate > 0) == toward_up;
+    double& v = up ? out.valid_up : out.valid_down;
+    if (dp < v) v = dp, (up ? out.limit_up : out.limit_down) = what;
+  };
+  for (int k = 0; k < a.m; ++k) {
+    if (s.row[k] < 0) {  // inactive: how far to each bound
+      if (a.gu[k] < 1e19) limit(dg[k], a.gu[k] - a.g[k], true, C[k].name);
+      if (a.gl[k] > -1e19) limit(dg[k], a.g[k] - a.gl[k], false, C[k].name);
+    } else if (a.gl[k] != a.gu[k]) {  // active inequality: its multiplier to zero
+      limit(st.kkt_solution[s.row[k]], std::abs(r.lambda[k]), !s.upper_row[k], C[k].name + " (multiplier)");
+    }
+  }
+  for (int i = 0; i < a.n; ++i) {
+    if (s.kind[i] == ActiveSet::Var::free) {
+      if (a.yu[i] < 1e19) limit(st.dy[i], a.yu[i] - a.y[i], true, V[i].name);
+      if (a.yl[i] > -1e19) limit(st.dy[i], a.y[i] - a.yl[i], false, V[i].name);
+    } else if (s.kind[i] == ActiveSet::Var::held && a.yl[i] != a.yu[i]) {
+      const bool lower = s.lower_held[i];
+      const double z = lower ? r.z_lower[i] : r.z_upper[i];
+      // At a lower bound z_L = (grad L)_i >= 0; it leaves when that falls to zero.
+      limit(dz[i], std::abs(z), !lower, V[i].name + " (bound multiplier)");
+    }
+  }
+}
+
 }  // namespace
 
 NlpSensitivity nlp_sensitivity(BlockNlp& nlp, std::span<const double> x, const NlpResult& r,
                                std::span<const int> parameters, const SensitivityOptions& opt) {
-  const int n = nlp.num_variables(), m = nlp.num_constraints();
-  if (static_cast<int>(r.lambda.size()) != m || static_cast<int>(r.z_lower.size()) != n ||
-      static_cast<int>(r.z_upper.size()) != n)
-    throw RunError("sensitivity: the solver returned no multipliers for this problem");
-  const std::vector<double> y = nlp.to_scaled(x);
-  std::vector<double> yl(n), yu(n), gl(m), gu(m), g(m), grad(n);
-  nlp.bounds(yl, yu, gl, gu);
-  if (!nlp.constraints(y, g) || !nlp.gradient(y, grad))
-    throw RunError("sensitivity: the problem cannot be evaluated at the solution: " + nlp.last_error);
-  const SparsityPattern& jp = nlp.jacobian_pattern();
-  const SparsityPattern& hp = nlp.hessian_pattern();
-  std::vector<double> jv(jp.nnz()), hv(hp.nnz());
-  if (!nlp.jacobian(y, jv) || !nlp.hessian(y, 1.0, r.lambda, hv))
-    throw RunError("sensitivity: no derivatives at the solution: " + nlp.last_error);
+  const AtSolution a = evaluate_at_solution(nlp, x, r);
   const auto& V = nlp.variables();
-  const auto& C = nlp.constraints_info();
   const std::set<int> params(parameters.begin(), parameters.end());
   for (int p : parameters)
-    if (p < 0 || p >= n || yl[p] != yu[p])
+    if (p < 0 || p >= a.n || a.yl[p] != a.yu[p])
       throw InputError(fmt::format("sensitivity: variable {} is not fixed by its bounds, so not a parameter",
-                                   p >= 0 && p < n ? V[p].name : std::to_string(p)));
-
+                                   p >= 0 && p < a.n ? V[p].name : std::to_string(p)));
   NlpSensitivity out;
-  // Which bounds and rows are active. At an interior-point solution every
-  // inequality has slack * |multiplier| about mu, so neither alone decides:
-  // an inequality is active when its slack is small against its multiplier
-  // in the same units, slack < |lambda| |J_row|^2 (invariant to the row's
-  // scaling), inactive when it is large, and weakly active in between
-  // (a factor kWeak either way), where the two are of one size.
-  const double kWeak = opt.weak_factor;
-  std::vector<double> row_norm2(m, 0.0);
-  for (std::size_t e = 0; e < jp.nnz(); ++e) row_norm2[jp.rows[e]] += jv[e] * jv[e];
-  enum class Status { inactive, weak, active };
-  auto status = [&](double slack, double multiplier, double norm2) {
-    const double ratio = slack / std::max(std::abs(multiplier) * norm2, 1e-300);
-    return ratio < 1 / kWeak ? Status::active : ratio > kWeak ? Status::inactive : Status::weak;
-  };
-  // Variables: free (index in the KKT system), or held (parameters, fixed,
-  // at an active bound, strongly or weakly).
-  enum class Var { free, parameter, held };
-  std::vector<Var> kind(n, Var::free);
-  std::vector<int> col(n, -1);
-  std::vector<char> lower_held(n, 0);
-  int nf = 0;
-  for (int i = 0; i < n; ++i) {
-    if (params.count(i)) kind[i] = Var::parameter;
-    else if (yl[i] == yu[i]) kind[i] = Var::held;
-    else {
-      const bool lower = y[i] - yl[i] < yu[i] - y[i];
-      const Status st = lower ? status(y[i] - yl[i], r.z_lower[i], 1.0) : status(yu[i] - y[i], r.z_upper[i], 1.0);
-      if (st != Status::inactive) kind[i] = Var::held, lower_held[i] = lower;
-      if (st == Status::weak) ++out.weakly_active;
-    }
-    if (kind[i] == Var::free) col[i] = nf++;
-    else if (kind[i] == Var::held) ++out.fixed_variables;
-  }
-  out.free_variables = nf;
-  // Rows: active (equalities, inequalities at a bound) get a multiplier row.
-  std::vector<int> arow(m, -1);
-  std::vector<char> upper_row(m, 0);
-  int na = 0;
-  for (int k = 0; k < m; ++k) {
-    Status st = Status::active;
-    if (gl[k] != gu[k]) {
-      const bool lower = g[k] - gl[k] < gu[k] - g[k];
-      st = status(lower ? g[k] - gl[k] : gu[k] - g[k], r.lambda[k], row_norm2[k]);
-      upper_row[k] = !lower;
-      if (st == Status::weak) ++out.weakly_active;
-    }
-    if (st == Status::inactive) continue;
-    arow[k] = nf + na++;
-  }
-  out.active_rows = na;
-
-  // The KKT matrix over (free variables, active rows), and the columns of
-  // the parameters in H and J for the right-hand sides.
-  std::vector<int> ri, ci;
-  std::vector<double> vv;
-  auto add = [&](int a, int b, double v) { ri.push_back(a), ci.push_back(b), vv.push_back(v); };
-  // The Hessian's pattern holds one triangle: each entry stands for (a, b) and (b, a).
-  auto hessian_entry = [&](int u, int w, double v) {
-    if (col[u] >= 0 && col[w] >= 0) add(col[u], col[w], v);
-  };
-  for (std::size_t e = 0; e < hp.nnz(); ++e) {
-    hessian_entry(hp.rows[e], hp.cols[e], hv[e]);
-    if (hp.rows[e] != hp.cols[e]) hessian_entry(hp.cols[e], hp.rows[e], hv[e]);
-  }
-  for (std::size_t e = 0; e < jp.nnz(); ++e) {
-    const int k = jp.rows[e], i = jp.cols[e];
-    if (arow[k] < 0) continue;
-    if (col[i] >= 0) add(arow[k], col[i], jv[e]), add(col[i], arow[k], jv[e]);
-  }
-  const int dim = nf + na;
-  // -delta on the diagonal of the multiplier block (Ipopt's delta_c): the
-  // OCPs' equality rows are dependent where an invariant and periodicity
-  // meet, which leaves the multipliers undetermined but not the step; a tiny
-  // delta picks one of them and moves dx by O(delta).
-  for (int k = nf; k < dim; ++k) add(k, k, -opt.constraint_regularization);
-  const Csc K = compress(dim, ri, ci, vv);
+  const ActiveSet s = classify(a, r, params, opt, out);
+  const Csc K = kkt_matrix(a, s, opt);
   const Lu lu(K);
-
   for (int p : parameters) {
-    ParameterSensitivity s;
-    s.variable = p;
-    const double dyp = 1.0 / V[p].scale;  // a unit SI change of p
-    // The parameter's columns of H, J and grad f (BlockNlp::parameter_columns:
-    // a parameter variable has none in the patterns).
-    const BlockNlp::ParameterColumns pc = nlp.parameter_columns(x, p, 1.0, r.lambda);
-    std::vector<double> b(dim, 0.0);
-    for (int i = 0; i < n; ++i)
-      if (col[i] >= 0) b[col[i]] -= pc.hessian[i] * dyp;
-    for (int k = 0; k < m; ++k)
-      if (arow[k] >= 0) b[arow[k]] -= pc.jacobian[k] * dyp;
-    const std::vector<double> sol = lu.solve(b);
-    // Residual of the solve, K sol - b.
-    std::vector<double> res(dim, 0.0);
-    for (int c = 0; c < dim; ++c)
-      for (int e = K.start[c]; e < K.start[c + 1]; ++e) res[K.row[e]] += K.value[e] * sol[c];
-    for (int k = 0; k < dim; ++k) out.residual = std::max(out.residual, std::abs(res[k] - b[k]));
-    std::vector<double> dy(n, 0.0);
-    for (int i = 0; i < n; ++i)
-      if (col[i] >= 0) dy[i] = sol[col[i]];
-    dy[p] = dyp;
-    s.dx.resize(n);
-    for (int i = 0; i < n; ++i) s.dx[i] = dy[i] * V[i].scale;
+    const Step st = step_for(nlp, x, r, p, a, s, K, lu, out.residual);
+    ParameterSensitivity ps;
+    ps.variable = p;
+    ps.dx.resize(a.n);
+    for (int i = 0; i < a.n; ++i) ps.dx[i] = st.dy[i] * V[i].scale;
     // The envelope theorem: d f*/d p = d L / d p = (grad f + J^T lambda)_p.
-    double dl = pc.gradient;
-    for (int k = 0; k < m; ++k) dl += pc.jacobian[k] * r.lambda[k];
-    s.objective = dl * dyp;
-    for (int i = 0; i < n; ++i)
-      if (!params.count(i)) s.objective_direct += grad[i] * dy[i];
-    s.objective_direct += pc.gradient * dyp;
-    // Where the active set changes, up and down in p: inactive rows and
-    // bounds reach their bound at dp = slack / rate; an active row's or held
-    // variable's multiplier reaches zero at dp = multiplier / rate.
-    std::vector<double> dg(m, 0.0), dz(n, 0.0);
-    for (std::size_t e = 0; e < jp.nnz(); ++e)
-      if (!params.count(jp.cols[e])) dg[jp.rows[e]] += jv[e] * dy[jp.cols[e]];
-    for (int k = 0; k < m; ++k) dg[k] += pc.jacobian[k] * dyp;
-    // d(grad L) for the held variables: H dy + J^T dlambda (their multipliers'
-    // rates; the rates dy and dlambda are per unit SI p, like dg).
-    for (std::size_t e = 0; e < hp.nnz(); ++e) {
-      const int a = hp.rows[e], c = hp.cols[e];
-      if (params.count(a) || params.count(c)) continue;
-      dz[a] += hv[e] * dy[c];
-      if (a != c) dz[c] += hv[e] * dy[a];
-    }
-    for (int i = 0; i < n; ++i) dz[i] += pc.hessian[i] * dyp;
-    for (std::size_t e = 0; e < jp.nnz(); ++e)
-      if (arow[jp.rows[e]] >= 0) dz[jp.cols[e]] += jv[e] * sol[arow[jp.rows[e]]];
-    s.valid_up = s.valid_down = std::numeric_limits<double>::infinity();
-    auto limit = [&](double rate, double room, bool toward_up, const std::string& what) {
-      // `room` >= 0 is how far the quantity may move in the direction that
-      // changes the active set; `rate` its change per unit SI p.
-      if (rate == 0) return;
-      const double dp = room / std::abs(rate);
-      const bool up = (rate > 0) == toward_up;
-      double& v = up ? s.valid_up : s.valid_down;
-      if (dp < v) v = dp, (up ? s.limit_up : s.limit_down) = what;
-    };
-    for (int k = 0; k < m; ++k) {
-      if (arow[k] < 0) {  // inactive: how far to each bound
-        if (gu[k] < 1e19) limit(dg[k], gu[k] - g[k], true, C[k].name);
-        if (gl[k] > -1e19) limit(dg[k], g[k] - gl[k], false, C[k].name);
-      } else if (gl[k] != gu[k]) {  // active inequality: its multiplier to zero
-        const double dlam = sol[arow[k]];
-        limit(dlam, std::abs(r.lambda[k]), !upper_row[k], C[k].name + " (multiplier)");
-      }
-    }
-    for (int i = 0; i < n; ++i) {
-      if (kind[i] == Var::free) {
-        if (yu[i] < 1e19) limit(dy[i], yu[i] - y[i], true, V[i].name);
-        if (yl[i] > -1e19) limit(dy[i], y[i] - yl[i], false, V[i].name);
-      } else if (kind[i] == Var::held && yl[i] != yu[i]) {
-        const bool lower = lower_held[i];
-        const double z = lower ? r.z_lower[i] : r.z_upper[i];
-        // At a lower bound z_L = (grad L)_i >= 0; it leaves when that falls to zero.
-        limit(dz[i], std::abs(z), !lower, V[i].name + " (bound multiplier)");
-      }
-    }
-    out.parameters.push_back(std::move(s));
+    double dl = st.columns.gradient;
+    for (int k = 0; k < a.m; ++k) dl += st.columns.jacobian[k] * r.lambda[k];
+    ps.objective = dl * st.dyp;
+    for (int i = 0; i < a.n; ++i)
+      if (!params.count(i)) ps.objective_direct += a.grad[i] * st.dy[i];
+    ps.objective_direct += st.columns.gradient * st.dyp;
+    active_set_range(nlp, r, params, a, s, st, ps);
+    out.parameters.push_back(std::move(ps));
   }
   return out;
 }

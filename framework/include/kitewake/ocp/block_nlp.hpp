@@ -156,6 +156,12 @@ class KITEWAKE_API BlockNlp final : public NlpProblem {
 
  private:
   struct BlockShape;  // sparsity of one block object
+  // finalize's pieces: each block object's sparsity, probed once, then the
+  // global patterns and each instance's places in them.
+  void probe_shapes(unsigned seed);
+  static std::unique_ptr<BlockShape> shape_of(const std::vector<char>& jacobian_nonzeros,
+                                              const std::vector<char>& hessian_nonzeros, int n, int m);
+  void build_patterns();
   struct Instance {
     std::shared_ptr<const NlpBlock> block;
     const BlockShape* shape = nullptr;
