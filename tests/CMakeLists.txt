@@ -118,6 +118,12 @@ cli_test(conformance_kit_fails_a_steady_wake_that_ignores_the_speed_ratio 1
   "FAILED.*wake/ignores_speed_ratio.steady_induction_at_the_equilibrium_speed_ratio_is_the_equilibrium"
   $<TARGET_FILE:kitewake-conformance> --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/ignores_speed_ratio
   --only-plugin-path --gtest_brief=1)
+# An age threshold declared as a plain real in seconds instead of with
+# ParameterSpec::age: optimize would compare periods against seconds.
+cli_test(conformance_kit_fails_an_age_threshold_in_seconds 1
+  "FAILED.*wake/age_in_seconds.age_thresholds_are_declared_as_ages"
+  $<TARGET_FILE:kitewake-conformance> --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/age_in_seconds
+  --only-plugin-path --gtest_brief=1)
 # The parameter sets the kit checks: each real at the closed ends of its range
 # (hybrid's separation of one span, the dual kite without wind) and the
 # author's own sets; a set of the author's that the plugin rejects fails the

@@ -1,5 +1,6 @@
 // Conformance checks for wake plugins (both faces of kitewake/interfaces/wake_model.hpp).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -314,6 +315,51 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
                                << settings[i].name << "' (the model uses its own value instead)";
     });
     if (carried == 0) GTEST_SKIP() << "the model carries no settings";
+  });
+
+  // An element's form may depend on its age only through thresholds
+  // declared with ParameterSpec::age: those are read on the consumer's clock
+  // (seconds in simulate, periods T in optimize). A real parameter in
+  // seconds that moves a form boundary is such a threshold declared with
+  // s.real(..., "s"): optimize would compare ages in periods against it as
+  // if they were seconds, and the replay would not convert it.
+  auto seconds_not_age = [](const ParamDecl& d) {
+    return d.type == ParamType::real && d.unit == "s" && !d.element_age && d.default_value;
+  };
+  const auto& entries = record.descriptor.spec.entries();
+  if (std::any_of(entries.begin(), entries.end(), seconds_not_age))
+  add_test(suite, "age_thresholds_are_declared_as_ages", [r, reg, seconds_not_age] {
+    for (const auto& d : r->descriptor.spec.entries()) {
+      if (!seconds_not_age(d)) continue;
+      const double base = std::get<double>(*d.default_value);
+      std::vector<double> values;
+      for (const double v : {0.3, 0.7, 1.3, 3.0})
+        if (v >= d.min && v <= d.max && v != base) values.push_back(v);
+      std::vector<std::shared_ptr<Component>> models;
+      for (const double v : values) {
+        try {
+          models.push_back(create_variant(*reg, *r, {d.name + " = " + std::to_string(v), {{d.name, std::to_string(v)}}}));
+        } catch (const std::exception&) {
+        }
+      }
+      for (std::size_t a = 0; a + 1 < models.size(); ++a) {
+        auto* m1 = dynamic_cast<const ElementWakeModel*>(models[a].get());
+        auto* m2 = dynamic_cast<const ElementWakeModel*>(models[a + 1].get());
+        ASSERT_TRUE(m1 && m2);
+        for (const AgeUnit unit : {AgeUnit::seconds, AgeUnit::periods})
+          for (const bool own : {true, false})
+            for (double age = 0.01; age < 100; age *= 1.1) {
+              const ElementTag tag{age, own, unit};
+              if (m1->element_form(tag) == m2->element_form(tag)) continue;
+              ADD_FAILURE() << "'" << d.name << "' (a real in s) moves the element forms: " << tag_text(tag)
+                            << " is " << form_name(m1->element_form(tag)) << " at " << values[a] << " s and "
+                            << form_name(m2->element_form(tag)) << " at " << values[a + 1]
+                            << " s. An age threshold must be declared with ParameterSpec::age, so that optimize "
+                               "reads it in periods T";
+              return;  // one message is enough
+            }
+      }
+    }
   });
 
   add_test(suite, "ignored_elements_induce_nothing", [r, reg] {

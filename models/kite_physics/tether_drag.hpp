@@ -1,7 +1,6 @@
 #pragma once
 // Tether drag lumped on the end nodes of a straight tether segment (paper B
-// Eq. 15-16; the AWEbox scheme, ../shared/reference/awebox_mawero_facts.md
-// Sect. 1): the segment is split into n elements; element k, with end points
+// Eq. 15-16; the scheme of AWEbox, paper B's own code): the segment is split into n elements; element k, with end points
 // interpolated between the lower node L and the upper node U, has the drag
 //   D_k = C_d 1/2 rho |u_a| d |L_k x u_a^| u_a,   u_a = u_w(z_mid) - v_mid
 // (along the full apparent velocity; only the reference area is projected),

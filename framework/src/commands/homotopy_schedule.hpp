@@ -3,7 +3,7 @@
 // changes made to the NLP before it is solved, in the order they are made
 // (carry over to the wake NLP, free or fix the homotopy controls, fix or
 // free the period, a new objective reference, the weights, lift the wake).
-// run_optimize executes the list; a test reads it. Private to the commands;
+// HomotopyRun (optimize.cpp) executes the list; a test reads it. Private to the commands;
 // exported for its unit test.
 
 #include <optional>

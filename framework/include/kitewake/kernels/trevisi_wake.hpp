@@ -319,7 +319,7 @@ SteadyResult<S> momentum_model(const S& cl, const S& kappa0, double ar, double c
 // lambda = u_0 / v_r; the wake then follows from the kinematics alone: the
 // same equations with G replaced by lambda and no C_D0. At lambda = G of the
 // equilibrium call each gives the equilibrium call's a_z, a_r and lambda_0
-// (tests/unit/trevisi_wake_test.cpp). glide_ratio is lambda.
+// (tests/unit/trevisi_test.cpp, TrevisiAtSpeedRatio). glide_ratio is lambda.
 
 template <class S>
 void check_speed_ratio(const S& cl, const S& kappa0, double ar, const S& lambda) {
