@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <nlohmann/json.hpp>
 
@@ -70,29 +71,12 @@ class ControlSeries {
   std::vector<std::vector<double>> u_;
 };
 
-}  // namespace
-
-void run_time_marching(const Scenario& sc, const SimulateSettings& p, const Parameters& keys, const fs::path& out,
-                       Stage stage, SimulateResult* result) {
-  auto key = [&](const std::string& name) {
-    const auto& loc = keys.location(name);
-    return (loc.file.empty() ? sc.file.string() : loc.to_string()) + ": simulate." + name;
-  };
-  // dynamics, and wake with convection or neither: simulate_scenario_rules.
-  const bool coupled = sc.has("wake");
-
-  auto model = sc.registry->create_as<KiteDynamics>(sc.root.get_component("dynamics"), ComponentKind::dynamics,
-                                                    "kite dynamics");
-  const DaeLayout& L = model->layout();
-  std::shared_ptr<const ElementWakeModel> wake;
-  std::shared_ptr<const ConvectionLaw> conv;
-  if (coupled) {
-    wake = create_element_wake(sc, "simulate mode time_marching (it sheds the wake element by element)");
-    conv = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
-                                                 "convection law");
-  }
-  // Initial state and parameters: nominal values, overridden by name.
-  std::vector<double> x, theta;
+// The initial state and parameters: the model's nominal values, overridden
+// by name from simulate.initial_state (a setting carried as a parameter is
+// given as its dynamics key instead).
+void initial_values(const SimulateSettings& p, const DaeLayout& L, const std::string& plugin,
+                    const std::function<std::string(const std::string&)>& key, std::vector<double>& x,
+                    std::vector<double>& theta) {
   for (const auto& v : L.states) x.push_back(v.nominal);
   for (const auto& v : L.parameters) theta.push_back(v.nominal);
   for (const auto& [name, value] : p.initial_state) {
@@ -110,169 +94,246 @@ void run_time_marching(const Scenario& sc, const SimulateSettings& p, const Para
                          "; give it there");
       theta[k] = v, found = true;
     }
-    if (!found) throw InputError(key("initial_state") + ": '" + name + "' is neither a state nor a parameter of " +
-                                 sc.root.get_component("dynamics").type);
+    if (!found) throw InputError(key("initial_state") + ": '" + name + "' is neither a state nor a parameter of " + plugin);
   }
-  // Inconsistent initial positions (constraints violated) are refused.
-  std::vector<double> inv(L.invariants.size());
-  model->invariants(x, theta, inv);
-  for (std::size_t k = 0; k < inv.size(); ++k)
-    if (std::abs(inv[k]) > 1e-3)
-      throw InputError(fmt::format("{}: the initial state violates {} by {:.4g} m (tolerance 1e-3 m)", key("initial_state"),
-                                   L.invariants[k], inv[k]));
+}
 
-  std::unique_ptr<ControlSeries> controls;
-  if (!p.controls.empty()) {
-    controls = std::make_unique<ControlSeries>(p.controls, L.controls, p.controls_interpolation == "hold",
-                                               p.controls_period);
+// One time-marching run: the plan (components, a consistent initial state,
+// controls, the integrator; what `check` runs), the march, and the report
+// (timeseries.csv, summary.json, timeseries.png). The induced velocity at
+// the wings is updated every half wake step and held by the DAE in between.
+class TimeMarching {
+ public:
+  TimeMarching(const Scenario& sc, const SimulateSettings& p, const Parameters& keys);
+  TimeMarching(const TimeMarching&) = delete;
+  TimeMarching& operator=(const TimeMarching&) = delete;
+  // Marches to the end; on a RunError writes what it computed and rethrows.
+  void run(const fs::path& out, SimulateResult* result);
+
+ private:
+  std::string key(const std::string& name) const;
+  DaeArguments<double> args(double t, std::span<const Vec3<double>> w);
+  void record(double t);
+  void update_induction(double t);
+  void integrate_to(double target);
+  void march_coupled(const fs::path& out);
+  void finish(const std::string& status, const fs::path& out, SimulateResult* result,
+              std::chrono::steady_clock::time_point t0);
+  void plot(const fs::path& out) const;
+
+  const Scenario& sc_;
+  const SimulateSettings& p_;
+  const Parameters& keys_;
+  bool coupled_;
+  std::shared_ptr<KiteDynamics> model_;
+  std::shared_ptr<const ElementWakeModel> wake_;
+  std::shared_ptr<const ConvectionLaw> conv_;
+  std::unique_ptr<ControlSeries> controls_;
+  std::vector<double> x_, theta_, xdot_, z_, inv_, u_, outputs_;
+  std::vector<Vec3<double>> induced_;
+  DaeInputs in_;
+  DaeIntegratorOptions opt_;
+  std::unique_ptr<DaeIntegrator> integ_;
+  std::unique_ptr<MarchedWake> marched_;
+  std::vector<WingState<double>> ws_;
+  std::vector<std::string> cols_;
+  std::vector<std::vector<double>> rows_;
+  nlohmann::json summary_;
+  double t_ = 0, h_ = 0, next_out_ = 0, max_drift_ = 0;
+  int steps_ = 0, outputs_done_ = 0;
+};
+
+std::string TimeMarching::key(const std::string& name) const {
+  const auto& loc = keys_.location(name);
+  return (loc.file.empty() ? sc_.file.string() : loc.to_string()) + ": simulate." + name;
+}
+
+TimeMarching::TimeMarching(const Scenario& sc, const SimulateSettings& p, const Parameters& keys)
+    : sc_(sc), p_(p), keys_(keys), coupled_(sc.has("wake")) {  // wake with convection or neither: simulate_scenario_rules
+  model_ = sc.registry->create_as<KiteDynamics>(sc.root.get_component("dynamics"), ComponentKind::dynamics,
+                                                "kite dynamics");
+  const DaeLayout& L = model_->layout();
+  if (coupled_) {
+    wake_ = create_element_wake(sc, "simulate mode time_marching (it sheds the wake element by element)");
+    conv_ = sc.registry->create_as<ConvectionLaw>(sc.root.get_component("convection"), ComponentKind::convection,
+                                                  "convection law");
   }
-  std::vector<Vec3<double>> induced(L.wings.size());
-  DaeInputs in;
-  in.controls = [&](double t, std::span<double> u) {
-    if (controls) controls->at(t, u);
+  initial_values(p, L, sc.root.get_component("dynamics").type, [this](const std::string& n) { return key(n); }, x_,
+                 theta_);
+  // Inconsistent initial positions (constraints violated) are refused.
+  inv_.resize(L.invariants.size());
+  model_->invariants(x_, theta_, inv_);
+  for (std::size_t k = 0; k < inv_.size(); ++k)
+    if (std::abs(inv_[k]) > 1e-3)
+      throw InputError(fmt::format("{}: the initial state violates {} by {:.4g} m (tolerance 1e-3 m)",
+                                   key("initial_state"), L.invariants[k], inv_[k]));
+  if (!p.controls.empty())
+    controls_ = std::make_unique<ControlSeries>(p.controls, L.controls, p.controls_interpolation == "hold",
+                                                p.controls_period);
+  induced_.resize(L.wings.size());
+  in_.controls = [this](double t, std::span<double> u) {
+    if (controls_) controls_->at(t, u);
     else std::fill(u.begin(), u.end(), 0.0);
   };
-  in.induced = [&](double) { return induced; };
-  in.theta = theta;
-  DaeIntegratorOptions opt;
-  opt.rtol = p.rtol;
-  opt.atol = p.atol;
-  opt.max_step = p.max_step;
-  const DaeIntegrator integ(*model, in, opt);
-  std::vector<double> xdot(L.states.size(), 0.0), z;
-  for (const auto& v : L.algebraics) z.push_back(v.nominal);
+  in_.induced = [this](double) { return induced_; };
+  in_.theta = theta_;
+  opt_.rtol = p.rtol;
+  opt_.atol = p.atol;
+  opt_.max_step = p.max_step;
+  integ_ = std::make_unique<DaeIntegrator>(*model_, in_, opt_);
+  xdot_.assign(L.states.size(), 0.0);
+  for (const auto& v : L.algebraics) z_.push_back(v.nominal);
   try {
-    integ.initialize(0.0, x, xdot, z);
+    integ_->initialize(0.0, x_, xdot_, z_);
   } catch (const RunError& e) {
     throw InputError(key("initial_state") + ": no consistent start: " + e.what());
   }
-  if (stage == Stage::check) return;
+}
 
-  std::vector<std::string> cols{"t"};
-  for (const auto* g : {&L.states, &L.algebraics})
-    for (const auto& v : *g) cols.push_back(v.name);
-  for (const auto& o : L.outputs) cols.push_back(o);
-  for (const auto& i : L.invariants) cols.push_back(i);
-  for (std::size_t i = 0; i < L.wings.size(); ++i)
-    for (const char* c : {"x", "y", "z"}) cols.push_back(fmt::format("induced_{}_{}", c, i + 1));
-  std::vector<std::vector<double>> rows;
-  std::unique_ptr<MarchedWake> marched;
-  if (coupled) marched = std::make_unique<MarchedWake>(wake, conv, p.near_wake_cutoff);
-  std::vector<double> u(L.controls.size()), outputs(L.outputs.size());
-  std::vector<WingState<double>> ws(L.wings.size());
-  const std::vector<Vec3<double>> no_induction(L.wings.size());
-  auto args = [&](double t, std::span<const Vec3<double>> w) {
-    in.controls(t, u);
-    DaeArguments<double> a;
-    a.time = t, a.xdot = xdot, a.x = x, a.u = u, a.z = z, a.theta = theta, a.induced = w;
-    return a;
-  };
-  auto record = [&](double t) {
-    std::vector<double> row{t};
-    row.insert(row.end(), x.begin(), x.end());
-    row.insert(row.end(), z.begin(), z.end());
-    model->outputs(args(t, induced), outputs);
-    row.insert(row.end(), outputs.begin(), outputs.end());
-    model->invariants(x, theta, inv);
-    row.insert(row.end(), inv.begin(), inv.end());
-    for (const auto& w : induced) row.insert(row.end(), {w.x, w.y, w.z});
-    rows.push_back(row);
-  };
-  // The wake's induction at the wings' current positions, held by the DAE
-  // until the next update (explicit coupling, every half wake step).
-  auto update_induction = [&](double t) {
-    if (!coupled) return;
-    model->wing_states(args(t, induced), ws);
-    for (std::size_t i = 0; i < ws.size(); ++i) induced[i] = marched->induced_velocity(ws[i].position, static_cast<int>(i));
-  };
+DaeArguments<double> TimeMarching::args(double t, std::span<const Vec3<double>> w) {
+  in_.controls(t, u_);
+  DaeArguments<double> a;
+  a.time = t, a.xdot = xdot_, a.x = x_, a.u = u_, a.z = z_, a.theta = theta_, a.induced = w;
+  return a;
+}
 
-  const double duration = p.duration, every = p.output_interval;
-  const double wake_step = p.wake_step;
-  const bool induced_apparent_wind = p.induction_in_shedding;
-  double t = 0, h = std::min(0.01, opt.max_step), next_out = 0, max_drift = 0;
-  int steps = 0, outputs_done = 0;
-  // Integrates to `target`, stopping at every output instant on the way.
-  // Instants closer than `eps` count as reached: sums of steps carry
-  // round-off, and a step of 1e-12 s would fail as too small.
-  auto integrate_to = [&](double target) {
-    const double eps = 1e-7 * std::max(1.0, std::abs(target));
-    while (t < target - eps) {
-      if (t >= next_out - eps) {
-        record(t);
-        next_out = ++outputs_done * every;
-      }
-      double h_try = std::min(h, std::min(target, next_out) - t);
-      integ.advance(t, x, z, h_try);
-      h = h_try;
-      ++steps;
-      model->invariants(x, theta, inv);
-      for (double v : inv) max_drift = std::max(max_drift, std::abs(v));
+// A row of timeseries.csv: t, x, z, the outputs, the invariants, the induced velocities.
+void TimeMarching::record(double t) {
+  std::vector<double> row{t};
+  row.insert(row.end(), x_.begin(), x_.end());
+  row.insert(row.end(), z_.begin(), z_.end());
+  model_->outputs(args(t, induced_), outputs_);
+  row.insert(row.end(), outputs_.begin(), outputs_.end());
+  model_->invariants(x_, theta_, inv_);
+  row.insert(row.end(), inv_.begin(), inv_.end());
+  for (const auto& w : induced_) row.insert(row.end(), {w.x, w.y, w.z});
+  rows_.push_back(row);
+}
+
+// The wake's induction at the wings' current positions, held by the DAE
+// until the next update (explicit coupling, every half wake step).
+void TimeMarching::update_induction(double t) {
+  if (!coupled_) return;
+  model_->wing_states(args(t, induced_), ws_);
+  for (std::size_t i = 0; i < ws_.size(); ++i)
+    induced_[i] = marched_->induced_velocity(ws_[i].position, static_cast<int>(i));
+}
+
+// Integrates to `target`, stopping at every output instant on the way.
+// Instants closer than `eps` count as reached: sums of steps carry
+// round-off, and a step of 1e-12 s would fail as too small.
+void TimeMarching::integrate_to(double target) {
+  const double eps = 1e-7 * std::max(1.0, std::abs(target));
+  while (t_ < target - eps) {
+    if (t_ >= next_out_ - eps) {
+      record(t_);
+      next_out_ = ++outputs_done_ * p_.output_interval;
     }
-    t = std::max(t, target);
-  };
-  nlohmann::json summary;
-  summary["mode"] = "time_marching";
-  summary["dynamics"] = sc.root.get_component("dynamics").type;
-  summary["wake_coupled"] = coupled;
-  if (coupled) summary["wake_step_s"] = wake_step;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto finish = [&](const std::string& status) {
-    summary["status"] = status;
-    summary["final_time_s"] = t;
-    summary["steps"] = steps;
-    summary["elements"] = marched ? marched->elements().size() : 0;
-    summary["max_constraint_drift_m"] = max_drift;
-    write_simulate_results(out, "timeseries.csv", {cols, rows}, summary, t0, result);
-  };
-  try {
-    if (!coupled) {
-      integrate_to(duration);
-    } else {
-      // Wake steps of wake_step (the last one shorter): each wing sheds one
-      // element from its state at the step's midpoint (MarchedWake), with the
-      // kinematic apparent wind unless induction_in_shedding (as the
-      // periodic wake of mode periodic_orbit and the optimizer).
-      // Step ends k wake_step (not summed, so the run ends at `duration`).
-      const double eps = 1e-7 * std::max(1.0, duration);
-      const long wake_steps = std::max(1L, static_cast<long>(std::ceil((duration - eps) / wake_step)));
-      std::optional<WakeSeries> series;
-      if (p.vtk_snapshots > 0) series.emplace(out, p.vtk_snapshots, wake_steps);
-      for (long k = 1; t < duration - eps; ++k) {
-        double t_end = std::min(duration, static_cast<double>(k) * wake_step);
-        if (duration - t_end < eps) t_end = duration;
-        const double t_start = t, dt = t_end - t_start;
-        update_induction(t);
-        integrate_to(t_start + 0.5 * dt);
-        update_induction(t);
-        model->wing_states(args(t, induced_apparent_wind ? std::span<const Vec3<double>>(induced)
-                                                         : std::span<const Vec3<double>>(no_induction)),
-                           ws);  // the midpoint states (integrate_to does not touch ws)
-        integrate_to(t_end);
-        t = t_end;
-        marched->step(dt, ws, L.wings);
-        if (series) series->after_step(k, *marched);
-      }
-      if (series) series->at_end(*marched);
-      update_induction(t);
-    }
-    record(t);
-  } catch (const RunError& e) {
-    summary["error"] = e.what();
-    finish("failed");
-    throw RunError(fmt::format("time marching stopped at t = {:.6g} s: {} (results up to then are in {})", t, e.what(),
-                               out.string()));
+    double h_try = std::min(h_, std::min(target, next_out_) - t_);
+    integ_->advance(t_, x_, z_, h_try);
+    h_ = h_try;
+    ++steps_;
+    model_->invariants(x_, theta_, inv_);
+    for (double v : inv_) max_drift_ = std::max(max_drift_, std::abs(v));
   }
-  finish("ok");
+  t_ = std::max(t_, target);
+}
+
+// Wake steps of wake_step (the last one shorter): each wing sheds one
+// element from its state at the step's midpoint (MarchedWake), with the
+// kinematic apparent wind unless induction_in_shedding (as the periodic wake
+// of mode periodic_orbit and the optimizer). Step ends are k wake_step (not
+// summed, so the run ends at `duration`).
+void TimeMarching::march_coupled(const fs::path& out) {
+  const DaeLayout& L = model_->layout();
+  const std::vector<Vec3<double>> no_induction(L.wings.size());
+  const double duration = p_.duration, wake_step = p_.wake_step;
+  const double eps = 1e-7 * std::max(1.0, duration);
+  const long wake_steps = std::max(1L, static_cast<long>(std::ceil((duration - eps) / wake_step)));
+  std::optional<WakeSeries> series;
+  if (p_.vtk_snapshots > 0) series.emplace(out, p_.vtk_snapshots, wake_steps);
+  for (long k = 1; t_ < duration - eps; ++k) {
+    double t_end = std::min(duration, static_cast<double>(k) * wake_step);
+    if (duration - t_end < eps) t_end = duration;
+    const double t_start = t_, dt = t_end - t_start;
+    update_induction(t_);
+    integrate_to(t_start + 0.5 * dt);
+    update_induction(t_);
+    model_->wing_states(args(t_, p_.induction_in_shedding ? std::span<const Vec3<double>>(induced_)
+                                                          : std::span<const Vec3<double>>(no_induction)),
+                        ws_);  // the midpoint states (integrate_to does not touch ws_)
+    integrate_to(t_end);
+    t_ = t_end;
+    marched_->step(dt, ws_, L.wings);
+    if (series) series->after_step(k, *marched_);
+  }
+  if (series) series->at_end(*marched_);
+  update_induction(t_);
+}
+
+void TimeMarching::run(const fs::path& out, SimulateResult* result) {
+  const DaeLayout& L = model_->layout();
+  cols_ = {"t"};
+  for (const auto* g : {&L.states, &L.algebraics})
+    for (const auto& v : *g) cols_.push_back(v.name);
+  for (const auto& o : L.outputs) cols_.push_back(o);
+  for (const auto& i : L.invariants) cols_.push_back(i);
+  for (std::size_t i = 0; i < L.wings.size(); ++i)
+    for (const char* c : {"x", "y", "z"}) cols_.push_back(fmt::format("induced_{}_{}", c, i + 1));
+  if (coupled_) marched_ = std::make_unique<MarchedWake>(wake_, conv_, p_.near_wake_cutoff);
+  u_.resize(L.controls.size()), outputs_.resize(L.outputs.size()), ws_.resize(L.wings.size());
+  h_ = std::min(0.01, opt_.max_step);
+  summary_["mode"] = "time_marching";
+  summary_["dynamics"] = sc_.root.get_component("dynamics").type;
+  summary_["wake_coupled"] = coupled_;
+  if (coupled_) summary_["wake_step_s"] = p_.wake_step;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    if (!coupled_) integrate_to(p_.duration);
+    else march_coupled(out);
+    record(t_);
+  } catch (const RunError& e) {
+    summary_["error"] = e.what();
+    finish("failed", out, result, t0);
+    throw RunError(fmt::format("time marching stopped at t = {:.6g} s: {} (results up to then are in {})", t_,
+                               e.what(), out.string()));
+  }
+  finish("ok", out, result, t0);
+  plot(out);
+}
+
+void TimeMarching::finish(const std::string& status, const fs::path& out, SimulateResult* result,
+                          std::chrono::steady_clock::time_point t0) {
+  summary_["status"] = status;
+  summary_["final_time_s"] = t_;
+  summary_["steps"] = steps_;
+  summary_["elements"] = marched_ ? marched_->elements().size() : 0;
+  summary_["max_constraint_drift_m"] = max_drift_;
+  write_simulate_results(out, "timeseries.csv", {cols_, rows_}, summary_, t0, result);
+}
+
+// timeseries.png: each output and invariant against time.
+void TimeMarching::plot(const fs::path& out) const {
+  const DaeLayout& L = model_->layout();
   PlotFigure fig;
-  fig.title = fmt::format("{} over {} s", sc.root.get_component("dynamics").type, duration);
+  fig.title = fmt::format("{} over {} s", sc_.root.get_component("dynamics").type, p_.duration);
   fig.xlabel = "t [s]";
   const std::size_t first_output = 1 + L.states.size() + L.algebraics.size();
   for (std::size_t k = 0; k < L.outputs.size() + L.invariants.size(); ++k) {
-    PlotSeries s{cols[first_output + k], {}, {}, "line"};
-    for (const auto& r : rows) s.x.push_back(r[0]), s.y.push_back(r[first_output + k]);
-    fig.panels.push_back({cols[first_output + k], {s}});
+    PlotSeries s{cols_[first_output + k], {}, {}, "line"};
+    for (const auto& r : rows_) s.x.push_back(r[0]), s.y.push_back(r[first_output + k]);
+    fig.panels.push_back({cols_[first_output + k], {s}});
   }
   write_plot_png(out / "timeseries.png", fig);
+}
+
+}  // namespace
+
+void run_time_marching(const Scenario& sc, const SimulateSettings& p, const Parameters& keys, const fs::path& out,
+                       Stage stage, SimulateResult* result) {
+  TimeMarching marching(sc, p, keys);
+  if (stage == Stage::check) return;
+  marching.run(out, result);
 }
 
 }  // namespace kitewake
