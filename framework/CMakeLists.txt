@@ -63,6 +63,8 @@ add_library(kitewake_framework SHARED
   src/config/scenario.cpp
   src/config/scenario_yaml.cpp
   src/config/yaml_config.cpp
+  src/config/yaml_convert.cpp
+  src/config/yaml_validator.cpp
   src/io/csv.cpp
   src/io/input_file.cpp
   src/io/plot.cpp
