@@ -39,27 +39,27 @@ target_link_libraries(kitewake_sdk
 # config, simulation, optimal control and the commands.
 add_library(kitewake_framework SHARED
   src/commands/command_table.cpp
-  src/commands/homotopy_schedule.cpp
-  src/commands/optimize.cpp
-  src/commands/scenario_components.cpp
-  src/commands/optimize_warm_start.cpp
-  src/commands/optimize_sensitivities.cpp
-  src/commands/optimize_outputs.cpp
-  src/commands/optimize_replay.cpp
+  src/commands/optimize/homotopy_schedule.cpp
+  src/commands/optimize/optimize.cpp
+  src/commands/optimize/outputs.cpp
+  src/commands/optimize/replay.cpp
+  src/commands/optimize/sensitivities.cpp
+  src/commands/optimize/warm_start.cpp
+  src/commands/probe/probe.cpp
   src/commands/run_summary.cpp
-  src/commands/probe.cpp
-  src/commands/simulate.cpp
-  src/commands/simulate_settings.cpp
-  src/commands/wake_series.cpp
-  src/commands/simulate_marching.cpp
-  src/commands/simulate_results.cpp
-  src/commands/steady.cpp
-  src/commands/sweep.cpp
-  src/commands/sweep_case.cpp
-  src/commands/sweep_local.cpp
-  src/commands/sweep_mpi.cpp
-  src/commands/sweep_plan.cpp
-  src/commands/sweep_tables.cpp
+  src/commands/scenario_components.cpp
+  src/commands/simulate/marching.cpp
+  src/commands/simulate/results.cpp
+  src/commands/simulate/settings.cpp
+  src/commands/simulate/simulate.cpp
+  src/commands/simulate/wake_series.cpp
+  src/commands/steady/steady.cpp
+  src/commands/sweep/case.cpp
+  src/commands/sweep/local.cpp
+  src/commands/sweep/mpi.cpp
+  src/commands/sweep/plan.cpp
+  src/commands/sweep/sweep.cpp
+  src/commands/sweep/tables.cpp
   src/config/scenario.cpp
   src/config/scenario_yaml.cpp
   src/config/yaml_config.cpp
@@ -98,7 +98,7 @@ target_link_libraries(kitewake_framework
           kitewake_warnings)
 if(KITEWAKE_MPI)
   target_link_libraries(kitewake_framework PRIVATE MPI::MPI_CXX)
-  set_source_files_properties(src/commands/sweep_mpi.cpp PROPERTIES COMPILE_DEFINITIONS KITEWAKE_WITH_MPI=1)
+  set_source_files_properties(src/commands/sweep/mpi.cpp PROPERTIES COMPILE_DEFINITIONS KITEWAKE_WITH_MPI=1)
 endif()
 
 add_executable(kitewake

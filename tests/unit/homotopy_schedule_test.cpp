@@ -1,8 +1,8 @@
-// optimize's homotopy as data (src/commands/homotopy_schedule.hpp): the
+// optimize's homotopy as data (src/commands/optimize/homotopy_schedule.hpp): the
 // steps paper B's scenarios run, written out by hand from the homotopy the
 // docs describe (tracking with fictitious forces free, power with them
 // penalized then fixed, the wake factor raised, the period freed last).
-#include "commands/homotopy_schedule.hpp"
+#include "commands/optimize/homotopy_schedule.hpp"
 
 #include <gtest/gtest.h>
 

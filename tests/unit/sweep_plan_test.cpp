@@ -1,7 +1,7 @@
-// A sweep's plan (src/commands/sweep_plan.hpp): the cases a sweep file gives
+// A sweep's plan (src/commands/sweep/plan.hpp): the cases a sweep file gives
 // and the neighbour each is warm-started from, against the rules written out
 // by hand for small files.
-#include "commands/sweep_plan.hpp"
+#include "commands/sweep/plan.hpp"
 
 #include <gtest/gtest.h>
 

@@ -10,10 +10,10 @@
 // interrupted sweep (with any number of workers or ranks).
 //
 // One process owns DIR. Alone, it runs the cases as local worker processes
-// (default: one per core; src/commands/sweep_local.cpp). Under an MPI
+// (default: one per core; src/commands/sweep/local.cpp). Under an MPI
 // launcher (`mpirun -np N` or `srun -n N`), rank 0 owns DIR and hands the
 // cases to ranks 1 .. N-1, which run them in a local scratch directory and
-// send back every file of the run (src/commands/sweep_mpi.cpp): no shared
+// send back every file of the run (src/commands/sweep/mpi.cpp): no shared
 // filesystem, and a case whose process is killed, or whose rank goes silent
 // (`rank_timeout`), is reported and re-queued once.
 //

@@ -18,10 +18,10 @@
 #include "kitewake/sim/periodic_wake.hpp"
 #include "kitewake/sim/steady_orbit_wake.hpp"
 #include "kitewake/sim/wake_marcher.hpp"
-#include "scenario_components.hpp"
+#include "../scenario_components.hpp"
 #include "wake_series.hpp"
-#include "simulate_results.hpp"
-#include "simulate_settings.hpp"
+#include "results.hpp"
+#include "settings.hpp"
 
 namespace fs = std::filesystem;
 
@@ -317,7 +317,7 @@ void write_periodic_orbit(const OrbitRun& run, nlohmann::json& summary) {
 
 }  // namespace
 
-// simulate_marching.cpp; `keys` gives the settings' file locations.
+// marching.cpp; `keys` gives the settings' file locations.
 void run_time_marching(const Scenario& sc, const SimulateSettings& p, const Parameters& keys, const fs::path& out,
                        Stage stage, SimulateResult* result);
 

@@ -1,4 +1,4 @@
-#include "sweep_mpi.hpp"
+#include "mpi.hpp"
 
 #include <cstdlib>
 

@@ -1,7 +1,7 @@
-#include "simulate_settings.hpp"
+#include "settings.hpp"
 
 #include "kitewake/commands/simulate.hpp"
-#include "scenario_components.hpp"
+#include "../scenario_components.hpp"
 
 namespace kitewake {
 

@@ -1,4 +1,4 @@
-#include "optimize_replay.hpp"
+#include "replay.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/io/csv.hpp"
 #include "kitewake/plugin/registry.hpp"
-#include "../config/scenario_yaml.hpp"
+#include "../../config/scenario_yaml.hpp"
 
 namespace fs = std::filesystem;
 

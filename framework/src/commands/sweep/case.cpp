@@ -1,4 +1,4 @@
-#include "sweep_case.hpp"
+#include "case.hpp"
 
 #include <fcntl.h>
 #include <sched.h>
@@ -18,12 +18,12 @@
 #include <thread>
 #include <unordered_map>
 
-#include "../config/scenario_yaml.hpp"
+#include "../../config/scenario_yaml.hpp"
 #include "kitewake/commands/command_table.hpp"
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/core/error.hpp"
 #include "kitewake/io/input_file.hpp"
-#include "run_summary.hpp"
+#include "../run_summary.hpp"
 
 namespace fs = std::filesystem;
 

@@ -18,13 +18,13 @@
 #include "kitewake/ocp/periodic_ocp.hpp"
 #include "kitewake/params/bound_spec.hpp"
 #include "kitewake/io/input_file.hpp"
-#include "optimize_replay.hpp"
+#include "replay.hpp"
 #include "homotopy_schedule.hpp"
-#include "optimize_outputs.hpp"
-#include "optimize_sensitivities.hpp"
-#include "optimize_warm_start.hpp"
-#include "scenario_components.hpp"
-#include "run_summary.hpp"
+#include "outputs.hpp"
+#include "sensitivities.hpp"
+#include "warm_start.hpp"
+#include "../scenario_components.hpp"
+#include "../run_summary.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "sweep_local.hpp"
+#include "local.hpp"
 
 #include <sys/wait.h>
 

@@ -10,7 +10,7 @@
 #include "kitewake/kernels/vortex_dipole.hpp"
 #include "kitewake/kernels/vortex_loop.hpp"
 #include "kitewake/params/bound_spec.hpp"
-#include "scenario_components.hpp"
+#include "../scenario_components.hpp"
 #include "kitewake/sim/periodic_wake.hpp"
 
 namespace fs = std::filesystem;

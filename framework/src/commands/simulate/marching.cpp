@@ -22,9 +22,9 @@
 #include "kitewake/io/plot.hpp"
 #include "kitewake/sim/dae_integrator.hpp"
 #include "kitewake/sim/wake_marcher.hpp"
-#include "scenario_components.hpp"
-#include "simulate_results.hpp"
-#include "simulate_settings.hpp"
+#include "../scenario_components.hpp"
+#include "results.hpp"
+#include "settings.hpp"
 #include "wake_series.hpp"
 
 namespace fs = std::filesystem;

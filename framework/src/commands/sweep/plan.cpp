@@ -1,4 +1,4 @@
-#include "sweep_plan.hpp"
+#include "plan.hpp"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>

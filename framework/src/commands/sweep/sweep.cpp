@@ -15,12 +15,12 @@
 #include "kitewake/core/error.hpp"
 #include "kitewake/io/input_file.hpp"
 #include "kitewake/core/atomic_file.hpp"
-#include "optimize_sensitivities.hpp"
-#include "sweep_case.hpp"
-#include "sweep_local.hpp"
-#include "sweep_mpi.hpp"
-#include "sweep_plan.hpp"
-#include "sweep_tables.hpp"
+#include "../optimize/sensitivities.hpp"
+#include "case.hpp"
+#include "local.hpp"
+#include "mpi.hpp"
+#include "plan.hpp"
+#include "tables.hpp"
 
 namespace fs = std::filesystem;
 

@@ -11,7 +11,7 @@
 
 #include "kitewake/io/plot.hpp"
 #include "kitewake/ocp/periodic_ocp.hpp"
-#include "run_summary.hpp"
+#include "../run_summary.hpp"
 
 namespace kitewake {
 

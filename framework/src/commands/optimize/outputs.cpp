@@ -1,4 +1,4 @@
-#include "optimize_outputs.hpp"
+#include "outputs.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>

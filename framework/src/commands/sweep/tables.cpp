@@ -1,4 +1,4 @@
-#include "sweep_tables.hpp"
+#include "tables.hpp"
 
 #include <fmt/format.h>
 
@@ -11,8 +11,8 @@
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/core/error.hpp"
 #include "kitewake/io/plot.hpp"
-#include "run_summary.hpp"
-#include "sweep_case.hpp"
+#include "../run_summary.hpp"
+#include "case.hpp"
 
 namespace fs = std::filesystem;
 

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "sweep_case.hpp"
+#include "case.hpp"
 
 namespace kitewake {
 

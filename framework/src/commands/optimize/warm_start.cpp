@@ -1,4 +1,4 @@
-#include "optimize_warm_start.hpp"
+#include "warm_start.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "optimize_sensitivities.hpp"
+#include "sensitivities.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "simulate_results.hpp"
+#include "results.hpp"
 
 #include "kitewake/core/atomic_file.hpp"
 

@@ -10,7 +10,7 @@
 
 #include <filesystem>
 
-#include "sweep_case.hpp"
+#include "case.hpp"
 
 namespace kitewake {
 

@@ -1,6 +1,6 @@
 #pragma once
-// One case of a sweep, as both schedulers run it (sweep_local.cpp: local
-// worker processes; sweep_mpi.cpp: MPI ranks): its directory and result,
+// One case of a sweep, as both schedulers run it (local.cpp: local
+// worker processes; mpi.cpp: MPI ranks): its directory and result,
 // what it is started with (its scenario and the warm start from its
 // neighbour), and the `kitewake optimize` process that computes it. Private
 // to the commands.
@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "kitewake/config/scenario.hpp"
-#include "sweep_plan.hpp"
+#include "plan.hpp"
 
 namespace kitewake {
 

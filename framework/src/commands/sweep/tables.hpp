@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "sweep_plan.hpp"
+#include "plan.hpp"
 
 namespace kitewake {
 
