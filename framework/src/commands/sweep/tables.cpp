@@ -82,8 +82,82 @@ double error_e(const nlohmann::json& r, const nlohmann::json& ref, bool force_an
   return std::sqrt(e2);
 }
 
+// The cartesian sweep's plot: the average tether force against the first
+// varied key, one line per combination of the others (e.g. a power curve
+// with and without the wake).
+void write_results_plot(const fs::path& out, const std::vector<Case>& cases, const std::vector<std::string>& keys,
+                        const nlohmann::json& table) {
+  PlotFigure f;
+  f.title = "Sweep: average tether force";
+  f.xlabel = keys[0];
+  f.ylabel = "average tether force [kN]";
+  std::map<std::string, PlotSeries> lines;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (table[i].value("status", "") != "solved" || !table[i].contains("avg_tether_force_N")) continue;
+    std::string rest;
+    double x = NAN;
+    for (const auto& ch : cases[i].changes) {
+      if (ch.key == keys[0]) {
+        try {
+          x = std::stod(ch.value);
+        } catch (...) {
+        }
+      } else {
+        rest += (rest.empty() ? "" : ", ") + ch.key + "=" + ch.value;
+      }
+    }
+    if (!std::isfinite(x)) continue;
+    auto& l = lines[rest];
+    l.label = rest.empty() ? "all" : rest;
+    l.style = "line";
+    l.x.push_back(x), l.y.push_back(table[i]["avg_tether_force_N"].get<double>() / 1e3);
+  }
+  for (auto& [k, l] : lines) f.series.push_back(l);
+  if (f.series.empty()) return;
+  try {
+    write_plot_png(out / "results.png", f);
+  } catch (const RunError& e) {
+    fmt::print(stderr, "warning: {}\n", e.what());
+  }
+}
+
+// Paper B Fig. 11: E against the CPU time per iteration, one series per
+// varied key, and one point per paired case (several keys at once).
+void write_tradeoff_plot(const fs::path& out, const SweepFile& s, const std::vector<Case>& cases,
+                         const std::vector<std::string>& keys, const std::vector<nlohmann::json>& res,
+                         const nlohmann::json& table) {
+  PlotFigure f;
+  f.title = "Accuracy against cost (paper B Fig. 11): E relative to the base case";
+  f.xlabel = "CPU time per iteration on the final NLP [s]";
+  const std::string e_key = s.figure_error_force_and_period ? "E_force_period" : "E";
+  f.ylabel = s.figure_error_force_and_period ? "E (Eq. 61 over the force and T, as the paper's figures) [%]"
+                                             : "E (Eq. 61, theta of Eq. 6) [%]";
+  PlotSeries b{"base", {res[0].value("cpu_per_iter_s", 0.0)}, {0.0}, "markers"};
+  f.series.push_back(b);
+  for (const auto& k : keys) {
+    PlotSeries p;
+    p.label = k;
+    p.style = "markers";
+    for (std::size_t i = 1; i < cases.size(); ++i)
+      if (cases[i].changes.size() == 1 && cases[i].changes[0].key == k && table[i][e_key].is_number())
+        p.x.push_back(table[i].value("cpu_per_iter_s", 0.0)), p.y.push_back(100 * table[i][e_key].get<double>());
+    if (!p.x.empty()) f.series.push_back(p);
+  }
+  for (std::size_t i = 1; i < cases.size(); ++i)
+    if (cases[i].changes.size() > 1 && table[i][e_key].is_number())
+      f.series.push_back({cases[i].label, {table[i].value("cpu_per_iter_s", 0.0)},
+                          {100 * table[i][e_key].get<double>()}, "markers"});
+  try {
+    write_plot_png(out / "tradeoff.png", f);
+  } catch (const RunError& e) {
+    fmt::print(stderr, "warning: {}\n", e.what());
+  }
+}
+
 }  // namespace
 
+// results.csv and results.json (each case's result and metrics, its varied
+// keys, its parameters and, against a base case, E of Eq. 61), then the plots.
 void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Case>& cases) {
   std::vector<nlohmann::json> res;
   for (const auto& c : cases) {
@@ -129,72 +203,8 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
   }
   write_file_atomically(out / "results.csv", csv);
   write_file_atomically(out / "results.json", table.dump(2) + "\n");
-  if (s.mode == "cartesian") {
-    // The average tether force against the first varied key, one line per
-    // combination of the others (e.g. a power curve with and without the wake).
-    PlotFigure f;
-    f.title = "Sweep: average tether force";
-    f.xlabel = keys[0];
-    f.ylabel = "average tether force [kN]";
-    std::map<std::string, PlotSeries> lines;
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      if (table[i].value("status", "") != "solved" || !table[i].contains("avg_tether_force_N")) continue;
-      std::string rest;
-      double x = NAN;
-      for (const auto& ch : cases[i].changes) {
-        if (ch.key == keys[0]) {
-          try {
-            x = std::stod(ch.value);
-          } catch (...) {
-          }
-        } else {
-          rest += (rest.empty() ? "" : ", ") + ch.key + "=" + ch.value;
-        }
-      }
-      if (!std::isfinite(x)) continue;
-      auto& l = lines[rest];
-      l.label = rest.empty() ? "all" : rest;
-      l.style = "line";
-      l.x.push_back(x), l.y.push_back(table[i]["avg_tether_force_N"].get<double>() / 1e3);
-    }
-    for (auto& [k, l] : lines) f.series.push_back(l);
-    if (!f.series.empty()) {
-      try {
-        write_plot_png(out / "results.png", f);
-      } catch (const RunError& e) {
-        fmt::print(stderr, "warning: {}\n", e.what());
-      }
-    }
-  }
-  if (!has_base) return;
-  // Paper B Fig. 11: E against the CPU time per iteration, one series per varied key.
-  PlotFigure f;
-  f.title = "Accuracy against cost (paper B Fig. 11): E relative to the base case";
-  f.xlabel = "CPU time per iteration on the final NLP [s]";
-  const std::string e_key = s.figure_error_force_and_period ? "E_force_period" : "E";
-  f.ylabel = s.figure_error_force_and_period ? "E (Eq. 61 over the force and T, as the paper's figures) [%]"
-                                             : "E (Eq. 61, theta of Eq. 6) [%]";
-  PlotSeries b{"base", {res[0].value("cpu_per_iter_s", 0.0)}, {0.0}, "markers"};
-  f.series.push_back(b);
-  for (const auto& k : keys) {
-    PlotSeries p;
-    p.label = k;
-    p.style = "markers";
-    for (std::size_t i = 1; i < cases.size(); ++i)
-      if (cases[i].changes.size() == 1 && cases[i].changes[0].key == k && table[i][e_key].is_number())
-        p.x.push_back(table[i].value("cpu_per_iter_s", 0.0)), p.y.push_back(100 * table[i][e_key].get<double>());
-    if (!p.x.empty()) f.series.push_back(p);
-  }
-  // Paired cases change several keys at once: one point each, by its label.
-  for (std::size_t i = 1; i < cases.size(); ++i)
-    if (cases[i].changes.size() > 1 && table[i][e_key].is_number())
-      f.series.push_back({cases[i].label, {table[i].value("cpu_per_iter_s", 0.0)},
-                          {100 * table[i][e_key].get<double>()}, "markers"});
-  try {
-    write_plot_png(out / "tradeoff.png", f);
-  } catch (const RunError& e) {
-    fmt::print(stderr, "warning: {}\n", e.what());
-  }
+  if (s.mode == "cartesian") write_results_plot(out, cases, keys, table);
+  if (has_base) write_tradeoff_plot(out, s, cases, keys, res, table);
 }
 
 }  // namespace kitewake
