@@ -17,7 +17,6 @@
 #include "kitewake/io/plot.hpp"
 #include "kitewake/ocp/periodic_ocp.hpp"
 #include "kitewake/params/bound_spec.hpp"
-#include "kitewake/io/input_file.hpp"
 #include "replay.hpp"
 #include "homotopy_schedule.hpp"
 #include "outputs.hpp"
@@ -285,7 +284,7 @@ class HomotopyRun {
   // The outputs of an iterate (solved or the last of a failed step), and the
   // caller's result from the same iterate.
   void write(const PeriodicOcp& ocp, const std::vector<double>& x, const std::string& status) const {
-    write_outputs(out_, ocp, x, steps_, elapsed(), status, warm_report_, &plots_);
+    WrittenOutputs written = write_outputs(out_, ocp, x, steps_, elapsed(), status, warm_report_, &plots_);
     if (!hooks_.result) return;
     const DaeLayout& L = ocp.model().layout();
     auto names = [](const std::vector<VariableInfo>& v) {
@@ -295,14 +294,14 @@ class HomotopyRun {
     };
     OptimizeResult& r = *hooks_.result;
     r.status = status;
-    r.summary_json = read_input_file(out_ / "summary.json", "summary", {kMaxInputFileBytes, 0});
-    r.trajectory = ocp.trajectory(x);
+    r.summary_json = std::move(written.summary_json);
+    r.trajectory = std::move(written.trajectory);
     r.state_names = names(L.states), r.control_names = names(L.controls), r.algebraic_names = names(L.algebraics);
     r.parameter_names = names(L.parameters), r.output_names = L.outputs;
     r.variable_names.clear();
     for (const auto& v : ocp.nlp().variables()) r.variable_names.push_back(v.name);
     r.solution = x;
-    r.solution_json = read_input_file(out_ / "solution.json", "solution", {kMaxInputFileBytes, 0});
+    r.solution_json = std::move(written.solution_json);
   }
   // One solve. Not converged: with an iteration cap (> 0), the attempt is
   // reported (stopped at the cap if it got there) and false returned; without

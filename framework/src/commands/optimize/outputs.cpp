@@ -57,8 +57,8 @@ void write_trajectory_csv(const fs::path& out, const DaeLayout& L, const OcpTraj
 }
 
 // solution.json: every variable by name, with the multipliers (a warm start).
-void write_solution_json(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
-                         const std::vector<StepReport>& steps) {
+std::string write_solution_json(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
+                                const std::vector<StepReport>& steps) {
   // solution.json: every variable by name
   const auto& V = ocp.nlp().variables();
   nlohmann::json sol;
@@ -78,13 +78,15 @@ void write_solution_json(const fs::path& out, const PeriodicOcp& ocp, const std:
     for (std::size_t i = 0; i < V.size(); ++i)
       sol["z_lower"].push_back(r.z_lower[i] / V[i].scale), sol["z_upper"].push_back(r.z_upper[i] / V[i].scale);
   }
-  write_file_atomically(out / "solution.json", sol.dump() + "\n");
+  std::string text = sol.dump() + "\n";
+  write_file_atomically(out / "solution.json", text);
+  return text;
 }
 
 // summary.json: the run's figures (RunSummary) and what people read.
-void write_summary_json(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
-                        const OcpTrajectory& t, const std::vector<StepReport>& steps, double wall_s,
-                        const std::string& status, const std::optional<RunWarmStart>& warm_start) {
+std::string write_summary_json(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
+                               const OcpTrajectory& t, const std::vector<StepReport>& steps, double wall_s,
+                               const std::string& status, const std::optional<RunWarmStart>& warm_start) {
   const DaeLayout& L = ocp.model().layout();
   // summary.json: the run's figures that sweep reads back (RunSummary), then
   // what people read (the time breakdown, violations, every output's average).
@@ -133,7 +135,9 @@ void write_summary_json(const fs::path& out, const PeriodicOcp& ocp, const std::
   summary["averages"] = avg;
   for (std::size_t k = 0; k < L.parameters.size(); ++k)
     if (L.parameters[k].setting.empty()) summary[L.parameters[k].name + "_" + L.parameters[k].unit] = t.theta[k];
-  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  std::string text = summary.dump(2) + "\n";
+  write_file_atomically(out / "summary.json", text);
+  return text;
 
 }
 
@@ -217,14 +221,16 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
 
 }  // namespace
 
-void write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
-                   const std::vector<StepReport>& steps, double wall_s, const std::string& status,
-                   const std::optional<RunWarmStart>& warm_start, PlotProcess* plots) {
-  const OcpTrajectory t = ocp.trajectory(x);
-  write_trajectory_csv(out, ocp.model().layout(), t);
-  write_solution_json(out, ocp, x, steps);
-  write_summary_json(out, ocp, x, t, steps, wall_s, status, warm_start);
-  write_orbit_files(out, ocp, x, plots, t);
+WrittenOutputs write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
+                             const std::vector<StepReport>& steps, double wall_s, const std::string& status,
+                             const std::optional<RunWarmStart>& warm_start, PlotProcess* plots) {
+  WrittenOutputs w;
+  w.trajectory = ocp.trajectory(x);
+  write_trajectory_csv(out, ocp.model().layout(), w.trajectory);
+  w.solution_json = write_solution_json(out, ocp, x, steps);
+  w.summary_json = write_summary_json(out, ocp, x, w.trajectory, steps, wall_s, status, warm_start);
+  write_orbit_files(out, ocp, x, plots, w.trajectory);
+  return w;
 }
 
 }  // namespace kitewake

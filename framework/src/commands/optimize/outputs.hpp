@@ -24,9 +24,16 @@ struct StepReport {
   EvaluationTiming timing;  // the solver's calls into the NLP during the step
 };
 
+// What write_outputs wrote, for a caller in code (OptimizeResult): the
+// trajectory it was made from and the two JSON files' texts, not read back.
+struct WrittenOutputs {
+  OcpTrajectory trajectory;
+  std::string summary_json, solution_json;
+};
+
 // Every output file of a run from the iterate x on `ocp` (the NLP of the
 // last step); the figures by `plots` when it is given and unused.
-void write_outputs(const std::filesystem::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
+WrittenOutputs write_outputs(const std::filesystem::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
                    const std::vector<StepReport>& steps, double wall_s, const std::string& status,
                    const std::optional<RunWarmStart>& warm_start, PlotProcess* plots = nullptr);
 
