@@ -61,6 +61,7 @@ add_library(kitewake_framework SHARED
   src/commands/sweep/sweep.cpp
   src/commands/sweep/tables.cpp
   src/config/scenario.cpp
+  src/config/scenario_schema.cpp
   src/config/scenario_yaml.cpp
   src/config/yaml_config.cpp
   src/config/yaml_convert.cpp

@@ -1,6 +1,7 @@
 // The table of commands that run a scenario or a sweep file
-// (commands/command_table.hpp): one entry per command, the scenario spec
-// assembled from it, and `check`'s per-command checks.
+// (commands/command_table.hpp): one entry per command, its section registered
+// with the scenario schema (config/scenario_schema.hpp), and `check`'s
+// per-command checks.
 
 #include "kitewake/commands/command_table.hpp"
 
@@ -122,36 +123,15 @@ const std::vector<CommandEntry>& command_table() {
   return table;
 }
 
-const ParameterSpec& scenario_spec() {
-  static const ParameterSpec spec = [] {
-    ParameterSpec s("A kitewake scenario: plugins, components and the settings of each command.");
-    s.string_vector("plugin_path", {},
-                    "Extra directories searched for plugin libraries before KITEWAKE_PLUGIN_PATH "
-                    "and the built-in directory; relative to this file.")
-        .relative_to_file();
-    s.string_vector("plugin_libraries", {},
-                    "Plugin library files to load explicitly (a bare name is looked for in the "
-                    "search path; relative paths are relative to this file).");
-    s.component("dynamics", ComponentKind::dynamics, "", "The kite dynamics model.");
-    s.component("wake", ComponentKind::wake, "", "The wake representation.");
-    s.component("convection", ComponentKind::convection, "", "The wake convection law.");
-    s.component("solver", ComponentKind::solver, "", "The NLP backend.");
-    for (const auto& c : command_table()) {
-      if (c.section_spec) s.section(c.name, c.section_spec(), "Settings of `kitewake " + c.name + "`.");
-      if (c.scenario_rules) c.scenario_rules(s);
-    }
-    return s;
-  }();
-  return spec;
-}
-
-Scenario load_scenario(const fs::path& file, const std::vector<fs::path>& extra_dirs) {
-  return load_scenario_file(file, scenario_spec(), extra_dirs);
-}
-
-Scenario load_scenario_from_text(const std::string& text, const fs::path& file, const std::vector<fs::path>& extra_dirs) {
-  return load_scenario_text(text, file, scenario_spec(), extra_dirs);
-}
+namespace {
+// Each command's section, registered with the scenario schema when the
+// library loads (before anything can read a scenario).
+[[maybe_unused]] const bool sections_registered = [] {
+  for (const auto& c : command_table())
+    if (c.section_spec) register_scenario_section({c.name, c.section_spec, c.scenario_rules});
+  return true;
+}();
+}  // namespace
 
 std::vector<std::string> check_scenario(const Scenario& sc) {
   std::vector<std::string> lines = construct_components(sc);

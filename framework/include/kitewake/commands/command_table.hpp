@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kitewake/config/scenario.hpp"
+#include "kitewake/config/scenario_schema.hpp"  // scenario_spec, load_scenario
 
 namespace kitewake {
 
@@ -35,7 +36,8 @@ struct CommandEntry {
   std::string name;     // the subcommand, and the scenario section it reads (if section_spec)
   std::string summary;  // one line for --help
   std::string file_help;
-  ParameterSpec (*section_spec)() = nullptr;  // the section's spec; nullptr: no section
+  // The section's spec (registered with the scenario schema); nullptr: no section.
+  ParameterSpec (*section_spec)() = nullptr;
   // Rules across the scenario's keys that the section brings (e.g. the
   // components a mode needs), added to scenario_spec(); nullptr: none.
   void (*scenario_rules)(ParameterSpec& scenario) = nullptr;
@@ -56,17 +58,6 @@ struct CommandEntry {
 };
 
 KITEWAKE_API const std::vector<CommandEntry>& command_table();
-
-// The keys of a scenario file: plugin paths, the component slots and every
-// command's section, from the table.
-KITEWAKE_API const ParameterSpec& scenario_spec();
-
-// load_scenario_file against scenario_spec().
-KITEWAKE_API Scenario load_scenario(const std::filesystem::path& file,
-                                    const std::vector<std::filesystem::path>& extra_dirs = {});
-// load_scenario_text against scenario_spec().
-KITEWAKE_API Scenario load_scenario_from_text(const std::string& text, const std::filesystem::path& file,
-                                              const std::vector<std::filesystem::path>& extra_dirs = {});
 
 // The checks of every command whose section `scenario` gives (the entries'
 // `check`), with the components constructed: "slot = type" for each

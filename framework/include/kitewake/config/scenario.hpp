@@ -1,8 +1,8 @@
 #pragma once
 // A scenario file: the YAML a user writes to compose components into a job.
-// Its root keys are given by a spec (the commands' table assembles it:
-// commands/command_table.hpp, scenario_spec()): where to find plugins, the
-// component slots and one section per command. Loading a scenario finds the
+// Its root keys are given by a spec (config/scenario_schema.hpp,
+// scenario_spec(), with the sections the commands register): where to find
+// plugins, the component slots and one section per command. Loading a scenario finds the
 // plugins first (the file may name extra plugin directories) and then
 // validates the whole file strictly.
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "kitewake/commands/command_table.hpp"
+#include "kitewake/config/scenario_schema.hpp"
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/io/csv.hpp"
 #include "kitewake/plugin/registry.hpp"

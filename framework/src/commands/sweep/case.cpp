@@ -19,7 +19,7 @@
 #include <unordered_map>
 
 #include "../../config/scenario_yaml.hpp"
-#include "kitewake/commands/command_table.hpp"
+#include "kitewake/config/scenario_schema.hpp"
 #include "kitewake/core/atomic_file.hpp"
 #include "kitewake/core/error.hpp"
 #include "kitewake/io/input_file.hpp"

@@ -7,7 +7,7 @@
 #include <optional>
 #include <sstream>
 
-#include "kitewake/commands/command_table.hpp"
+#include "kitewake/config/scenario_schema.hpp"
 #include "kitewake/core/error.hpp"
 #include "kitewake/config/yaml_config.hpp"
 #include "kitewake/io/input_file.hpp"
