@@ -54,6 +54,22 @@ class BoundSpec {
     bind(name, field, [](const Parameters& p, const std::string& n) { return p.get_string(n); });
     return spec_.string(std::move(name), get(defaults_, field), std::move(doc));
   }
+  // A string the file must give (no default); `example` is shown in the docs.
+  template <class F>
+  ParamDecl& required_string(std::string name, F field, std::string doc, std::string example) {
+    bind(name, field, [](const Parameters& p, const std::string& n) { return p.get_string(n); });
+    ParamDecl d;
+    d.name = std::move(name);
+    d.type = ParamType::string;
+    d.doc = std::move(doc);
+    return spec_.add(std::move(d)).with_example(std::move(example));
+  }
+  // Value lists the file must give (ValueLists: name -> values as written).
+  template <class F>
+  ParamDecl& required_value_lists(std::string name, F field, std::string doc, ValueLists example) {
+    bind(name, field, [](const Parameters& p, const std::string& n) { return p.get_value_lists(n); });
+    return spec_.required_value_lists(std::move(name), std::move(doc), std::move(example));
+  }
   // A two-way choice kept as a bool in T: `if_true` sets it, `if_false` clears it.
   template <class F>
   ParamDecl& choice(std::string name, F field, std::string if_true, std::string if_false, std::string doc) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "kitewake/config/scenario_schema.hpp"
+#include "kitewake/params/bound_spec.hpp"
 #include "kitewake/core/error.hpp"
 #include "kitewake/config/yaml_config.hpp"
 #include "kitewake/io/input_file.hpp"
@@ -52,79 +53,69 @@ std::optional<double> base_number(const Parameters& root, const std::string& key
 
 }  // namespace
 
-const ParameterSpec& sweep_spec() {
-  static const ParameterSpec spec = [] {
-    ParameterSpec s("A sweep file: a base scenario and the keys to vary; `kitewake sweep` runs `optimize` on each case.");
-    ParamDecl base;
-    base.name = "base";
-    base.type = ParamType::string;
-    base.doc = "The scenario file to vary (relative to this file).";
-    s.add(std::move(base)).with_example(std::string("scenario.yaml")).relative_to_file();
-    s.enumeration("mode", {"one_at_a_time", "cartesian", "paired"}, "one_at_a_time",
+namespace {
+// Each key of a sweep file declared once, with the SweepFile field it fills.
+const BoundSpec<SweepFile>& binding() {
+  static const BoundSpec<SweepFile> b = [] {
+    using S = SweepFile;
+    using Why = std::optional<std::string>;
+    BoundSpec<S> b("A sweep file: a base scenario and the keys to vary; `kitewake sweep` runs `optimize` on each case.");
+    b.required_string("base", [](S& s) -> fs::path& { return s.base; },
+                      "The scenario file to vary (relative to this file).", "scenario.yaml")
+        .relative_to_file();
+    b.enumeration("mode", &S::mode, {"one_at_a_time", "cartesian", "paired"},
                   "one_at_a_time: each value of each key alone, the others at the base's; cartesian: every "
                   "combination (the last key varying fastest); paired: case k takes the k-th value of every key "
                   "(lists of one length; e.g. another wake model with its own settings).");
-    s.boolean("include_base", true, "one_at_a_time, paired: run the base scenario itself as case 0.");
-    s.string_vector("labels", {}, "paired: a short name per case for the tables and plots (default: its changes).");
-    s.integer("workers", 0, "Local worker processes (0: the cores, divided among MPI ranks; --workers overrides).")
+    b.boolean("include_base", &S::include_base, "one_at_a_time, paired: run the base scenario itself as case 0.");
+    b.string_vector("labels", &S::labels, "paired: a short name per case for the tables and plots (default: its changes).");
+    b.integer("workers", &S::workers, "Local worker processes (0: the cores, divided among MPI ranks; --workers overrides).")
         .at_least(0);
-    s.enumeration("warm_start", {"neighbour", "tangent", "none"}, "neighbour",
+    b.enumeration("warm_start", &S::warm_start, {"neighbour", "tangent", "none"},
                   "neighbour: start each case from its neighbouring case's solution; tangent: the same plus the "
                   "first-order step along the key they differ in, where it is a setting the components carry as a "
                   "parameter (from the neighbour's sensitivities, no further than its active set holds); none: every "
                   "case from the homotopy (the homotopy is the fallback of the other two).");
-    s.real("rank_timeout", 60.0, "s",
+    b.real("rank_timeout", &S::rank_timeout, "s",
            "Under MPI: a rank that sends no heartbeat for this long counts as lost (its host or process died); its "
            "case is re-queued once on another rank.")
         .above(0);
-    s.enumeration("figure_error", {"theta", "force_and_period"}, "theta",
-                  "The E of tradeoff.png (paper B Fig. 11): Eq. 61 over the force and the design parameters theta of "
-                  "Eq. 6, or over the force and the period T alone, the reading that reproduces the paper's 145 % for "
-                  "NI from its Table 4. results.csv has both (E, E_force_period).");
-    s.required_value_lists("vary",
+    b.choice("figure_error", &S::figure_error_force_and_period, "force_and_period", "theta",
+             "The E of tradeoff.png (paper B Fig. 11): Eq. 61 over the force and the design parameters theta of "
+             "Eq. 6, or over the force and the period T alone, the reading that reproduces the paper's 145 % for "
+             "NI from its Table 4. results.csv has both (E, E_force_period).");
+    b.required_value_lists("vary", &S::vary,
                            "Dotted scenario keys (e.g. dynamics.wind_speed, optimize.intervals, wake), each with a list "
                            "of values or a range {from, to, count} / {from, to, step}; a value ~ removes the key "
                            "from the case (e.g. convection beside a steady wake).",
                            ValueLists{{"dynamics.wind_speed", {"10", "12"}}});
-    s.rule({"vary", "mode"}, [](const Parameters& p) -> std::optional<std::string> {
-      if (p.get_string("mode") != "paired") return std::nullopt;
-      const auto& v = p.get_value_lists("vary");
-      for (const auto& [k, vals] : v)
-        if (vals.size() != v.front().second.size())
-          return fmt::format("paired: every key needs as many values ({} has {}, {} has {})", v.front().first,
-                             v.front().second.size(), k, vals.size());
+    b.rule({"vary", "mode"}, [](const S& s) -> Why {
+      if (s.mode != "paired") return std::nullopt;
+      for (const auto& [k, vals] : s.vary)
+        if (vals.size() != s.vary.front().second.size())
+          return fmt::format("paired: every key needs as many values ({} has {}, {} has {})", s.vary.front().first,
+                             s.vary.front().second.size(), k, vals.size());
       return std::nullopt;
     });
-    s.rule({"labels", "vary"}, [](const Parameters& p) -> std::optional<std::string> {
-      const auto& l = p.get_string_vector("labels");
-      if (l.empty()) return std::nullopt;
-      if (p.get_string("mode") != "paired") return "only with mode: paired";
-      const auto& v = p.get_value_lists("vary");
-      if (l.size() != v.front().second.size())
-        return fmt::format("{} labels for {} cases", l.size(), v.front().second.size());
+    b.rule({"labels", "vary"}, [](const S& s) -> Why {
+      if (s.labels.empty()) return std::nullopt;
+      if (s.mode != "paired") return "only with mode: paired";
+      if (s.labels.size() != s.vary.front().second.size())
+        return fmt::format("{} labels for {} cases", s.labels.size(), s.vary.front().second.size());
       return std::nullopt;
     });
-    return s;
+    return b;
   }();
-  return spec;
+  return b;
 }
+}  // namespace
+
+const ParameterSpec& sweep_spec() { return binding().spec(); }
 
 SweepFile read_sweep(const fs::path& file) {
   // Validated like every other file (unknown keys, types, ranges, file:line:col).
   const PluginRegistry no_plugins;
-  const Parameters p = load_yaml_file(file, sweep_spec(), no_plugins);
-  SweepFile s;
-  s.base = p.get_string("base");
-  s.mode = p.get_string("mode");
-  s.include_base = p.get_bool("include_base");
-  s.workers = static_cast<int>(p.get_int("workers"));
-  s.warm_start = p.get_string("warm_start") != "none";
-  s.tangent = p.get_string("warm_start") == "tangent";
-  s.figure_error_force_and_period = p.get_string("figure_error") == "force_and_period";
-  s.rank_timeout = p.get_real("rank_timeout");
-  s.vary = p.get_value_lists("vary");
-  s.labels = p.get_string_vector("labels");
-  return s;
+  return binding().read(load_yaml_file(file, sweep_spec(), no_plugins));
 }
 
 std::vector<Case> make_cases(const SweepFile& s) {
@@ -178,7 +169,7 @@ std::vector<Case> make_cases(const SweepFile& s) {
 // at fixed values of the others: a power curve's wake cases start from the
 // wake case of the neighbouring wind speed, which has the same variables.
 void assign_neighbours(std::vector<Case>& cases, const SweepFile& s) {
-  if (!s.warm_start) return;
+  if (!s.warm_starts()) return;
   if (s.mode == "cartesian") {
     std::vector<std::size_t> radix;
     for (const auto& [k, v] : s.vary) radix.push_back(v.size());

@@ -32,8 +32,11 @@ struct SweepFile {
   std::string mode = "one_at_a_time";
   bool include_base = true;
   int workers = 0;
-  bool warm_start = true;  // from the case's neighbour
-  bool tangent = true;     // ... plus the first-order step along a setting carried as a parameter
+  // neighbour: from the case's neighbour; tangent: the same plus the
+  // first-order step along a setting carried as a parameter; none.
+  std::string warm_start = "neighbour";
+  bool warm_starts() const { return warm_start != "none"; }
+  bool tangent() const { return warm_start == "tangent"; }
   std::vector<std::pair<std::string, std::vector<std::string>>> vary;
   std::vector<std::string> labels;  // paired: one per case
   // The E of tradeoff.png: over the force and T (paper B's figures) or over
@@ -44,7 +47,8 @@ struct SweepFile {
 };
 
 // Reads and validates a sweep file against sweep_spec() (commands/sweep.hpp;
-// InputError with file:line:col); `base` comes back absolute.
+// InputError with file:line:col), each key bound once to its SweepFile field;
+// `base` comes back absolute.
 KITEWAKE_API SweepFile read_sweep(const std::filesystem::path& file);
 // The cases, in order: one at a time (the base first if included), the
 // cartesian grid with the last key varying fastest, or paired (case k the

@@ -58,7 +58,7 @@ void validate_cases(const fs::path& file, const SweepFile& s, const std::vector<
 // step (a tangent predictor).
 std::vector<std::string> tangent_keys_of(const Scenario& base, const SweepFile& s) {
   std::vector<std::string> keys;
-  if (!s.tangent || !base.has("dynamics")) return keys;
+  if (!s.tangent() || !base.has("dynamics")) return keys;
   const auto model = base.registry->create_as<KiteDynamics>(base.root.get_component("dynamics"),
                                                             ComponentKind::dynamics, "kite dynamics");
   std::shared_ptr<const WakeModel> wake;
