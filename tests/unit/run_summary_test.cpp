@@ -17,6 +17,8 @@ RunSummary example() {
              RunStep{"free_period", "solved", "Solve_Succeeded", 10, 4.0, 4.4, true, -3.93e6}};
   s.iterations = 80, s.cpu_s = 12.0, s.wall_s = 14.0;
   s.variables = 6000, s.constraints = 5900, s.jacobian_nonzeros = 123456, s.wake_blocks = 777;
+  s.objective = "reel_out_power";
+  s.avg_objective = 1.25e6;
   s.avg_tether_force_N = 3933.7e3;
   s.avg_airspeed_mps = 129.9;
   s.half_period_s = 3.21;
@@ -37,6 +39,8 @@ TEST(RunSummary, WhatOptimizeWritesSweepReadsBack) {
   EXPECT_TRUE(r.steps[2].final_nlp);
   EXPECT_EQ(r.iterations, 80);
   EXPECT_EQ(r.wake_blocks, 777);
+  EXPECT_EQ(r.objective, "reel_out_power");
+  EXPECT_EQ(*r.avg_objective, 1.25e6);
   EXPECT_EQ(*r.avg_tether_force_N, 3933.7e3);  // exact: JSON keeps doubles to round trip
   EXPECT_EQ(*r.half_period_s, 3.21);
   EXPECT_FALSE(r.period_s.has_value());

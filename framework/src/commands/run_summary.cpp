@@ -64,6 +64,8 @@ void write_run_summary(const RunSummary& s, nlohmann::json& j) {
   j["constraints"] = s.constraints;
   j["jacobian_nonzeros"] = s.jacobian_nonzeros;
   j["wake_blocks"] = s.wake_blocks;
+  if (!s.objective.empty()) j["objective"] = s.objective;
+  put(j, "avg_objective", s.avg_objective);
   put(j, "avg_tether_force_N", s.avg_tether_force_N);
   put(j, "avg_airspeed_mps", s.avg_airspeed_mps);
   put(j, "half_period_s", s.half_period_s);
@@ -95,6 +97,8 @@ RunSummary read_run_summary(const nlohmann::json& j) {
     s.constraints = j.value("constraints", 0);
     s.jacobian_nonzeros = j.value("jacobian_nonzeros", 0);
     s.wake_blocks = j.value("wake_blocks", 0);
+    s.objective = j.value("objective", "");
+    s.avg_objective = get<double>(j, "avg_objective");
     s.avg_tether_force_N = get<double>(j, "avg_tether_force_N");
     s.avg_airspeed_mps = get<double>(j, "avg_airspeed_mps");
     s.half_period_s = get<double>(j, "half_period_s");

@@ -38,6 +38,10 @@ struct RunSummary {
   int iterations = 0;
   double cpu_s = 0, wall_s = 0;
   int variables = 0, constraints = 0, jacobian_nonzeros = 0, wake_blocks = 0;
+  // The output the run maximized on average (optimize.objective_output) and
+  // that average: a sweep's figure of merit and the J of paper B Eq. 61.
+  std::string objective;
+  std::optional<double> avg_objective;
   std::optional<double> avg_tether_force_N, avg_airspeed_mps;
   std::optional<double> half_period_s, period_s;  // role reversal: the half period T
   std::map<std::string, double> parameters;       // the design parameters theta by name

@@ -111,6 +111,8 @@ std::string write_summary_json(const fs::path& out, const PeriodicOcp& ocp, cons
     averages.push_back(ocp.average_output(x, static_cast<int>(o)));
     avg[L.outputs[o]] = averages.back();
   }
+  rs.objective = ocp.settings().objective_output;
+  rs.avg_objective = averages[ocp.output_index(rs.objective)];
   if (L.tether_force_output >= 0) rs.avg_tether_force_N = averages[L.tether_force_output];
   double airspeed = 0;
   int nair = 0;

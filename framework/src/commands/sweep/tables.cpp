@@ -35,6 +35,8 @@ nlohmann::json metrics(const fs::path& d) {
   r["constraints"] = s.constraints;
   r["jacobian_nonzeros"] = s.jacobian_nonzeros;
   r["wake_blocks"] = s.wake_blocks;
+  if (!s.objective.empty()) r["objective"] = s.objective;
+  if (s.avg_objective) r["avg_objective"] = *s.avg_objective;
   if (s.avg_tether_force_N) r["avg_tether_force_N"] = *s.avg_tether_force_N;
   if (s.avg_airspeed_mps) r["avg_airspeed_mps"] = *s.avg_airspeed_mps;
   if (s.half_period_s) r["half_period_s"] = *s.half_period_s;
@@ -63,12 +65,20 @@ std::string csv_field(const nlohmann::json& v) {
   return v.dump();
 }
 
-// E of paper B Eq. 61 against `ref`: the force and every design parameter
-// (theta of Eq. 6), or the force and the period T alone, which is what gives
-// the paper's 145 % for NI from its own Table 4 (docs/validation.md).
+// The figure of merit of a case: the average of the output it maximized,
+// or, in a summary written before that was recorded, the tether force.
+const char* merit_key(const nlohmann::json& r) {
+  return r.contains("avg_objective") ? "avg_objective" : "avg_tether_force_N";
+}
+
+// E of paper B Eq. 61 against `ref`: the objective's average (the tether
+// force in paper B) and every design parameter (theta of Eq. 6), or the
+// objective and the period T alone, which is what gives the paper's 145 %
+// for NI from its own Table 4 (docs/validation.md).
 double error_e(const nlohmann::json& r, const nlohmann::json& ref, bool force_and_period = false) {
-  if (!r.contains("avg_tether_force_N") || !ref.contains("avg_tether_force_N")) return NAN;
-  const double f = r["avg_tether_force_N"], f0 = ref["avg_tether_force_N"];
+  const char* key = merit_key(ref);
+  if (!r.contains(key) || !ref.contains(key)) return NAN;
+  const double f = r[key], f0 = ref[key];
   double e2 = std::pow((f - f0) / f0, 2);
   if (force_and_period) {
     if (!r.contains("half_period_s") || !ref.contains("half_period_s")) return NAN;
@@ -82,18 +92,23 @@ double error_e(const nlohmann::json& r, const nlohmann::json& ref, bool force_an
   return std::sqrt(e2);
 }
 
-// The cartesian sweep's plot: the average tether force against the first
+// The cartesian sweep's plot: the objective's average against the first
 // varied key, one line per combination of the others (e.g. a power curve
-// with and without the wake).
+// with and without the wake; a pumping sweep's reel-out power).
 void write_results_plot(const fs::path& out, const std::vector<Case>& cases, const std::vector<std::string>& keys,
                         const nlohmann::json& table) {
+  std::string objective = "tether_force";
+  for (const auto& row : table)
+    if (row.contains("objective")) objective = row["objective"].get<std::string>();
+  const bool force = objective == "tether_force";
   PlotFigure f;
-  f.title = "Sweep: average tether force";
+  f.title = "Sweep: average " + objective;
   f.xlabel = keys[0];
-  f.ylabel = "average tether force [kN]";
+  f.ylabel = force ? "average tether force [kN]" : "average " + objective;
   std::map<std::string, PlotSeries> lines;
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    if (table[i].value("status", "") != "solved" || !table[i].contains("avg_tether_force_N")) continue;
+    const char* key = merit_key(table[i]);
+    if (table[i].value("status", "") != "solved" || !table[i].contains(key)) continue;
     std::string rest;
     double x = NAN;
     for (const auto& ch : cases[i].changes) {
@@ -110,7 +125,7 @@ void write_results_plot(const fs::path& out, const std::vector<Case>& cases, con
     auto& l = lines[rest];
     l.label = rest.empty() ? "all" : rest;
     l.style = "line";
-    l.x.push_back(x), l.y.push_back(table[i]["avg_tether_force_N"].get<double>() / 1e3);
+    l.x.push_back(x), l.y.push_back(table[i][key].get<double>() / (force ? 1e3 : 1.0));
   }
   for (auto& [k, l] : lines) f.series.push_back(l);
   if (f.series.empty()) return;
@@ -169,7 +184,8 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
   std::vector<std::string> keys;
   for (const auto& [k, v] : s.vary) keys.push_back(k);
   const std::vector<std::string> metrics{"status", "exit_code", "warm_start", "iterations", "final_nlp_iterations", "cpu_s",
-                                         "cpu_per_iter_s", "wall_per_iter_s", "avg_tether_force_N", "avg_airspeed_mps",
+                                         "cpu_per_iter_s", "wall_per_iter_s", "objective", "avg_objective",
+                                         "avg_tether_force_N", "avg_airspeed_mps",
                                          "half_period_s", "period_s"};
   std::set<std::string> params;
   for (const auto& r : res)
