@@ -131,108 +131,158 @@ void release_mpi_workers(MpiSession& mpi) {
   for (int r = 1; r < mpi.size(); ++r) send(r, kStop);
 }
 
-void schedule_mpi_cases(MpiSession& mpi, const SweepContext& ctx, double rank_timeout) {
-  const auto& cases = *ctx.cases;
-  const fs::path& out = ctx.out;
-  std::size_t done = count_finished(out, cases);
+namespace {
+// Rank 0's side of an MPI sweep: the ready cases in a queue, the worker ranks
+// idle, busy (with their case, its start and their last heartbeat) or lost.
+class MpiScheduler {
+ public:
+  MpiScheduler(MpiSession& mpi, const SweepContext& ctx, double rank_timeout)
+      : mpi_(mpi), ctx_(ctx), cases_(*ctx.cases), timeout_(rank_timeout), done_(count_finished(ctx.out, cases_)) {}
+  void run();
+
+ private:
   struct Busy {
     const Case* c;
     Clock::time_point t0, heard;
   };
-  std::map<int, Busy> busy;  // by rank
-  std::set<int> idle, lost, requeued;
-  std::deque<int> queue;  // ready cases
-  auto queued_or_running = [&](int i) {
-    if (std::find(queue.begin(), queue.end(), i) != queue.end()) return true;
-    for (const auto& [r, b] : busy)
-      if (b.c->index == i) return true;
-    return false;
-  };
-  // Ready: unfinished, its neighbour finished. `first`: the cases a finished
-  // one unblocks go to the front.
-  auto refill = [&](int first) {
-    for (const auto& c : cases) {
-      if (finished(out, c) || queued_or_running(c.index)) continue;
-      if (c.parent >= 0 && !finished(out, cases[static_cast<std::size_t>(c.parent)])) continue;
-      if (c.parent == first) queue.push_front(c.index);
-      else queue.push_back(c.index);
-    }
-  };
-  auto requeue_or_give_up = [&](const Case& c, const std::string& why) {
-    if (requeued.insert(c.index).second) {
-      fmt::print("case {} ({}): {}; re-queued\n", c.index, c.label, why);
-      queue.push_front(c.index);
-    } else {
-      fmt::print("case {} ({}): {} again; not re-queued\n", c.index, c.label, why);
-      record(out, c, -1, 0.0);
-      ++done;
-    }
-    std::fflush(stdout);
-  };
-  refill(-1);
-  while (done < cases.size()) {
-    while (!idle.empty() && !queue.empty()) {
-      const int r = *idle.begin();
-      const Case& c = cases[static_cast<std::size_t>(queue.front())];
-      queue.pop_front();
-      idle.erase(r);
-      const CaseLaunch launch = prepare_case(ctx, c);
-      nlohmann::json a{{"case", c.index}, {"scenario", launch.scenario_yaml}};
-      if (launch.warm_solution) a["warm_solution"] = *launch.warm_solution;
-      send(r, kAssign, nlohmann::json::to_cbor(a));
-      busy[r] = {&c, Clock::now(), Clock::now()};
-    }
-    if (busy.empty() && queue.empty() && done < cases.size())
-      throw RunError("sweep: cases wait for neighbours that cannot run");
-    if (static_cast<int>(lost.size()) == mpi.size() - 1)
-      throw RunError("sweep: every worker rank is lost; rerun the same command to compute what is missing");
-    MPI_Status st;
-    if (!poll(MPI_ANY_SOURCE, st)) {
-      std::this_thread::sleep_for(kPoll);
-      for (auto it = busy.begin(); it != busy.end();) {
-        if (since(it->second.heard) <= rank_timeout) {
-          ++it;
-          continue;
-        }
-        // Silent: its host or process is gone. Its case runs again elsewhere.
-        const int r = it->first;
-        const Case& c = *it->second.c;
-        lost.insert(r);
-        mpi.abandon();
-        it = busy.erase(it);
-        requeue_or_give_up(c, fmt::format("rank {} silent for {:.0f} s (lost)", r, rank_timeout));
-      }
+  bool queued_or_running(int i) const;
+  void refill(int first);
+  void requeue_or_give_up(const Case& c, const std::string& why);
+  void assign_idle_ranks();
+  void drop_silent_ranks();
+  void on_message(const MPI_Status& st);
+  void on_result(int from, const std::vector<std::uint8_t>& bytes);
+  void stop_workers();
+
+  MpiSession& mpi_;
+  const SweepContext& ctx_;
+  const std::vector<Case>& cases_;
+  double timeout_;
+  std::size_t done_;
+  std::map<int, Busy> busy_;  // by rank
+  std::set<int> idle_, lost_, requeued_;
+  std::deque<int> queue_;  // ready cases
+};
+
+bool MpiScheduler::queued_or_running(int i) const {
+  if (std::find(queue_.begin(), queue_.end(), i) != queue_.end()) return true;
+  for (const auto& [r, b] : busy_)
+    if (b.c->index == i) return true;
+  return false;
+}
+
+// Ready: unfinished, its neighbour finished. `first`: the cases a finished
+// one unblocks go to the front.
+void MpiScheduler::refill(int first) {
+  for (const auto& c : cases_) {
+    if (finished(ctx_.out, c) || queued_or_running(c.index)) continue;
+    if (c.parent >= 0 && !finished(ctx_.out, cases_[static_cast<std::size_t>(c.parent)])) continue;
+    if (c.parent == first) queue_.push_front(c.index);
+    else queue_.push_back(c.index);
+  }
+}
+
+// A case whose process or rank died runs once more; a second death ends it.
+void MpiScheduler::requeue_or_give_up(const Case& c, const std::string& why) {
+  if (requeued_.insert(c.index).second) {
+    fmt::print("case {} ({}): {}; re-queued\n", c.index, c.label, why);
+    queue_.push_front(c.index);
+  } else {
+    fmt::print("case {} ({}): {} again; not re-queued\n", c.index, c.label, why);
+    record(ctx_.out, c, -1, 0.0);
+    ++done_;
+  }
+  std::fflush(stdout);
+}
+
+void MpiScheduler::assign_idle_ranks() {
+  while (!idle_.empty() && !queue_.empty()) {
+    const int r = *idle_.begin();
+    const Case& c = cases_[static_cast<std::size_t>(queue_.front())];
+    queue_.pop_front();
+    idle_.erase(r);
+    const CaseLaunch launch = prepare_case(ctx_, c);
+    nlohmann::json a{{"case", c.index}, {"scenario", launch.scenario_yaml}};
+    if (launch.warm_solution) a["warm_solution"] = *launch.warm_solution;
+    send(r, kAssign, nlohmann::json::to_cbor(a));
+    busy_[r] = {&c, Clock::now(), Clock::now()};
+  }
+}
+
+// A busy rank silent for the timeout: its host or process is gone; its case
+// runs again elsewhere.
+void MpiScheduler::drop_silent_ranks() {
+  for (auto it = busy_.begin(); it != busy_.end();) {
+    if (since(it->second.heard) <= timeout_) {
+      ++it;
       continue;
     }
-    const int from = st.MPI_SOURCE;
-    const auto bytes = receive(st);
-    if (lost.count(from)) continue;  // a rank given up on: its word no longer counts
-    if (st.MPI_TAG == kReady) {
-      idle.insert(from);
-    } else if (st.MPI_TAG == kHeartbeat) {
-      if (busy.count(from)) busy[from].heard = Clock::now();
-    } else if (st.MPI_TAG == kResult) {
-      const auto r = nlohmann::json::from_cbor(bytes);
-      const Case& c = *busy.at(from).c;
-      const double wall = since(busy.at(from).t0);
-      busy.erase(from);
-      idle.insert(from);
-      const int code = r["exit_code"].get<int>();
-      if (code >= 128) {  // its process was killed (a signal), not a failed solve
-        requeue_or_give_up(c, fmt::format("its process on rank {} was killed (signal {})", from, code - 128));
-        continue;
-      }
-      write_run_files(case_dir(out, c), r["files"]);
-      record(out, c, code, wall);
-      report_finished(out, c, ++done, cases.size(), wall, fmt::format("on rank {} ({})", from, r.value("host", "?")));
-      refill(c.index);
-    }
+    const int r = it->first;
+    const Case& c = *it->second.c;
+    lost_.insert(r);
+    mpi_.abandon();
+    it = busy_.erase(it);
+    requeue_or_give_up(c, fmt::format("rank {} silent for {:.0f} s (lost)", r, timeout_));
   }
-  // With a rank lost, MPI_Finalize would wait for it: every rank skips it
-  // (the stop message says so).
-  const std::vector<std::uint8_t> stop{static_cast<std::uint8_t>(lost.empty() ? 0 : 1)};
-  for (int r = 1; r < mpi.size(); ++r)
-    if (!lost.count(r)) send(r, kStop, stop);
+}
+
+void MpiScheduler::on_message(const MPI_Status& st) {
+  const int from = st.MPI_SOURCE;
+  const auto bytes = receive(st);
+  if (lost_.count(from)) return;  // a rank given up on: its word no longer counts
+  if (st.MPI_TAG == kReady) idle_.insert(from);
+  else if (st.MPI_TAG == kHeartbeat) {
+    if (busy_.count(from)) busy_[from].heard = Clock::now();
+  } else if (st.MPI_TAG == kResult) on_result(from, bytes);
+}
+
+void MpiScheduler::on_result(int from, const std::vector<std::uint8_t>& bytes) {
+  const auto r = nlohmann::json::from_cbor(bytes);
+  const Case& c = *busy_.at(from).c;
+  const double wall = since(busy_.at(from).t0);
+  busy_.erase(from);
+  idle_.insert(from);
+  const int code = r["exit_code"].get<int>();
+  if (code >= 128) {  // its process was killed (a signal), not a failed solve
+    requeue_or_give_up(c, fmt::format("its process on rank {} was killed (signal {})", from, code - 128));
+    return;
+  }
+  write_run_files(case_dir(ctx_.out, c), r["files"]);
+  record(ctx_.out, c, code, wall);
+  report_finished(ctx_.out, c, ++done_, cases_.size(), wall, fmt::format("on rank {} ({})", from, r.value("host", "?")));
+  refill(c.index);
+}
+
+// With a rank lost, MPI_Finalize would wait for it: every rank skips it
+// (the stop message says so).
+void MpiScheduler::stop_workers() {
+  const std::vector<std::uint8_t> stop{static_cast<std::uint8_t>(lost_.empty() ? 0 : 1)};
+  for (int r = 1; r < mpi_.size(); ++r)
+    if (!lost_.count(r)) send(r, kStop, stop);
+}
+
+void MpiScheduler::run() {
+  refill(-1);
+  while (done_ < cases_.size()) {
+    assign_idle_ranks();
+    if (busy_.empty() && queue_.empty() && done_ < cases_.size())
+      throw RunError("sweep: cases wait for neighbours that cannot run");
+    if (static_cast<int>(lost_.size()) == mpi_.size() - 1)
+      throw RunError("sweep: every worker rank is lost; rerun the same command to compute what is missing");
+    MPI_Status st;
+    if (poll(MPI_ANY_SOURCE, st)) {
+      on_message(st);
+      continue;
+    }
+    std::this_thread::sleep_for(kPoll);
+    drop_silent_ranks();
+  }
+  stop_workers();
+}
+}  // namespace
+
+void schedule_mpi_cases(MpiSession& mpi, const SweepContext& ctx, double rank_timeout) {
+  MpiScheduler(mpi, ctx, rank_timeout).run();
 }
 
 void serve_mpi_cases(MpiSession& mpi, const fs::path& exe) {
