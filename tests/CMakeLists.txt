@@ -198,6 +198,15 @@ foreach(case b1 b2 b3 b4 b5 b6 b7)
     COMMAND sh -c "\"$1\" steady \"$2\" --out \"$3\" && python3 \"$4/check_finite.py\" \"$3/steady.csv\" && python3 \"$4/check_steady.py\" appendix_b \"$3\" $5 $6" _
       ${_kw} ${_tv}/${case}.yaml ${CMAKE_CURRENT_BINARY_DIR}/steady_${case} ${_it} ${_values})
 endforeach()
+# The scenario's own steady wake (`wake: gaunaa`) runs that plugin: its glide
+# ratios are the Gaunaa column of paper T's comparison on the same wing (the
+# same plugin through the two paths of the command: equal to round-off), and
+# an element wake is refused at its key.
+add_test(NAME cli.steady_with_the_scenarios_wake_runs_that_model
+  COMMAND sh -c "\"$1\" steady \"$2\" --out \"$4/selected\" > /dev/null && \"$1\" steady \"$3\" --out \"$4/comparison\" > /dev/null && test -s \"$4/selected/glide_ratio.png\" && python3 -c \"import csv,sys; a=list(csv.DictReader(open(sys.argv[1]))); b=list(csv.DictReader(open(sys.argv[2]))); d=max(abs(float(x['G'])-float(y['G_gaunaa'])) for x,y in zip(a,b)); print(len(a), d); sys.exit(0 if len(a)==len(b)==29 and d<=1e-12 else 1)\" \"$4/selected/steady.csv\" \"$4/comparison/steady.csv\"" _
+    ${_kw} ${_cfg}/steady_gaunaa.yaml ${_tv}/fig15.yaml ${CMAKE_CURRENT_BINARY_DIR}/steady_selected)
+cli_test(check_steady_refuses_an_element_wake 2 "steady_element_wake.yaml:2:7: wake: 'hybrid' is an element wake model.*steady needs a steady wake"
+  ${_kw} check ${_cfg}/steady_element_wake.yaml)
 cli_test(check_steady_lists 2 "steady_bad_lists.yaml:6:22: steady.lift_coefficients: give exactly one of.*steady_bad_lists.yaml:7:27: steady.lift_coefficient_range: expected .first > 0, last > first.*steady_bad_lists.yaml:8:14: steady.reference: expected pairs"
   ${_kw} check ${_cfg}/steady_bad_lists.yaml)
 cli_test(steady_rejects_nonpositive_cl 2 "steady_bad.yaml:3:26: steady.inverse_turning_ratio: 1.2 is out of range \\(0, 1\\).*steady_bad.yaml:4:22: steady.lift_coefficients: element 1: 0 is out of range \\(0, inf\\)"

@@ -87,6 +87,7 @@ const std::vector<CommandEntry>& command_table() {
        .summary = "Glide ratio of a wing on a steady circular orbit (paper T models)",
        .file_help = "Scenario YAML file with a 'steady:' section",
        .section_spec = steady_spec,
+       .scenario_rules = steady_scenario_rules,
        .out_help = "Output directory (steady.csv, glide_ratio.png)",
        .options = {},
        .run = run_steady_call,

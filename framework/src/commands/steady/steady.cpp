@@ -10,6 +10,7 @@
 #include "kitewake/io/csv.hpp"
 #include "kitewake/io/plot.hpp"
 #include "kitewake/params/bound_spec.hpp"
+#include "../scenario_components.hpp"
 
 namespace kitewake {
 
@@ -72,8 +73,9 @@ const BoundSpec<SteadySettings>& binding() {
   return b;
 }
 
-// A steady wake model from a YAML fragment, through the registry like any
-// other component (so the command uses the plugins users select).
+// One of paper T's comparison models from a YAML fragment, through the
+// registry like any other component (so a plugin build of them is the one
+// that runs).
 std::shared_ptr<SteadyWakeModel> model(const Scenario& sc, const std::string& yaml) {
   ParameterSpec slot("steady model");
   slot.component("wake", ComponentKind::wake, "", "model");
@@ -85,10 +87,80 @@ std::shared_ptr<SteadyWakeModel> model(const Scenario& sc, const std::string& ya
 
 ParameterSpec steady_spec() { return binding().spec(); }
 
+void steady_scenario_rules(ParameterSpec& scenario) {
+  add_wake_rules(scenario, "steady", [](const Parameters& root) -> std::optional<WakeNeeds> {
+    if (!root.get_component("steady").parameters || root.get_component("wake").type.empty()) return std::nullopt;
+    return WakeNeeds{{WakeFace::steady}, "steady", false};
+  });
+}
+
+namespace {
+// The glide ratio of the straight wake (paper T: G0 || Gn), the models' lower bound.
+double straight_glide_ratio(double cl, double cd0, double ar) { return 1.0 / (cd0 / cl + cl / (std::numbers::pi * ar)); }
+
+SteadyOperatingPoint<double> operating_point(double cl, const SteadySettings& p) {
+  SteadyOperatingPoint<double> o;
+  o.lift_coefficient = cl;
+  o.inverse_turning_ratio = p.inverse_turning_ratio;
+  o.aspect_ratio = p.aspect_ratio;
+  o.parasitic_drag = p.parasitic_drag;
+  return o;
+}
+
+// The scenario's own steady wake model over the C_L list.
+void run_selected_model(const Scenario& sc, const SteadySettings& p, const std::filesystem::path& out, Stage stage,
+                        NumberTable* table) {
+  const auto wake = std::dynamic_pointer_cast<const SteadyWakeModel>(create_wake(sc, {WakeFace::steady}, "steady"));
+  if (stage == Stage::check) return;
+  const std::vector<double> cls = p.lift_coefficient_list();
+  const double ar = p.aspect_ratio, cd0 = p.parasitic_drag;
+  const std::vector<std::string> columns{"CL", "G_straight", "G", "lambda0", "a_z", "a_r"};
+  std::vector<std::vector<double>> rows;
+  try {
+    for (double cl : cls) {
+      const auto r = wake->steady_induction(operating_point(cl, p));
+      rows.push_back({cl, straight_glide_ratio(cl, cd0, ar), r.glide_ratio, r.torsional_parameter, r.axial_induction,
+                      r.radial_induction});
+    }
+  } catch (const RunError& e) {
+    if (!rows.empty()) write_csv(out / "steady.csv", columns, rows);  // keep what was computed
+    if (table) *table = {columns, rows};
+    throw RunError(fmt::format("steady: C_L = {}: {}", cls[rows.size()], e.what()));
+  }
+  write_csv(out / "steady.csv", columns, rows);
+  if (table) *table = {columns, rows};
+  const std::string type = sc.root.get_component("wake").type;
+  PlotFigure fig;
+  fig.title = p.title.empty() ? fmt::format("Glide ratio, {}, AR = {}, kappa_0 = {}, C_D0 = {}", type, ar,
+                                            p.inverse_turning_ratio, cd0)
+                              : p.title;
+  fig.xlabel = "lift coefficient C_L";
+  fig.ylabel = "glide ratio G";
+  PlotSeries straight{"straight wake G0 || Gn", {}, {}, "dotted"}, model{type, {}, {}, "line"};
+  for (const auto& r : rows) straight.x.push_back(r[0]), straight.y.push_back(r[1]), model.x.push_back(r[0]), model.y.push_back(r[2]);
+  fig.series = {straight, model};
+  if (!p.reference.empty()) {
+    PlotSeries ref{"reference (published)", {}, {}, "markers"};
+    std::vector<std::vector<double>> ref_rows;
+    for (std::size_t j = 0; j + 1 < p.reference.size(); j += 2) {
+      const double cl = p.reference[j];
+      ref.x.push_back(cl), ref.y.push_back(p.reference[j + 1]);
+      ref_rows.push_back({cl, p.reference[j + 1], straight_glide_ratio(cl, cd0, ar),
+                          wake->steady_induction(operating_point(cl, p)).glide_ratio});
+    }
+    write_csv(out / "reference.csv", {"CL", "G_reference", "G_straight", "G"}, ref_rows);
+    fig.series.push_back(ref);
+  }
+  write_plot_png(out / "glide_ratio.png", fig);
+}
+}  // namespace
+
 void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stage, NumberTable* table) {
   const auto& section = sc.root.get_component("steady");
   if (!section.parameters) throw InputError(sc.file.string() + ": no 'steady:' section");
   const SteadySettings p = binding().read(*section.parameters);  // its rules ran in the loader
+  if (sc.has("wake")) return run_selected_model(sc, p, out, stage, table);
+  // Paper T's comparison: its closures and Gaunaa's far wake.
   const std::vector<double> cls = p.lift_coefficient_list();
   const auto& ref = p.reference;
 
