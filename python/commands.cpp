@@ -31,19 +31,37 @@ py::dict solution_dict(const std::string& solution_json) {
   return sol;
 }
 
-// A warm start from Python: an optimize result or its "solution" (arrays
-// allowed), as solution.json's text.
-std::string solution_text(const py::object& warm) {
+// A warm start from Python: an optimize result or its "solution" (lists or
+// arrays), as the solution it holds.
+OcpSolution solution_of(const py::object& warm) {
   py::object sol = warm;
   if (py::isinstance<py::dict>(warm) && warm.cast<py::dict>().contains("solution") &&
       !warm.cast<py::dict>().contains("values"))
     sol = warm.cast<py::dict>()["solution"];
   if (!py::isinstance<py::dict>(sol))
     throw InputError("optimize: warm_start must be an optimize result or its 'solution' dict");
-  py::dict plain;
-  for (auto [k, v] : sol.cast<py::dict>())
-    plain[k] = py::hasattr(v, "tolist") ? v.attr("tolist")() : py::reinterpret_borrow<py::object>(v);
-  return py::module_::import("json").attr("dumps")(plain).cast<std::string>();
+  const char* expected = "optimize.warm_start: the given solution is not a kitewake solution (names and values, "
+                         "equally many: strings and numbers)";
+  const py::dict d = sol.cast<py::dict>();
+  OcpSolution s;
+  try {
+    if (!d.contains("names") || !d.contains("values")) throw InputError(expected);
+    s.names = d["names"].cast<std::vector<std::string>>();
+    s.values = d["values"].cast<std::vector<double>>();
+    if (d.contains("objective_reference") && !d["objective_reference"].is_none())
+      s.objective_reference = d["objective_reference"].cast<double>();
+    if (d.contains("constraint_names") && d.contains("lambda")) {
+      s.constraint_names = d["constraint_names"].cast<std::vector<std::string>>();
+      s.lambda = d["lambda"].cast<std::vector<double>>();
+    }
+    if (d.contains("z_lower") && d.contains("z_upper")) {
+      s.z_lower = d["z_lower"].cast<std::vector<double>>();
+      s.z_upper = d["z_upper"].cast<std::vector<double>>();
+    }
+  } catch (const py::cast_error&) {
+    throw InputError(expected);
+  }
+  return s;
 }
 
 py::dict result_dict(const OptimizeResult& r, const fs::path& out) {
@@ -98,7 +116,7 @@ py::dict optimize(const PyScenario& s, const py::object& out_dir, const py::obje
   std::unique_ptr<py::error_already_set> callback_error;  // destroyed with the GIL held (below)
   OptimizeHooks hooks;
   hooks.result = &r;
-  if (!warm_start.is_none()) hooks.warm_start_solution = solution_text(warm_start);
+  if (!warm_start.is_none()) hooks.warm_start_solution = solution_of(warm_start);
   hooks.on_iteration = [&](const std::string& step, const IterationInfo& info) {
     py::gil_scoped_acquire gil;
     if (PyErr_CheckSignals() != 0) {  // Ctrl-C while the solver ran

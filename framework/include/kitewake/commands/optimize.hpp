@@ -16,6 +16,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,12 +74,27 @@ struct OptimizeResult {
 // called at every solver iteration of every homotopy step with the step's
 // name; returning false stops the solve, which then ends as a failed step
 // (status "stopped", its last iterate written and returned).
+// A solution of the optimize NLP, what solution.json holds: every variable
+// by name with its SI value, the objective reference its multipliers belong
+// to, and the multipliers in SI (empty when not known): of each row by name,
+// and of each variable's bounds in the order of `names`.
+struct OcpSolution {
+  std::vector<std::string> names;
+  std::vector<double> values;
+  std::optional<double> objective_reference;
+  std::vector<std::string> constraint_names;
+  std::vector<double> lambda, z_lower, z_upper;
+};
+// solution.json's text as an OcpSolution; an InputError naming `origin`
+// (optimize.warm_start's file, say) for text that is not one.
+KITEWAKE_API OcpSolution parse_ocp_solution(const std::string& text, const std::string& origin);
+
 struct OptimizeHooks {
   OptimizeResult* result = nullptr;
   std::function<bool(const std::string& step, const IterationInfo& info)> on_iteration;
-  // A solution.json's text to start from instead of optimize.warm_start's
-  // file (the same rules: by variable name, multipliers when whole).
-  std::string warm_start_solution;
+  // A solution to start from instead of optimize.warm_start's file (the same
+  // rules: by variable name, multipliers when whole).
+  std::optional<OcpSolution> warm_start_solution;
 };
 
 // Stage::check returns once the settings are read, the components created,

@@ -525,7 +525,7 @@ void run_optimize(const Scenario& sc, const fs::path& out, Stage stage, const Op
   // The caller's solution, else optimize.warm_start's file (absolute: the
   // loader resolves it against the scenario file), else none.
   std::optional<WarmStartSource> warm;
-  if (!hooks.warm_start_solution.empty()) warm = WarmStartSource{"the given solution", hooks.warm_start_solution};
+  if (hooks.warm_start_solution) warm = WarmStartSource{"the given solution", *hooks.warm_start_solution};
   else if (!pr.settings.warm_start.empty()) warm = warm_start_file(pr.settings.warm_start);
   if (stage == Stage::check) {
     if (warm) read_warm_start(*warm, pr.final_ocp().nlp());

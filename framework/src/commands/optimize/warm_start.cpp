@@ -36,16 +36,10 @@ std::vector<std::string> names_of(const BlockNlp& nlp) {
   return n;
 }
 
-WarmStartSource warm_start_file(const fs::path& file) {
-  // A solution is one compact JSON line: no line limit.
-  return {file.string(), read_input_file(file, "optimize.warm_start", {kMaxInputFileBytes, 0})};
-}
-
-WarmStartPoint read_warm_start(const WarmStartSource& source, const BlockNlp& nlp) {
-  const std::string& origin = source.origin;
+OcpSolution parse_ocp_solution(const std::string& text, const std::string& origin) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(source.text);
+    j = nlohmann::json::parse(text);
   } catch (const std::exception& e) {
     throw InputError("optimize.warm_start: " + origin + " is not JSON: " + e.what());
   }
@@ -55,17 +49,42 @@ WarmStartPoint read_warm_start(const WarmStartSource& source, const BlockNlp& nl
       if (!test(v)) return false;
     return true;
   };
-  if (!j.is_object() || !is_array_of("names", [](const auto& v) { return v.is_string(); }) ||
-      !is_array_of("values", [](const auto& v) { return v.is_number(); }) || j["names"].size() != j["values"].size())
+  const auto numbers = [](const nlohmann::json& v) { return v.is_number(); };
+  const auto strings = [](const nlohmann::json& v) { return v.is_string(); };
+  if (!j.is_object() || !is_array_of("names", strings) || !is_array_of("values", numbers))
     throw InputError("optimize.warm_start: " + origin +
                      " is not a kitewake solution (names and values, equally many: strings and numbers)");
-  std::vector<std::string> names;
-  std::vector<double> values;
-  for (std::size_t i = 0; i < j["names"].size(); ++i)
-    names.push_back(j["names"][i].get<std::string>()), values.push_back(j["values"][i].get<double>());
+  OcpSolution s;
+  s.names = j["names"].get<std::vector<std::string>>();
+  s.values = j["values"].get<std::vector<double>>();
+  if (j.contains("objective_reference") && j["objective_reference"].is_number())
+    s.objective_reference = j["objective_reference"].get<double>();
+  if (is_array_of("constraint_names", strings) && is_array_of("lambda", numbers)) {
+    s.constraint_names = j["constraint_names"].get<std::vector<std::string>>();
+    s.lambda = j["lambda"].get<std::vector<double>>();
+  }
+  if (is_array_of("z_lower", numbers) && is_array_of("z_upper", numbers)) {
+    s.z_lower = j["z_lower"].get<std::vector<double>>();
+    s.z_upper = j["z_upper"].get<std::vector<double>>();
+  }
+  return s;
+}
+
+WarmStartSource warm_start_file(const fs::path& file) {
+  // A solution is one compact JSON line: no line limit.
+  const std::string text = read_input_file(file, "optimize.warm_start", {kMaxInputFileBytes, 0});
+  return {file.string(), parse_ocp_solution(text, file.string())};
+}
+
+WarmStartPoint read_warm_start(const WarmStartSource& source, const BlockNlp& nlp) {
+  const std::string& origin = source.origin;
+  const OcpSolution& sol = source.solution;
+  if (sol.names.size() != sol.values.size())
+    throw InputError("optimize.warm_start: " + origin +
+                     " is not a kitewake solution (names and values, equally many: strings and numbers)");
   std::vector<double> x;
   std::string first_missing;
-  const int missing = by_name(names, values, nlp, x, &first_missing);
+  const int missing = by_name(sol.names, sol.values, nlp, x, &first_missing);
   if (missing == static_cast<int>(nlp.variables().size()))
     throw InputError("optimize.warm_start: " + origin + " shares no variable with this problem");
   if (missing > 0)
@@ -74,16 +93,12 @@ WarmStartPoint read_warm_start(const WarmStartSource& source, const BlockNlp& nl
   WarmStartPoint w;
   w.missing = missing;
   w.x = std::move(x);
-  if (j.contains("objective_reference") && j["objective_reference"].is_number())
-    w.objective_reference = j["objective_reference"].get<double>();
+  if (sol.objective_reference) w.objective_reference = *sol.objective_reference;
   // Multipliers only when they are whole: else the point alone is used.
-  const auto numbers = [](const nlohmann::json& v) { return v.is_number(); };
-  const bool row_multipliers = is_array_of("lambda", numbers) &&
-                               is_array_of("constraint_names", [](const auto& v) { return v.is_string(); }) &&
-                               j["lambda"].size() == j["constraint_names"].size();
+  const bool row_multipliers = !sol.lambda.empty() && sol.lambda.size() == sol.constraint_names.size();
   if (missing == 0 && row_multipliers) {
     std::unordered_map<std::string, double> lam;
-    for (std::size_t k = 0; k < j["lambda"].size(); ++k) lam[j["constraint_names"][k].get<std::string>()] = j["lambda"][k].get<double>();
+    for (std::size_t k = 0; k < sol.lambda.size(); ++k) lam[sol.constraint_names[k]] = sol.lambda[k];
     const auto& C = nlp.constraints_info();
     const auto& V = nlp.variables();
     bool all = C.size() == lam.size();
@@ -92,18 +107,17 @@ WarmStartPoint read_warm_start(const WarmStartSource& source, const BlockNlp& nl
       if (it == lam.end()) all = false;
       else w.warm.lambda.push_back(it->second * C[k].scale);
     }
-    // The bounds' multipliers by variable name as well: the file may hold
-    // variables this problem does not have (a setting carried as a parameter
-    // only where its sensitivity was asked for), in another order.
-    const bool bound_multipliers = is_array_of("z_lower", numbers) && is_array_of("z_upper", numbers) &&
-                                   j["z_lower"].size() == names.size() && j["z_upper"].size() == names.size();
+    // The bounds' multipliers by variable name as well: the solution may
+    // hold variables this problem does not have (a setting carried as a
+    // parameter only where its sensitivity was asked for), in another order.
+    const bool bound_multipliers = sol.z_lower.size() == sol.names.size() && sol.z_upper.size() == sol.names.size();
     if (all && bound_multipliers) {
       std::unordered_map<std::string, std::size_t> at;
-      for (std::size_t i = 0; i < names.size(); ++i) at[names[i]] = i;
+      for (std::size_t i = 0; i < sol.names.size(); ++i) at[sol.names[i]] = i;
       for (std::size_t i = 0; i < V.size(); ++i) {
-        const std::size_t f = at.at(V[i].name);  // every variable is in the file (missing == 0)
-        w.warm.z_lower.push_back(j["z_lower"][f].get<double>() * V[i].scale);
-        w.warm.z_upper.push_back(j["z_upper"][f].get<double>() * V[i].scale);
+        const std::size_t f = at.at(V[i].name);  // every variable is in the solution (missing == 0)
+        w.warm.z_lower.push_back(sol.z_lower[f] * V[i].scale);
+        w.warm.z_upper.push_back(sol.z_upper[f] * V[i].scale);
       }
       w.has_multipliers = true;
       w.warm.barrier = 1e-6;

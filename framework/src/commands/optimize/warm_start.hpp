@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "kitewake/commands/optimize.hpp"
 #include "kitewake/interfaces/nlp_backend.hpp"
 #include "kitewake/ocp/block_nlp.hpp"
 
@@ -17,12 +18,12 @@ int by_name(const std::vector<std::string>& names, const std::vector<double>& va
             std::vector<double>& x, std::string* first_missing = nullptr);
 std::vector<std::string> names_of(const BlockNlp& nlp);
 
-// A solution's text and where it came from, for messages: solution.json of
-// an earlier run (optimize.warm_start), or a solution handed over in code
-// (the Python module's optimize(warm_start=...)).
+// A solution and where it came from, for messages: solution.json of an
+// earlier run (optimize.warm_start), or a solution handed over in code (the
+// Python module's optimize(warm_start=...)).
 struct WarmStartSource {
   std::string origin;  // the file, or a description
-  std::string text;
+  OcpSolution solution;
 };
 WarmStartSource warm_start_file(const std::filesystem::path& file);
 
