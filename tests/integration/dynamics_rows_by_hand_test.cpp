@@ -156,7 +156,9 @@ TEST(DynamicsRowsByHand, SingleKiteTetherDragOnATetherAtRestIsHalfTheCylindersDr
   const V drag = u * (0.5 * P.rho * cdt * d * norm(cross(q, u / norm(u))) * norm(u) * 0.5);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(rw[3 + c] - ro[3 + c], -drag[c], 1e-7 * norm(drag)) << c;
   for (std::size_t k = 0; k < rw.size(); ++k)
-    if (k < 3 || k > 5) EXPECT_EQ(rw[k], ro[k]) << with.m->layout().residuals[k];
+    if (k < 3 || k > 5) {
+      EXPECT_EQ(rw[k], ro[k]) << with.m->layout().residuals[k];
+    }
   EXPECT_GT(norm(drag), 1.0);
 }
 
@@ -174,17 +176,9 @@ TEST(DynamicsRowsByHand, PathConstraintsOnBothSidesOfTheirBounds) {
     const V q1 = q0 + V{0, half, off}, q2 = q0 + V{0, -half, off};
     std::vector<double> x{q0.x, q0.y, q0.z, 0, 0, 0};
     for (const V& q : {q1, q2}) x.insert(x.end(), {q.x, q.y, q.z, 0, 0, 0, 0.5, 0});
-    const std::vector<double> xd(22, 0.0), u(10, 0.0);
-    std::vector<double> th{lt, ls, dt, ds};
-    for (std::size_t k = 4; k < M.m->layout().parameters.size(); ++k) th.push_back(M.m->layout().parameters[k].nominal);
     const double lam0 = lam_scale * sigma * kPi * dt * dt / 4 / lt, lams = lam_scale * sigma * kPi * ds * ds / 4 / ls;
-    const std::vector<double> z{lam0, lams, lams};
-    const std::vector<V> w(2);
-    DaeArguments<double> a;
-    a.xdot = xd, a.x = x, a.u = u, a.z = z, a.theta = th, a.induced = w;
-    std::vector<double> out(4);
-    M.m->path_constraints(a, out);
-    return out;
+    return M.path_constraints(std::vector<double>(22, 0.0), x, std::vector<double>(10, 0.0), {lam0, lams, lams},
+                              {lt, ls, dt, ds});
   };
   for (const double s : {0.6, 1.7})
     for (const double lam : {0.5, 1.25}) {

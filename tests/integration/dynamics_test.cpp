@@ -230,14 +230,7 @@ TEST(PathConstraints, EachIsActiveAtAStateBuiltOnItsBound) {
   const V q[2] = {q0 + V{0, half, off}, q0 + V{0, -half, off}}, vel[2] = {V{0, 0, 0}, V{0, 0, 0}};
   const auto x = dual_state(q0, {}, q, vel, 0.5);
   const std::vector<double> xd(22, 0.0), u{0, 0, 0, 0}, th = M.with_settings({lt, ls, dt, ds});
-  auto h = [&](const std::vector<double>& z) {
-    const std::vector<V> w(2);
-    DaeArguments<double> a;
-    a.xdot = xd, a.x = x, a.u = u, a.z = z, a.theta = th, a.induced = w;
-    std::vector<double> out(4);
-    M.m->path_constraints(a, out);
-    return out;
-  };
+  auto h = [&](const std::vector<double>& z) { return M.path_constraints(xd, x, u, z, th); };
   const double lam0 = sigma * std::numbers::pi * dt * dt / 4 / lt, lams = sigma * std::numbers::pi * ds * ds / 4 / ls;
   const auto on = h({lam0, lams, lams});
   const double scale = std::numbers::pi * dt * dt * sigma;

@@ -34,13 +34,28 @@ struct DynamicsModel {
   std::vector<double> residual(const std::vector<double>& xdot, const std::vector<double>& x,
                                const std::vector<double>& u, const std::vector<double>& z,
                                const std::vector<double>& theta_given) const {
+    std::vector<double> r(m->layout().residuals.size());
+    evaluate(xdot, x, u, z, theta_given, [&](const DaeArguments<double>& a) { m->residual(a, r); });
+    return r;
+  }
+  // h(x, u, z, theta) of Eq. 36, w = 0.
+  std::vector<double> path_constraints(const std::vector<double>& xdot, const std::vector<double>& x,
+                                       const std::vector<double>& u, const std::vector<double>& z,
+                                       const std::vector<double>& theta_given) const {
+    std::vector<double> h(m->layout().path_constraints.size());
+    evaluate(xdot, x, u, z, theta_given, [&](const DaeArguments<double>& a) { m->path_constraints(a, h); });
+    return h;
+  }
+
+ private:
+  template <class F>
+  void evaluate(const std::vector<double>& xdot, const std::vector<double>& x, const std::vector<double>& u,
+                const std::vector<double>& z, const std::vector<double>& theta_given, F&& f) const {
     const std::vector<Vec3<double>> w(m->layout().wings.size());
     const std::vector<double> theta = with_settings(theta_given);
     DaeArguments<double> a;
     a.xdot = xdot, a.x = x, a.u = u, a.z = z, a.theta = theta, a.induced = w;
-    std::vector<double> r(m->layout().residuals.size());
-    m->residual(a, r);
-    return r;
+    f(a);
   }
 };
 

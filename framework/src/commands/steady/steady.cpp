@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <functional>
 
 #include "kitewake/config/yaml_config.hpp"
 #include "kitewake/core/error.hpp"
@@ -107,6 +108,24 @@ SteadyOperatingPoint<double> operating_point(double cl, const SteadySettings& p)
   return o;
 }
 
+// steady.csv: one row per C_L from `row`, written (and handed to `table`)
+// also when a C_L fails, with the rows computed before it.
+std::vector<std::vector<double>> steady_table(const std::vector<double>& cls, const std::vector<std::string>& columns,
+                                              const std::function<std::vector<double>(double)>& row,
+                                              const std::filesystem::path& out, NumberTable* table) {
+  std::vector<std::vector<double>> rows;
+  try {
+    for (double cl : cls) rows.push_back(row(cl));
+  } catch (const RunError& e) {
+    if (!rows.empty()) write_csv(out / "steady.csv", columns, rows);  // keep what was computed
+    if (table) *table = {columns, rows};
+    throw RunError(fmt::format("steady: C_L = {}: {}", cls[rows.size()], e.what()));
+  }
+  write_csv(out / "steady.csv", columns, rows);
+  if (table) *table = {columns, rows};
+  return rows;
+}
+
 // The scenario's own steady wake model over the C_L list.
 void run_selected_model(const Scenario& sc, const SteadySettings& p, const std::filesystem::path& out, Stage stage,
                         NumberTable* table) {
@@ -115,20 +134,11 @@ void run_selected_model(const Scenario& sc, const SteadySettings& p, const std::
   const std::vector<double> cls = p.lift_coefficient_list();
   const double ar = p.aspect_ratio, cd0 = p.parasitic_drag;
   const std::vector<std::string> columns{"CL", "G_straight", "G", "lambda0", "a_z", "a_r"};
-  std::vector<std::vector<double>> rows;
-  try {
-    for (double cl : cls) {
-      const auto r = wake->steady_induction(operating_point(cl, p));
-      rows.push_back({cl, straight_glide_ratio(cl, cd0, ar), r.glide_ratio, r.torsional_parameter, r.axial_induction,
-                      r.radial_induction});
-    }
-  } catch (const RunError& e) {
-    if (!rows.empty()) write_csv(out / "steady.csv", columns, rows);  // keep what was computed
-    if (table) *table = {columns, rows};
-    throw RunError(fmt::format("steady: C_L = {}: {}", cls[rows.size()], e.what()));
-  }
-  write_csv(out / "steady.csv", columns, rows);
-  if (table) *table = {columns, rows};
+  const auto rows = steady_table(cls, columns, [&](double cl) -> std::vector<double> {
+    const auto r = wake->steady_induction(operating_point(cl, p));
+    return {cl, straight_glide_ratio(cl, cd0, ar), r.glide_ratio, r.torsional_parameter, r.axial_induction,
+            r.radial_induction};
+  }, out, table);
   const std::string type = sc.root.get_component("wake").type;
   PlotFigure fig;
   fig.title = p.title.empty() ? fmt::format("Glide ratio, {}, AR = {}, kappa_0 = {}, C_D0 = {}", type, ar,
@@ -183,23 +193,14 @@ void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stag
 
   const std::vector<std::string> columns{"CL", "G_straight", "G_explicit", "G_implicit", "G_implicit_exact",
                                          "G_gaunaa", "lambda0_implicit", "a_z", "a_r"};
-  std::vector<std::vector<double>> rows;
-  try {
-    for (double cl : cls) {
-      const auto e = explicit_m->steady_induction(op(cl));
-      const auto i = implicit_m->steady_induction(op(cl));
-      const auto x = exact_m->steady_induction(op(cl));
-      const auto g = gaunaa_m->steady_induction(op(cl));
-      rows.push_back({cl, straight(cl), e.glide_ratio, i.glide_ratio, x.glide_ratio, g.glide_ratio,
-                      i.torsional_parameter, i.axial_induction, i.radial_induction});
-    }
-  } catch (const RunError& e) {
-    if (!rows.empty()) write_csv(out / "steady.csv", columns, rows);  // keep what was computed
-    if (table) *table = {columns, rows};
-    throw RunError(fmt::format("steady: C_L = {}: {}", cls[rows.size()], e.what()));
-  }
-  write_csv(out / "steady.csv", columns, rows);
-  if (table) *table = {columns, rows};
+  const auto rows = steady_table(cls, columns, [&](double cl) -> std::vector<double> {
+    const auto e = explicit_m->steady_induction(op(cl));
+    const auto i = implicit_m->steady_induction(op(cl));
+    const auto x = exact_m->steady_induction(op(cl));
+    const auto g = gaunaa_m->steady_induction(op(cl));
+    return {cl, straight(cl), e.glide_ratio, i.glide_ratio, x.glide_ratio, g.glide_ratio,
+            i.torsional_parameter, i.axial_induction, i.radial_induction};
+  }, out, table);
 
   PlotFigure fig;
   fig.title = p.title.empty() ? fmt::format("Glide ratio, AR = {}, kappa_0 = {}, C_D0 = {}", ar, k0, cd0) : p.title;
