@@ -2,6 +2,7 @@
 // (paper B Eq. 35, the average of an output by Radau quadrature over the
 // nodes) and the steady wake's loop averages (src/ocp/steady_wake_blocks.hpp)
 // against the integrals by hand.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,7 +43,7 @@ TEST(OcpQuadrature, ObjectiveIsTheAverageOfAPolynomialTetherForceByHand) {
   const auto rc = radau_collocation(s.degree);
   for (int k = 0; k < s.intervals; ++k)
     for (int j = 1; j <= s.degree; ++j) {
-      const std::string node = "[" + std::to_string(k) + "," + std::to_string(j) + "] ";
+      const std::string node = fmt::format("[{},{}] ", k, j);
       const double qn = std::hypot(x[variable(ocp, node + "q.x")], x[variable(ocp, node + "q.y")],
                                    x[variable(ocp, node + "q.z")]);
       x[variable(ocp, node + "lambda")] = p((k + rc.points[j - 1]) / s.intervals) / qn;
@@ -61,7 +62,7 @@ TEST(OcpQuadrature, ObjectiveIsTheAverageOfAPolynomialTetherForceByHand) {
   ocp.weights() = OcpWeights{0, 0, 0, 1, 1, 0};
   const auto& L = ocp.model().layout();
   for (int k = 0; k < s.intervals; ++k)
-    x[variable(ocp, "[" + std::to_string(k) + "] " + L.controls[0].name)] = 0.2 * L.controls[0].scale;
+    x[variable(ocp, fmt::format("[{}] {}", k, L.controls[0].name))] = 0.2 * L.controls[0].scale;
   ASSERT_TRUE(ocp.nlp().objective(ocp.nlp().to_scaled(x), f));
   EXPECT_NEAR(f, 0.04, 1e-14);
 }
