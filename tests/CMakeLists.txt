@@ -292,22 +292,22 @@ set_tests_properties(cli.simulate_optimized_orbit PROPERTIES FIXTURES_REQUIRED o
 
 # Paper B Table 4, hybrid column, reference discretization (Table 3): each
 # quantity and E of Eq. 61 without the undetermined d_t within the bounds of
-# check_summary.py (we get 5.45 %); about 1.5 minutes on 2 cores.
+# check_summary.py (we get 4.87 %); about 15 s on 2 cores.
 add_test(NAME cli.optimize_hybrid_reference_reproduces_table4
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" && for f in solution.json orbit.png induced_velocity.png; do test -s \"$3/$f\" || exit 1; done && python3 ${_it}/check_finite.py \"$3/trajectory.csv\" \"$3/orbit.csv\" && python3 \"$4\" \"$3/summary.json\" hybrid" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_ref.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_ref
     ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_summary.py)
 set_tests_properties(cli.optimize_hybrid_reference_reproduces_table4 PROPERTIES TIMEOUT 1200 FIXTURES_SETUP optimized_ref)
-# Paper B's code's modelling choices together (issue 18: separation 0.8 b, no
-# core, convection along the wind, N_d + 1 copies, bounds at the interval
-# ends) against Table 4's hybrid column: E without d_t 3.1 % (our reference's
-# 5.45 %), l_s +2.7 % (+5.2 %); bounds in check_summary.py.
+# Paper B's code's modelling choices together (separation 0.8 b, no core,
+# convection along the wind, N_d + 1 copies, bounds at the interval ends)
+# against Table 4's hybrid column: E without d_t 2.57 % (our reference's
+# 4.87 %), l_s +2.3 % (+4.7 %); bounds in check_summary.py.
 add_test(NAME cli.optimize_paper_code_choices_close_the_gap_to_table4
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" > /dev/null && python3 \"$4\" \"$3/summary.json\" paper_code" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_code.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_paper_code
     ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_summary.py)
 set_tests_properties(cli.optimize_paper_code_choices_close_the_gap_to_table4 PROPERTIES TIMEOUT 1200)
-# Case A (Table 3) against our reference: E < 5 % (paper B Sect. 6.2).
+# Case A (Table 3) against our reference: E < 5 % (paper B Sect. 6.2; we get 3.41 %).
 add_test(NAME cli.optimize_case_a_within_5_percent_of_reference
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" && python3 \"$4\" \"$3/summary.json\" \"$5/summary.json\"" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_a.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_a
@@ -345,7 +345,7 @@ add_test(NAME cli.sweep_mpi_survives_a_killed_case_and_a_lost_rank
 set_tests_properties(cli.sweep_mpi_survives_a_killed_case_and_a_lost_rank PROPERTIES TIMEOUT 600)
 # One at a time: the base at the default wind (11.98 m/s), then 10 and 9 m/s;
 # 10 starts from the base and 9 from 10 (we get 41 iterations against the
-# base's 185, and 15 against 41). In the cartesian sweep above, 12 m/s starts
+# base's 199, and 15 against 41). In the cartesian sweep above, 12 m/s starts
 # from 10 m/s in 12 iterations against 139 (N = 2) and 25 against 142 (N = 3).
 add_test(NAME cli.sweep_warm_start_chain
   COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3\" --workers 2 && python3 \"$4\" --expect-warm 1:0:0.4,2:1:0.75 \"$3/results.csv\"" _
