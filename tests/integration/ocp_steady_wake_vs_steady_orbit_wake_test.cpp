@@ -23,9 +23,9 @@ TEST(OcpSteadyWakeAgainstSteadyOrbitWake, AveragesInductionsAndVelocitiesAtAStor
   s.phase_fix = "dq.z", s.induction = true, s.window_neighbours = 2;
   auto wake = c.make<WakeModel>("wake", ComponentKind::wake);
   PeriodicOcp ocp(c.make<KiteDynamics>("dynamics", ComponentKind::dynamics), wake, nullptr, s);
-  int matched = 0;
-  const auto x = point_from(ocp, stored_optimum("single_kite_trevisi.json"), &matched);
-  ASSERT_GT(matched, 0);
+  int unused = -1;
+  const auto x = point_from(ocp, stored_optimum("single_kite_trevisi.json"), &unused);
+  ASSERT_EQ(unused, 0);  // every stored value has its variable
   const OcpTrajectory t = ocp.trajectory(x);
   auto global = [&](const std::string& name) {
     for (std::size_t i = 0; i < ocp.nlp().variables().size(); ++i)

@@ -73,9 +73,9 @@ OcpAtOptimum ocp_at_optimum(const Case& c, int M) {
   o.ocp = std::make_unique<PeriodicOcp>(oc.make<KiteDynamics>("dynamics", ComponentKind::dynamics),
                                         oc.make<ElementWakeModel>("wake", ComponentKind::wake),
                                         oc.make<ConvectionLaw>("convection", ComponentKind::convection), s);
-  int matched = 0;
-  const auto x = point_from(*o.ocp, stored_optimum(c.optimum), &matched);
-  EXPECT_GT(matched, 0);
+  int unused = -1;
+  const auto x = point_from(*o.ocp, stored_optimum(c.optimum), &unused);
+  EXPECT_EQ(unused, 0);  // every stored value has its variable
   o.t = o.ocp->trajectory(x);
   return o;
 }
@@ -156,14 +156,17 @@ std::vector<std::vector<double>> periodic_wake_at_nodes(const Case& c, const Ocp
 // with the interpolated velocity state, the periodic wake with the
 // derivative of the interpolated position.
 void expect_convergence(const Case& c, const char* what, double bound) {
-  const auto ref = periodic_wake_at_nodes(c, ocp_at_optimum(c, 8));
+  std::vector<OcpAtOptimum> ocps;
+  for (int M : {8, 16, 32}) ocps.push_back(ocp_at_optimum(c, M));
+  // The loop is the stored one whatever M: the reference once, from the first.
+  const auto ref = periodic_wake_at_nodes(c, ocps.front());
   double scale = 0;
   for (const auto& r : ref)
     for (std::size_t k = 0; k + 2 < r.size(); k += 3) scale = std::max(scale, std::hypot(r[k], r[k + 1], r[k + 2]));
   ASSERT_GT(scale, 0.1) << what;  // the wake is felt (m/s)
   std::vector<double> errors;
-  for (int M : {8, 16, 32}) {
-    const OcpAtOptimum o = ocp_at_optimum(c, M);
+  for (const OcpAtOptimum& o : ocps) {
+    const int M = o.ocp->settings().wake_elements;
     double e = 0;
     for (std::size_t n = 0; n < ref.size(); ++n)
       for (std::size_t k = 0; k + 2 < ref[n].size(); k += 3)

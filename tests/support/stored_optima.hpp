@@ -29,15 +29,18 @@ inline std::map<std::string, double> stored_optimum(const std::string& name) {
   return v;
 }
 
-// The OCP's point: the stored values where the names match, then the wake
-// lifted from them (twice over, so the far-wake convection's fixed point in
-// the lift has converged).
-inline std::vector<double> point_from(const PeriodicOcp& ocp, const std::map<std::string, double>& stored, int* matched) {
+// The OCP's point: the stored values by variable name, then the wake lifted
+// from them (three times over, so that the far-wake convection's fixed point
+// in the lift has converged). `unused` counts the stored values no variable
+// of `ocp` takes: 0 when the OCP is the stored one up to its wake.
+inline std::vector<double> point_from(const PeriodicOcp& ocp, const std::map<std::string, double>& stored,
+                                      int* unused) {
   auto x = ocp.initial();
   const auto& V = ocp.nlp().variables();
-  *matched = 0;
+  int matched = 0;
   for (std::size_t i = 0; i < V.size(); ++i)
-    if (const auto it = stored.find(V[i].name); it != stored.end()) x[i] = it->second, ++*matched;
+    if (const auto it = stored.find(V[i].name); it != stored.end()) x[i] = it->second, ++matched;
+  *unused = static_cast<int>(stored.size()) - matched;
   for (int k = 0; k < 3; ++k) ocp.lift_wake(x);
   return x;
 }

@@ -64,8 +64,9 @@ PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_
   nx_ = static_cast<int>(L.states.size()), nu_ = static_cast<int>(L.controls.size());
   nz_ = static_cast<int>(L.algebraics.size()), nth_ = static_cast<int>(L.parameters.size());
   nwings_ = static_cast<int>(L.wings.size());
-  check_model();
-  objective_output_ = output_index(s_.objective_output);
+  check_periodicity();
+  objective_output_ = output_index(s_.objective_output);  // a name the model has (the error lists them)
+  check_wake();
   if (s_.induction) nw_ = 3 * nwings_;
   loop_period_guess_ = model_->guess_loop_period();
   const double T0 = initial_period();
@@ -88,16 +89,18 @@ PeriodicOcp::PeriodicOcp(std::shared_ptr<const KiteDynamics> model, std::shared_
 }
 
 // What the model must provide for the settings: a symmetry map for role
-// reversal (paper B Eq. 60), the wake's face and its convection law, the
-// wings' positions in the state.
-void PeriodicOcp::check_model() const {
-  const DaeLayout& L = model_->layout();
-  if (s_.role_reversal && L.symmetry.empty())
+// reversal (paper B Eq. 60); with induction, a wake of a face it can use with
+// its convection law, and the wings' positions in the state.
+void PeriodicOcp::check_periodicity() const {
+  if (s_.role_reversal && model_->layout().symmetry.empty())
     throw InputError("optimize.periodicity: role_reversal needs a model with a symmetry map (paper B Eq. 60); "
                      "this model has none, use 'periodic'");
   if (s_.role_reversal && nwings_ != 2)
     throw InputError("optimize.periodicity: role_reversal is for two wings");
-  output_index(s_.objective_output);  // a name the model has (the error lists them)
+}
+
+void PeriodicOcp::check_wake() const {
+  const DaeLayout& L = model_->layout();
   if (!s_.induction) return;
   if (!wake_ && !steady_wake_) throw InputError("optimize.induction: true needs a `wake:` component");
   if (wake_ && !conv_) throw InputError("optimize.induction: true needs a `convection:` component");

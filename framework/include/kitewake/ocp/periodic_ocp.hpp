@@ -184,7 +184,8 @@ class KITEWAKE_API PeriodicOcp {
   // The pieces of the transcription, in the order they add to the NLP
   // (periodic_ocp.cpp; the wakes in periodic_ocp_wake.cpp and
   // periodic_ocp_steady_wake.cpp).
-  void check_model() const;
+  void check_periodicity() const;
+  void check_wake() const;
   double initial_period() const;
   void add_variables(std::vector<int>& idx, const std::vector<VariableInfo>& info, const std::string& prefix,
                      double scale_factor = 1.0);
