@@ -74,9 +74,8 @@ const BoundSpec<SteadySettings>& binding() {
   return b;
 }
 
-// One of paper T's comparison models from a YAML fragment, through the
-// registry like any other component (so a plugin build of them is the one
-// that runs).
+// One of paper T's comparison models from its `wake:` text, through the
+// registry like any other component.
 std::shared_ptr<SteadyWakeModel> model(const Scenario& sc, const std::string& yaml) {
   ParameterSpec slot("steady model");
   slot.component("wake", ComponentKind::wake, "", "model");
@@ -163,47 +162,54 @@ void run_selected_model(const Scenario& sc, const SteadySettings& p, const std::
   }
   write_plot_png(out / "glide_ratio.png", fig);
 }
-}  // namespace
 
-void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stage, NumberTable* table) {
-  const auto& section = sc.root.get_component("steady");
-  if (!section.parameters) throw InputError(sc.file.string() + ": no 'steady:' section");
-  const SteadySettings p = binding().read(*section.parameters);  // its rules ran in the loader
-  if (sc.has("wake")) return run_selected_model(sc, p, out, stage, table);
-  // Paper T's comparison: its closures and Gaunaa's far wake.
-  const std::vector<double> cls = p.lift_coefficient_list();
-  const auto& ref = p.reference;
+// Paper T's comparison (Fig. 15, B1-B7): the closures of its steady model
+// and Gaunaa's far wake, each declared once with its column and its line in
+// the plot. A fixed analysis that reproduces the paper's figures; the
+// models are created through the registry like any component (a plugin
+// build of them is the one that runs), and a scenario that names its own
+// `wake:` runs that model instead (run_selected_model).
+struct ComparedModel {
+  const char* column;
+  const char* label;
+  const char* style;
+  const char* config;  // the `wake:` the model is created from
+};
+constexpr ComparedModel kPaperTComparison[] = {
+    {"G_explicit", "explicit closure (Eq. 49)", "dashed", "{type: trevisi_steady, closure: explicit}"},
+    {"G_implicit", "implicit closure (Eq. 50-52)", "line", "{type: trevisi_steady, closure: implicit}"},
+    {"G_implicit_exact", "implicit, exact sums (Eq. 36-37, A5-A6)", "line",
+     "{type: trevisi_steady, closure: implicit, far_wake: exact}"},
+    {"G_gaunaa", "Gaunaa et al. far wake (Eq. 53)", "dashed", "gaunaa"},
+};
+constexpr std::size_t kImplicit = 1;  // whose lambda0, a_z and a_r steady.csv carries
 
-  const auto explicit_m = model(sc, "{type: trevisi_steady, closure: explicit}");
-  const auto implicit_m = model(sc, "{type: trevisi_steady, closure: implicit}");
-  const auto exact_m = model(sc, "{type: trevisi_steady, closure: implicit, far_wake: exact}");
-  const auto gaunaa_m = model(sc, "gaunaa");
+void run_paper_t_comparison(const Scenario& sc, const SteadySettings& p, const std::filesystem::path& out,
+                            Stage stage, NumberTable* table) {
+  std::vector<std::shared_ptr<SteadyWakeModel>> models;
+  for (const auto& m : kPaperTComparison) models.push_back(model(sc, m.config));
   if (stage == Stage::check) return;
-
-  const double ar = p.aspect_ratio, k0 = p.inverse_turning_ratio, cd0 = p.parasitic_drag;
-  auto op = [&](double cl) {
-    SteadyOperatingPoint<double> o;
-    o.lift_coefficient = cl;
-    o.inverse_turning_ratio = k0;
-    o.aspect_ratio = ar;
-    o.parasitic_drag = cd0;
-    return o;
+  const double ar = p.aspect_ratio, cd0 = p.parasitic_drag;
+  std::vector<std::string> columns{"CL", "G_straight"};
+  for (const auto& m : kPaperTComparison) columns.push_back(m.column);
+  columns.insert(columns.end(), {"lambda0_implicit", "a_z", "a_r"});
+  // C_L, the straight wake's G and each model's G.
+  auto glide_ratios = [&](double cl) {
+    std::vector<double> r{cl, straight_glide_ratio(cl, cd0, ar)};
+    for (const auto& m : models) r.push_back(m->steady_induction(operating_point(cl, p)).glide_ratio);
+    return r;
   };
-  auto straight = [&](double cl) { return 1.0 / (cd0 / cl + cl / (std::numbers::pi * ar)); };
-
-  const std::vector<std::string> columns{"CL", "G_straight", "G_explicit", "G_implicit", "G_implicit_exact",
-                                         "G_gaunaa", "lambda0_implicit", "a_z", "a_r"};
-  const auto rows = steady_table(cls, columns, [&](double cl) -> std::vector<double> {
-    const auto e = explicit_m->steady_induction(op(cl));
-    const auto i = implicit_m->steady_induction(op(cl));
-    const auto x = exact_m->steady_induction(op(cl));
-    const auto g = gaunaa_m->steady_induction(op(cl));
-    return {cl, straight(cl), e.glide_ratio, i.glide_ratio, x.glide_ratio, g.glide_ratio,
-            i.torsional_parameter, i.axial_induction, i.radial_induction};
+  const auto rows = steady_table(p.lift_coefficient_list(), columns, [&](double cl) {
+    std::vector<double> r = glide_ratios(cl);
+    const auto i = models[kImplicit]->steady_induction(operating_point(cl, p));
+    r.insert(r.end(), {i.torsional_parameter, i.axial_induction, i.radial_induction});
+    return r;
   }, out, table);
 
   PlotFigure fig;
-  fig.title = p.title.empty() ? fmt::format("Glide ratio, AR = {}, kappa_0 = {}, C_D0 = {}", ar, k0, cd0) : p.title;
+  fig.title = p.title.empty() ? fmt::format("Glide ratio, AR = {}, kappa_0 = {}, C_D0 = {}", ar,
+                                            p.inverse_turning_ratio, cd0)
+                              : p.title;
   fig.xlabel = "lift coefficient C_L";
   fig.ylabel = "glide ratio G";
   auto column = [&](std::size_t c) {
@@ -211,27 +217,34 @@ void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stag
     for (const auto& r : rows) v.push_back(r[c]);
     return v;
   };
-  fig.series = {{"straight wake G0 || Gn", column(0), column(1), "dotted"},
-                {"explicit closure (Eq. 49)", column(0), column(2), "dashed"},
-                {"implicit closure (Eq. 50-52)", column(0), column(3), "line"},
-                {"implicit, exact sums (Eq. 36-37, A5-A6)", column(0), column(4), "line"},
-                {"Gaunaa et al. far wake (Eq. 53)", column(0), column(5), "dashed"}};
-  if (!ref.empty()) {
+  fig.series = {{"straight wake G0 || Gn", column(0), column(1), "dotted"}};
+  for (std::size_t k = 0; k < std::size(kPaperTComparison); ++k)
+    fig.series.push_back({kPaperTComparison[k].label, column(0), column(2 + k), kPaperTComparison[k].style});
+  if (!p.reference.empty()) {
     PlotSeries r{"reference (published)", {}, {}, "markers"};
     std::vector<std::vector<double>> ref_rows;
-    for (std::size_t j = 0; j + 1 < ref.size(); j += 2) {
-      r.x.push_back(ref[j]);
-      r.y.push_back(ref[j + 1]);
-      const double cl = ref[j];
-      ref_rows.push_back({cl, ref[j + 1], straight(cl), explicit_m->steady_induction(op(cl)).glide_ratio,
-                          implicit_m->steady_induction(op(cl)).glide_ratio, exact_m->steady_induction(op(cl)).glide_ratio,
-                          gaunaa_m->steady_induction(op(cl)).glide_ratio});
+    for (std::size_t j = 0; j + 1 < p.reference.size(); j += 2) {
+      const double cl = p.reference[j], g = p.reference[j + 1];
+      r.x.push_back(cl), r.y.push_back(g);
+      std::vector<double> row = glide_ratios(cl);
+      row.insert(row.begin() + 1, g);
+      ref_rows.push_back(std::move(row));
     }
-    write_csv(out / "reference.csv", {"CL", "G_reference", "G_straight", "G_explicit", "G_implicit", "G_implicit_exact", "G_gaunaa"},
-              ref_rows);
+    std::vector<std::string> ref_columns{"CL", "G_reference", "G_straight"};
+    for (const auto& m : kPaperTComparison) ref_columns.push_back(m.column);
+    write_csv(out / "reference.csv", ref_columns, ref_rows);
     fig.series.push_back(r);
   }
   write_plot_png(out / "glide_ratio.png", fig);
+}
+}  // namespace
+
+void run_steady(const Scenario& sc, const std::filesystem::path& out, Stage stage, NumberTable* table) {
+  const auto& section = sc.root.get_component("steady");
+  if (!section.parameters) throw InputError(sc.file.string() + ": no 'steady:' section");
+  const SteadySettings p = binding().read(*section.parameters);  // its rules ran in the loader
+  if (sc.has("wake")) return run_selected_model(sc, p, out, stage, table);
+  run_paper_t_comparison(sc, p, out, stage, table);
 }
 
 }  // namespace kitewake
