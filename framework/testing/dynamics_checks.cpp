@@ -117,6 +117,12 @@ void register_dynamics_checks(const PluginRegistry& registry, const PluginRecord
       EXPECT_LT(w.airspeed_output, ny) << w.name << ": airspeed output out of range";
     }
     state_role(l.anchor_position_index, 3, "m", "anchor position");
+    state_role(l.tether_length_index, 1, "m", "tether length");
+    state_role(l.reel_speed_index, 1, "m/s", "reel-out speed");
+    EXPECT_EQ(l.tether_length_index < 0, l.reel_speed_index < 0)
+        << "a reeling model names both its tether length and its reel-out speed states";
+    EXPECT_TRUE(l.output_units.empty() || l.output_units.size() == l.outputs.size())
+        << "output_units: one unit per output (" << l.outputs.size() << "), or none";
     EXPECT_LT(l.tether_force_output, ny) << "tether force output out of range";
     if (!l.symmetry.empty()) {
       ASSERT_EQ(l.symmetry.size(), l.states.size()) << "the symmetry maps every state";

@@ -121,6 +121,7 @@ DualKite::DualKite(const Parameters& p)
                                          "controls.CL1", "controls.psi1", "controls.CL2", "controls.psi2"});
   L.path_constraints = {"stress.main", "stress.secondary1", "stress.secondary2", "anticollision"};
   L.outputs = {"tether_force", "tension_secondary1", "tension_secondary2", "airspeed1", "airspeed2"};
+  L.output_units = {"N", "N", "N", "m/s", "m/s"};
   L.invariants = {"length_error.main", "length_error.secondary1", "length_error.secondary2"};
   const double b = k_.wing.span();
   // Each wing's states: q, dq, CL, psi from wing_offset(i); outputs 3 + i its airspeed.

@@ -228,7 +228,7 @@ std::vector<std::vector<std::vector<double>>> PeriodicOcp::set_guess(double T0) 
 // At each collocation node, in this order (the order the derivatives are
 // summed in): the collocation rows xdot_j h - sum_r D_jr x_r = 0, the
 // model's residual F = 0 (Eq. 1), its path constraints h >= 0 at the
-// interval's end (Eq. 36), the node's share of the objective (Eq. 35 by
+// interval's end (Eq. 36; at every node with path_constraints_at_nodes), the node's share of the objective (Eq. 35 by
 // Radau quadrature, weights b_j / N) and of the tracking of the guess.
 void PeriodicOcp::add_node_rows(const std::vector<std::vector<std::vector<double>>>& tracked) {
   const DaeLayout& L = model_->layout();
@@ -254,7 +254,7 @@ void PeriodicOcp::add_node_rows(const std::vector<std::vector<std::vector<double
       std::vector<int> rows;
       for (const auto& r : L.residuals) rows.push_back(nlp_.add_constraint({node_name(r, k, j), 0, 0, 1}));
       nlp_.add_block(dynamics, node_inputs(k, j), rows);
-      if (j == d && !L.path_constraints.empty()) {
+      if ((j == d || s_.path_constraints_at_nodes) && !L.path_constraints.empty()) {
         std::vector<int> prow;
         for (const auto& h : L.path_constraints) prow.push_back(nlp_.add_constraint({node_name(h, k, j), 0, 1e20, 1}));
         nlp_.add_block(path, node_inputs(k, j), prow);

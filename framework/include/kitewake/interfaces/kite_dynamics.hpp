@@ -60,6 +60,7 @@ struct DaeLayout {
   std::vector<std::string> residuals;    // names of the rows of F; states + algebraics many
   std::vector<std::string> path_constraints;  // names of h >= 0
   std::vector<std::string> outputs;           // names of scalar outputs (e.g. tether force)
+  std::vector<std::string> output_units;      // their SI units, in the same order (empty: not given)
   // Position-level holonomic constraints, as length errors in m (|r| - l):
   // what the index reduction no longer enforces, monitored as drift.
   std::vector<std::string> invariants;
@@ -71,6 +72,11 @@ struct DaeLayout {
   // The output that is the main tether's force (summary.json's
   // avg_tether_force_N, which sweeps tabulate and plot); -1: none.
   int tether_force_output = -1;
+  // A reeling tether (pumping operation): the states holding the tether
+  // length and its reel-out speed (the pumping plots of `optimize`); -1: a
+  // tether of fixed length.
+  int tether_length_index = -1;
+  int reel_speed_index = -1;
   // Role reversal (paper B Eq. 60): state i at t = T matches state symmetry[i]
   // at t = 0. Empty when the model has no such symmetry.
   std::vector<int> symmetry;

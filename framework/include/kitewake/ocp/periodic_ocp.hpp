@@ -60,6 +60,10 @@ struct OcpSettings {
   // holds them at its shooting nodes); path constraints are at the interval
   // ends either way. The phase fix stays.
   bool bounds_at_interval_ends = false;
+  // The model's path constraints at every collocation node instead of at
+  // each interval's end only (limits that must hold all along, e.g. a
+  // pumping cycle's tether force and airspeed).
+  bool path_constraints_at_nodes = false;
   // N_d counts the copies after the first one the wake does not ignore, so
   // every element in the window has N_d + 1 copies (paper B's code: one loop
   // and three dipoles for every ring); default: copies m0 .. m0 + N_d, of

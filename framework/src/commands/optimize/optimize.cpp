@@ -72,8 +72,13 @@ const BoundSpec<OptimizeSettings>& binding() {
     b.choice("bounds_at", ocp(&OcpSettings::bounds_at_interval_ends), "interval_ends", "collocation_nodes",
              "Where the bounds of the states and algebraic variables hold: at every collocation node, or only at "
              "each interval's end (the next one's start), as paper B's code holds them at its shooting nodes. "
-             "Path constraints hold at the interval ends either way. With induction, the steps before the wake "
+             "Path constraints: path_constraints_at. With induction, the steps before the wake "
              "keep the bounds at every node (the homotopy's start needs them).");
+    b.choice("path_constraints_at", ocp(&OcpSettings::path_constraints_at_nodes), "collocation_nodes",
+             "interval_ends",
+             "Where the model's path constraints (Eq. 36) hold: at each interval's end (paper B's code: its shooting "
+             "nodes), or at every collocation node (limits that must hold all along, e.g. a pumping cycle's tether "
+             "force and airspeed).");
     b.boolean("duplicates_after_near_wake", ocp(&OcpSettings::duplicates_after_near_wake),
               "Count N_d from the first copy of an element that the wake does not ignore, so every element in the "
               "window has N_d + 1 copies (paper B's code: a loop and three dipoles per ring); false: copies 0..N_d "
