@@ -18,6 +18,7 @@ RunSummary example() {
   s.iterations = 80, s.cpu_s = 12.0, s.wall_s = 14.0;
   s.variables = 6000, s.constraints = 5900, s.jacobian_nonzeros = 123456, s.wake_blocks = 777;
   s.objective = "reel_out_power";
+  s.objective_unit = "W";
   s.avg_objective = 1.25e6;
   s.avg_tether_force_N = 3933.7e3;
   s.avg_airspeed_mps = 129.9;
@@ -40,7 +41,10 @@ TEST(RunSummary, WhatOptimizeWritesSweepReadsBack) {
   EXPECT_EQ(r.iterations, 80);
   EXPECT_EQ(r.wake_blocks, 777);
   EXPECT_EQ(r.objective, "reel_out_power");
+  EXPECT_EQ(r.objective_unit, "W");
   EXPECT_EQ(*r.avg_objective, 1.25e6);
+  // The objective's average also by its own name and unit.
+  EXPECT_EQ(j["avg_reel_out_power_W"].get<double>(), 1.25e6);
   EXPECT_EQ(*r.avg_tether_force_N, 3933.7e3);  // exact: JSON keeps doubles to round trip
   EXPECT_EQ(*r.half_period_s, 3.21);
   EXPECT_FALSE(r.period_s.has_value());
@@ -67,4 +71,11 @@ TEST(RunSummary, AFileThatIsNotASummaryReadsAsFailed) {
   EXPECT_EQ(kitewake::read_run_summary(nlohmann::json()).status, "failed");
   EXPECT_EQ(kitewake::read_run_summary(nlohmann::json::parse(R"({"status": "solved", "iterations": "many"})")).status,
             "failed");
+}
+
+TEST(RunSummary, ObjectiveKeysSpellTheUnitAsTheFixedKeysDo) {
+  EXPECT_EQ(kitewake::objective_key("tether_force", "N"), "avg_tether_force_N");
+  EXPECT_EQ(kitewake::objective_key("airspeed", "m/s"), "avg_airspeed_mps");
+  EXPECT_EQ(kitewake::objective_key("reel_out_power", "W"), "avg_reel_out_power_W");
+  EXPECT_EQ(kitewake::objective_key("rate", "m/s^2"), "avg_rate_mps2");
 }

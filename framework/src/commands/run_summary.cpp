@@ -42,6 +42,14 @@ double RunSummary::wall_per_final_iteration() const {
   return n > 0 ? wall / n : 0.0;
 }
 
+std::string objective_key(const std::string& output, const std::string& unit) {
+  std::string u;  // m/s -> mps, m^2 -> m2
+  for (char c : unit)
+    if (c == '/') u += 'p';
+    else if (c != '^') u += c;
+  return "avg_" + output + "_" + u;
+}
+
 void write_run_summary(const RunSummary& s, nlohmann::json& j) {
   j["status"] = s.status;
   nlohmann::json steps = nlohmann::json::array();
@@ -65,7 +73,11 @@ void write_run_summary(const RunSummary& s, nlohmann::json& j) {
   j["jacobian_nonzeros"] = s.jacobian_nonzeros;
   j["wake_blocks"] = s.wake_blocks;
   if (!s.objective.empty()) j["objective"] = s.objective;
+  if (!s.objective_unit.empty()) j["objective_unit"] = s.objective_unit;
   put(j, "avg_objective", s.avg_objective);
+  // The same average by its own name and unit (e.g. avg_reel_out_power_W).
+  if (s.avg_objective && !s.objective.empty() && !s.objective_unit.empty())
+    j[objective_key(s.objective, s.objective_unit)] = *s.avg_objective;
   put(j, "avg_tether_force_N", s.avg_tether_force_N);
   put(j, "avg_airspeed_mps", s.avg_airspeed_mps);
   put(j, "half_period_s", s.half_period_s);
@@ -98,6 +110,7 @@ RunSummary read_run_summary(const nlohmann::json& j) {
     s.jacobian_nonzeros = j.value("jacobian_nonzeros", 0);
     s.wake_blocks = j.value("wake_blocks", 0);
     s.objective = j.value("objective", "");
+    s.objective_unit = j.value("objective_unit", "");
     s.avg_objective = get<double>(j, "avg_objective");
     s.avg_tether_force_N = get<double>(j, "avg_tether_force_N");
     s.avg_airspeed_mps = get<double>(j, "avg_airspeed_mps");

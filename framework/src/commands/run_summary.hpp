@@ -41,6 +41,7 @@ struct RunSummary {
   // The output the run maximized on average (optimize.objective_output) and
   // that average: a sweep's figure of merit and the J of paper B Eq. 61.
   std::string objective;
+  std::string objective_unit;  // its SI unit ("" when the model gives none)
   std::optional<double> avg_objective;
   std::optional<double> avg_tether_force_N, avg_airspeed_mps;
   std::optional<double> half_period_s, period_s;  // role reversal: the half period T
@@ -53,6 +54,10 @@ struct RunSummary {
   KITEWAKE_API double cpu_per_final_iteration() const;
   KITEWAKE_API double wall_per_final_iteration() const;
 };
+
+// summary.json's key of an output's average by its name and unit:
+// avg_tether_force_N, avg_reel_out_power_W, avg_airspeed_mps.
+KITEWAKE_API std::string objective_key(const std::string& output, const std::string& unit);
 
 // Writes the summary's keys into `j` (the rest of summary.json is left alone).
 KITEWAKE_API void write_run_summary(const RunSummary& s, nlohmann::json& j);

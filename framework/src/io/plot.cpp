@@ -57,6 +57,18 @@ def plot(fig, png):
         for ax, p in zip(axes[:, 0], fig["panels"]):
             draw(ax, p["series"]); ax.set_ylabel(p["ylabel"])
         axes[-1, 0].set_xlabel(fig["xlabel"]); axes[0, 0].set_title(fig["title"])
+    elif any(s.get("z") for s in fig["series"]):
+        # Curves in 3-D, on equal axes (a cycle's shape is its geometry).
+        f = plt.figure(figsize=(7.5, 6.5)); ax = f.add_subplot(projection="3d")
+        colours = {}  # one colour per line style: the stretches of one kind look alike
+        for s in fig["series"]:
+            c = colours.setdefault(s["style"], "C%d" % len(colours))
+            ax.plot(s["x"], s["y"], s["z"], label=s["label"], color=c, **styles.get(s["style"], {}))
+        xyz = [sum((s[k] for s in fig["series"]), []) for k in ("x", "y", "z")]
+        ax.set_box_aspect([max(v) - min(v) or 1.0 for v in xyz])
+        if fig["series"]: ax.legend(fontsize=8)
+        ax.set_title(fig["title"], fontsize=10); ax.set_xlabel(fig["xlabel"]); ax.set_ylabel(fig["ylabel"])
+        ax.set_zlabel(fig["zlabel"])
     else:
         f, ax = plt.subplots(figsize=(7, 4.8))
         draw(ax, fig["series"])
@@ -74,9 +86,13 @@ nlohmann::json figure_json(const PlotFigure& figure) {
   j["title"] = figure.title;
   j["xlabel"] = figure.xlabel;
   j["ylabel"] = figure.ylabel;
+  j["zlabel"] = figure.zlabel;
   auto series_json = [](const std::vector<PlotSeries>& list) {
     nlohmann::json a = nlohmann::json::array();
-    for (const auto& s : list) a.push_back({{"label", s.label}, {"x", s.x}, {"y", s.y}, {"style", s.style}});
+    for (const auto& s : list) {
+      a.push_back({{"label", s.label}, {"x", s.x}, {"y", s.y}, {"style", s.style}});
+      if (!s.z.empty()) a.back()["z"] = s.z;
+    }
     return a;
   };
   j["series"] = series_json(figure.series);

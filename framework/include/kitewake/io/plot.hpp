@@ -16,6 +16,7 @@ struct PlotSeries {
   std::string label;
   std::vector<double> x, y;
   std::string style = "line";  // "line", "dashed", "dotted", "markers" (squares)
+  std::vector<double> z;       // given: a curve in 3-D (the figure's series are drawn in a 3-D box)
 };
 
 struct PlotPanel {
@@ -32,7 +33,7 @@ struct PlotImage {
 };
 
 struct PlotFigure {
-  std::string title, xlabel, ylabel;
+  std::string title, xlabel, ylabel, zlabel;
   std::vector<PlotSeries> series;  // one panel, or
   std::vector<PlotPanel> panels;   // several stacked panels sharing the x axis, or
   std::vector<PlotImage> images;   // colour maps side by side (xlabel/ylabel: the grid axes)

@@ -112,7 +112,9 @@ std::string write_summary_json(const fs::path& out, const PeriodicOcp& ocp, cons
     avg[L.outputs[o]] = averages.back();
   }
   rs.objective = ocp.settings().objective_output;
-  rs.avg_objective = averages[ocp.output_index(rs.objective)];
+  const int objective = ocp.output_index(rs.objective);
+  if (!L.output_units.empty()) rs.objective_unit = L.output_units[objective];
+  rs.avg_objective = averages[objective];
   if (L.tether_force_output >= 0) rs.avg_tether_force_N = averages[L.tether_force_output];
   double airspeed = 0;
   int nair = 0;
@@ -141,6 +143,53 @@ std::string write_summary_json(const fs::path& out, const PeriodicOcp& ocp, cons
   write_file_atomically(out / "summary.json", text);
   return text;
 
+}
+
+// A pumping cycle in 3-D (the wing's path, reel-out and reel-in apart).
+PlotFigure pumping_cycle_figure(const DaeLayout& L, const OcpTrajectory& t) {
+  PlotFigure f;
+  f.title = fmt::format("Pumping cycle, T = {:.2f} s", t.period);
+  f.xlabel = "x (downwind) [m]", f.ylabel = "y [m]", f.zlabel = "z [m]";
+  const int p = L.wings[0].position_index, dl = L.reel_speed_index;
+  bool labelled[2] = {false, false};
+  // One series per stretch of one reeling direction, each joined to the next.
+  for (std::size_t n = 0; n < t.time.size();) {
+    const bool out = t.x[n][dl] >= 0;
+    PlotSeries s;
+    s.label = labelled[out] ? "_nolegend_" : (out ? "reel-out" : "reel-in");
+    s.style = out ? "line" : "dashed";
+    labelled[out] = true;
+    std::size_t m = n;
+    for (; m < t.time.size() && (t.x[m][dl] >= 0) == out; ++m)
+      s.x.push_back(t.x[m][p]), s.y.push_back(t.x[m][p + 1]), s.z.push_back(t.x[m][p + 2]);
+    const std::size_t next = m < t.time.size() ? m : 0;  // the cycle closes on its start
+    s.x.push_back(t.x[next][p]), s.y.push_back(t.x[next][p + 1]), s.z.push_back(t.x[next][p + 2]);
+    f.series.push_back(std::move(s));
+    n = m;
+  }
+  return f;
+}
+
+// The tether length, reel speed, tether force and power at the winch over
+// the cycle.
+PlotFigure reeling_figure(const DaeLayout& L, const OcpTrajectory& t) {
+  PlotFigure f;
+  f.title = fmt::format("Pumping cycle, T = {:.2f} s", t.period);
+  f.xlabel = "t [s]";
+  PlotSeries length{"tether length", t.time, {}, "line"}, speed{"reel-out speed", t.time, {}, "line"};
+  PlotSeries force{"tether force", t.time, {}, "line"}, power{"F l' (at the winch)", t.time, {}, "line"};
+  for (std::size_t n = 0; n < t.time.size(); ++n) {
+    const double dl = t.x[n][L.reel_speed_index];
+    length.y.push_back(t.x[n][L.tether_length_index]);
+    speed.y.push_back(dl);
+    if (L.tether_force_output >= 0) {
+      const double F = t.outputs[n][L.tether_force_output];
+      force.y.push_back(F / 1e3), power.y.push_back(F * dl / 1e3);
+    }
+  }
+  f.panels = {{"l [m]", {length}}, {"l' [m/s]", {speed}}};
+  if (L.tether_force_output >= 0) f.panels.push_back({"F [kN]", {force}}), f.panels.push_back({"P [kW]", {power}});
+  return f;
 }
 
 // orbit.csv (simulate's trajectory format, from the layout's roles), orbit.png
@@ -189,8 +238,10 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
   // and the induced velocity at wing 1 over the loop (Fig. 12).
   try {
     PlotFigure f;
-    f.title = fmt::format("Optimal orbit, T = {:.3f} s, average {} = {:.4g}", t.period,
-                          ocp.settings().objective_output, ocp.average_output(x, ocp.output_index(ocp.settings().objective_output)));
+    const int objective = ocp.output_index(ocp.settings().objective_output);
+    f.title = fmt::format("Optimal orbit, T = {:.3f} s, average {} = {:.4g}{}", t.period, ocp.settings().objective_output,
+                          ocp.average_output(x, objective),
+                          L.output_units.empty() ? "" : " " + L.output_units[objective]);
     f.xlabel = "y [m]", f.ylabel = "z [m]";
     // The whole loop: with role reversal the second half of wing i is the
     // first half of the other wing.
@@ -214,6 +265,10 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
       g.xlabel = "t [s]", g.ylabel = "w_x [m/s]";
       g.series.push_back(PlotSeries{"wing 1", loop_t, w1x, "line"});
       figures.push_back({out / "induced_velocity.png", g});
+    }
+    if (L.reel_speed_index >= 0 && nw == 1) {
+      figures.push_back({out / "cycle.png", pumping_cycle_figure(L, t)});
+      figures.push_back({out / "reeling.png", reeling_figure(L, t)});
     }
     write_plot_pngs(figures, plots);
   } catch (const RunError& e) {

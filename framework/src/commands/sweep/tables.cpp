@@ -36,6 +36,7 @@ nlohmann::json metrics(const fs::path& d) {
   r["jacobian_nonzeros"] = s.jacobian_nonzeros;
   r["wake_blocks"] = s.wake_blocks;
   if (!s.objective.empty()) r["objective"] = s.objective;
+  if (!s.objective_unit.empty()) r["objective_unit"] = s.objective_unit;
   if (s.avg_objective) r["avg_objective"] = *s.avg_objective;
   if (s.avg_tether_force_N) r["avg_tether_force_N"] = *s.avg_tether_force_N;
   if (s.avg_airspeed_mps) r["avg_airspeed_mps"] = *s.avg_airspeed_mps;
@@ -97,14 +98,18 @@ double error_e(const nlohmann::json& r, const nlohmann::json& ref, bool force_an
 // with and without the wake; a pumping sweep's reel-out power).
 void write_results_plot(const fs::path& out, const std::vector<Case>& cases, const std::vector<std::string>& keys,
                         const nlohmann::json& table) {
-  std::string objective = "tether_force";
+  std::string objective = "tether_force", unit = "N";
   for (const auto& row : table)
-    if (row.contains("objective")) objective = row["objective"].get<std::string>();
-  const bool force = objective == "tether_force";
+    if (row.contains("objective")) {
+      objective = row["objective"].get<std::string>();
+      unit = row.value("objective_unit", "");
+    }
+  // Forces and powers in kN and kW.
+  const bool kilo = unit == "N" || unit == "W";
   PlotFigure f;
   f.title = "Sweep: average " + objective;
   f.xlabel = keys[0];
-  f.ylabel = force ? "average tether force [kN]" : "average " + objective;
+  f.ylabel = "average " + objective + (unit.empty() ? "" : kilo ? " [k" + unit + "]" : " [" + unit + "]");
   std::map<std::string, PlotSeries> lines;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const char* key = merit_key(table[i]);
@@ -125,7 +130,7 @@ void write_results_plot(const fs::path& out, const std::vector<Case>& cases, con
     auto& l = lines[rest];
     l.label = rest.empty() ? "all" : rest;
     l.style = "line";
-    l.x.push_back(x), l.y.push_back(table[i][key].get<double>() / (force ? 1e3 : 1.0));
+    l.x.push_back(x), l.y.push_back(table[i][key].get<double>() / (kilo ? 1e3 : 1.0));
   }
   for (auto& [k, l] : lines) f.series.push_back(l);
   if (f.series.empty()) return;
@@ -184,7 +189,7 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
   std::vector<std::string> keys;
   for (const auto& [k, v] : s.vary) keys.push_back(k);
   const std::vector<std::string> metrics{"status", "exit_code", "warm_start", "iterations", "final_nlp_iterations", "cpu_s",
-                                         "cpu_per_iter_s", "wall_per_iter_s", "objective", "avg_objective",
+                                         "cpu_per_iter_s", "wall_per_iter_s", "objective", "objective_unit", "avg_objective",
                                          "avg_tether_force_N", "avg_airspeed_mps",
                                          "half_period_s", "period_s"};
   std::set<std::string> params;
