@@ -363,6 +363,17 @@ add_test(NAME cli.optimize_single_kite_hybrid_wake_costs_force
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3/wake\" && sed 's/  induction: true/  induction: false/' \"$2\" > \"$3/ni.yaml\" && \"$1\" optimize \"$3/ni.yaml\" --out \"$3/ni\" && python3 -c \"import json,sys; w=json.load(open(sys.argv[1]))['avg_tether_force_N']; n=json.load(open(sys.argv[2]))['avg_tether_force_N']; print(w, n, (w-n)/n); sys.exit(0 if -0.035 < (w-n)/n < -0.015 else 1)\" \"$3/wake/summary.json\" \"$3/ni/summary.json\"" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/single_kite_hybrid.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite)
 set_tests_properties(cli.optimize_single_kite_hybrid_wake_costs_force PROPERTIES FIXTURES_SETUP optimized_single_kite)
+# A pumping cycle without gravity, tether mass and drag
+# (integration/pumping_loyd.yaml) against the physics, from its
+# trajectory.csv (integration/check_pumping_loyd.py): the winch's average
+# power equals the wing's aerodynamic power over the cycle (an energy
+# identity; we get 8e-6, bound 1e-4), stays below Loyd's limit for a free
+# kite (we get 0.700 of it) and within 75-100 % of the limit corrected by the
+# orbit's own cosine losses (we get 81.4 %).
+add_test(NAME cli.optimize_pumping_cycle_within_loyds_limit
+  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" > /dev/null && python3 \"$4\" \"$3\"" _
+    ${_kw} ${CMAKE_CURRENT_SOURCE_DIR}/integration/pumping_loyd.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_pumping_loyd
+    ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_pumping_loyd.py)
 # An induction step that does not converge within its iteration cap is
 # retried in halves and reaches the fixed-step run's optimum (we get 1e-14).
 add_test(NAME cli.optimize_halves_an_induction_step
