@@ -7,7 +7,7 @@
 # reel-out power F l' over a periodic cycle of reel-out windings and a
 # reel-in, the cycle found by the optimizer (one periodic OCP, the reeling
 # direction free within its bounds).
-#   kitewake optimize models/single_kite_pumping.yaml --out results/pumping_ni
+#   kitewake optimize models/single_kite_pumping.yaml --out results/pumping
 #
 # The wing: S = 3 m^2, b = 5.5 m (AR = 10.08), m = 36.8 kg. Its polar (Licitra
 # 2014, in AWEbox's ampyx_data.py: C_L = 0.5284 + 4.6306 alpha, C_D = 0.0273 +
@@ -56,6 +56,17 @@ dynamics:
   guess_windings: 3
   guess_reel_stroke: 150
   guess_reel_out_fraction: 0.75
+# The wake for a long period, as paper B suggests (Sect. 7): the wing ignores
+# its own near wake (younger than a tenth of the period, about 7 s: the
+# induced drag of the polar), sees the rest as dipoles, and one duplicate
+# of each element stands for the cycles before (the previous cycle's wake
+# is 500-700 m downwind). models/single_kite_pumping_hybrid.yaml holds the
+# hybrid wake it is measured against.
+wake:
+  type: vortex_dipole
+  near_wake_time: 0.1
+  core_radius: 0.55      # 0.1 b
+convection: far
 solver:
   type: ipopt
   max_iter: 1500
@@ -69,4 +80,14 @@ optimize:
   period_max: 70
   path_constraints_at: collocation_nodes   # the limits hold all along the cycle
   phase_fix: dl
-  induction: false
+  # With the wake; `induction: false` is the no-induction (NI) cycle
+  # (models/pumping_power_curve.yaml runs both over the wind speeds).
+  induction: true
+  wake_elements: 60
+  duplicates: 1
+  window_intervals: 12
+  window_neighbours: 5
+  induction_steps: [0.3, 0.6, 1.0]
+  # The period sits at its upper bound with and without the wake: the
+  # homotopy frees it from the start (no separate last step).
+  hold_period_for_wake: false
