@@ -374,6 +374,22 @@ add_test(NAME cli.optimize_pumping_cycle_within_loyds_limit
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" > /dev/null && python3 \"$4\" \"$3\"" _
     ${_kw} ${CMAKE_CURRENT_SOURCE_DIR}/integration/pumping_loyd.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_pumping_loyd
     ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_pumping_loyd.py)
+# The Ampyx AP2 pumping cycle without induction (models/single_kite_pumping.yaml):
+# its limits hold at every node and are active in their phases (we get the
+# force limit on 0.76 of the reel-out, C_L max on 0.91; the force minimum on
+# 0.46 and the fastest reel-in on 0.47 of the reel-in; bound 0.4), and the
+# open-loop replay that `optimize` writes follows the cycle at the interval
+# ends over its first fifth (we get 7e-4 m; bound 5e-3 m; at a quarter, where
+# the reel-in starts and the open loop departs, 0.56 m).
+add_test(NAME cli.optimize_pumping_cycle_holds_its_limits
+  COMMAND sh -c "sed 's/  induction: true/  induction: false/' \"$2\" > \"$3.yaml\" && \"$1\" optimize \"$3.yaml\" --out \"$3\" > /dev/null && python3 \"$4\" \"$3\"" _
+    ${_kw} ${PROJECT_SOURCE_DIR}/models/single_kite_pumping.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_pumping_ni
+    ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_pumping_cycle.py)
+set_tests_properties(cli.optimize_pumping_cycle_holds_its_limits PROPERTIES FIXTURES_SETUP optimized_pumping_ni)
+add_test(NAME cli.replay_follows_the_optimal_pumping_cycle
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_replay_follows_cycle.py ${_kw}
+    ${CMAKE_CURRENT_BINARY_DIR}/optimize_pumping_ni ${CMAKE_CURRENT_BINARY_DIR}/replay_pumping_ni 60 0.2 0.005)
+set_tests_properties(cli.replay_follows_the_optimal_pumping_cycle PROPERTIES FIXTURES_REQUIRED optimized_pumping_ni)
 # An induction step that does not converge within its iteration cap is
 # retried in halves and reaches the fixed-step run's optimum (we get 1e-14).
 add_test(NAME cli.optimize_halves_an_induction_step
