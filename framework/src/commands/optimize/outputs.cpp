@@ -206,9 +206,7 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
     pos.push_back(w.position_index), cl.push_back(w.lift_coefficient_index), psi.push_back(w.roll_index);
   const int nw = static_cast<int>(L.wings.size());
   const int anchor = L.anchor_position_index;
-  const bool simulate_format = std::all_of(pos.begin(), pos.end(), [](int p) { return p >= 0; }) &&
-                               std::all_of(cl.begin(), cl.end(), [](int p) { return p >= 0; }) &&
-                               std::all_of(psi.begin(), psi.end(), [](int p) { return p >= 0; }) && nw <= 2;
+  const bool simulate_format = writes_orbit_csv(L);
   std::vector<double> loop_t, w1x;
   if (simulate_format) {
     std::vector<std::string> oc{"t"};
@@ -277,6 +275,12 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
 }
 
 }  // namespace
+
+bool writes_orbit_csv(const DaeLayout& L) {
+  return L.wings.size() <= 2 && std::all_of(L.wings.begin(), L.wings.end(), [](const WingInfo& w) {
+           return w.position_index >= 0 && w.lift_coefficient_index >= 0 && w.roll_index >= 0;
+         });
+}
 
 WrittenOutputs write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
                              const std::vector<StepReport>& steps, double wall_s, const std::string& status,

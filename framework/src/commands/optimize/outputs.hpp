@@ -31,6 +31,10 @@ struct WrittenOutputs {
   std::string summary_json, solution_json;
 };
 
+// Whether the layout's roles give orbit.csv (simulate's trajectory format):
+// every wing's position, C_L and roll, at most two wings.
+bool writes_orbit_csv(const DaeLayout& L);
+
 // Every output file of a run from the iterate x on `ocp` (the NLP of the
 // last step); the figures by `plots` when it is given and unused.
 WrittenOutputs write_outputs(const std::filesystem::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,

@@ -9,6 +9,7 @@
 #include "kitewake/io/csv.hpp"
 #include "kitewake/plugin/registry.hpp"
 #include "../../config/scenario_yaml.hpp"
+#include "outputs.hpp"
 
 namespace fs = std::filesystem;
 
@@ -17,6 +18,7 @@ namespace kitewake {
 namespace {
 constexpr int kReplayLoops = 5;
 constexpr int kWakeStepsPerLoop = 200;
+constexpr double kBuildupLoops = 3;
 
 // `key: scalar` becomes `key: {type: scalar}` so parameters can be added.
 YAML::Node component_map(YAML::Node n) {
@@ -26,6 +28,59 @@ YAML::Node component_map(YAML::Node n) {
   return m;
 }
 }  // namespace
+
+// wake_replay.yaml: `simulate wake_buildup` along orbit.csv with the wake
+// and convection of replay.yaml (`root`). Its wind is uniform (the
+// prescribed-orbit modes have no profile): the model's wind at the wing,
+// averaged over the loop's nodes.
+void write_wake_replay(const fs::path& out, const YAML::Node& root, const PeriodicOcp& ocp, const OcpTrajectory& t,
+                       double near_wake) {
+  const DaeLayout& L = ocp.model().layout();
+  const int nw = static_cast<int>(L.wings.size());
+  const double loop = (ocp.settings().role_reversal ? 2 : 1) * t.period;
+  Vec3<double> wind{};
+  std::vector<WingState<double>> ws(L.wings.size());
+  std::vector<Vec3<double>> w(L.wings.size());
+  for (std::size_t n = 0; n < t.time.size(); ++n) {
+    const std::vector<double> xdot(t.x[n].size(), 0.0);
+    DaeArguments<double> a;
+    a.xdot = xdot, a.x = t.x[n], a.u = t.u[n], a.z = t.z[n], a.theta = t.theta, a.induced = w;
+    ocp.model().wing_states(a, ws);
+    wind += ws[0].wind / static_cast<double>(t.time.size());
+  }
+  const WingInfo& wing = L.wings[0];
+  YAML::Node r(YAML::NodeType::Map);
+  if (root["plugin_path"]) r["plugin_path"] = root["plugin_path"];
+  r["wake"] = root["wake"];
+  r["convection"] = root["convection"];
+  YAML::Node sim(YAML::NodeType::Map);
+  sim["mode"] = "wake_buildup";
+  sim["trajectory"] = "orbit.csv";
+  sim["wings"] = nw;
+  sim["anchor"] = L.anchor_position_index >= 0 ? "moving" : "fixed";
+  sim["period"] = loop;
+  YAML::Node wv(YAML::NodeType::Sequence);
+  for (double c : {wind.x, wind.y, wind.z}) wv.push_back(c);
+  sim["wind"] = wv;
+  sim["wing_area"] = wing.span * wing.span / wing.aspect_ratio;
+  sim["aspect_ratio"] = wing.aspect_ratio;
+  sim["span_efficiency"] = wing.span_efficiency;
+  sim["near_wake_cutoff"] = near_wake > 0 ? near_wake : loop / kWakeStepsPerLoop;
+  sim["periods"] = kBuildupLoops;
+  sim["steps_per_period"] = kWakeStepsPerLoop;
+  sim["samples"] = 100;
+  sim["vtk_snapshots"] = 60;
+  r["simulate"] = sim;
+  YAML::Emitter e;
+  e.SetDoublePrecision(16);
+  e << r;
+  write_file_atomically(out / "wake_replay.yaml",
+                        fmt::format("# The wake of this optimum marched from a vortex-free start along its loop "
+                                    "(orbit.csv, prescribed)\n# over {:g} loops of {:.6g} s, beside the periodic "
+                                    "wake; the wind uniform at the loop's average at the wing.\n# Written by "
+                                    "kitewake optimize; run: kitewake simulate wake_replay.yaml --out wake_replay\n{}\n",
+                                    kBuildupLoops, loop, e.c_str()));
+}
 
 bool write_replay(const fs::path& out, const Scenario& sc, const PeriodicOcp& ocp, const OcpTrajectory& t,
                   bool with_wake) {
@@ -65,13 +120,13 @@ bool write_replay(const fs::path& out, const Scenario& sc, const PeriodicOcp& oc
   for (std::size_t k = 0; k < L.parameters.size(); ++k)  // a setting comes from the dynamics' own key
     if (L.parameters[k].setting.empty()) init[L.parameters[k].name] = t.theta[k];
   sim["initial_state"] = init;
+  double near_wake = 0;
   if (with_wake && sc.has("wake") && sc.has("convection")) {
     // The OCP reads element ages in periods (AgeUnit::periods), simulate in
     // seconds: every age parameter of the wake (ParameterSpec::age) is
     // converted.
     const ComponentConfig& wc = sc.root.get_component("wake");
     YAML::Node wake = component_map(src["wake"]);
-    double near_wake = 0;
     if (const PluginRecord* rec = sc.registry->find(wc.type))
       for (const auto& d : rec->descriptor.spec.entries()) {
         if (!d.element_age || !wc.parameters || !wc.parameters->contains(d.name)) continue;
@@ -86,6 +141,7 @@ bool write_replay(const fs::path& out, const Scenario& sc, const PeriodicOcp& oc
     sim["near_wake_cutoff"] = near_wake > 0 ? near_wake : loop / kWakeStepsPerLoop;
   }
   root["simulate"] = sim;
+  if (root["wake"] && writes_orbit_csv(L)) write_wake_replay(out, root, ocp, t, near_wake);
   YAML::Emitter e;
   e.SetDoublePrecision(16);
   e << root;

@@ -14,6 +14,10 @@
 
 namespace kitewake {
 
+// With an element wake and orbit.csv, also wake_replay.yaml: the wake marched
+// from a vortex-free start along the optimal loop itself (`simulate`'s
+// wake_buildup on orbit.csv: prescribed motion, so it shows the wake's
+// build-up and decay over the loop however unstable the open loop is).
 // Returns false (and writes nothing) when the loop cannot be replayed: role
 // reversal on a model without a control symmetry.
 bool write_replay(const std::filesystem::path& out, const Scenario& sc, const PeriodicOcp& ocp, const OcpTrajectory& t,
