@@ -6,7 +6,8 @@
 # where it went per iteration (from summary.json: Hessian, Jacobian, linear
 # solver, the rest), the peak memory, and with the benchmarks built, MUMPS'
 # factorizations (how many per iteration, the cost of each). CASES: ni, reference, case_a
-# (default all three). OpenBLAS's AVX2 kernels are pinned as in the test
+# (default these three), pumping (the AP2 pumping cycle with its wake) and
+# pumping_ni (the same without induction). OpenBLAS's AVX2 kernels are pinned as in the test
 # suite, so that the runs take the path the documented figures take.
 set -euo pipefail
 build=${1:?usage: whole_runs.sh BUILD_DIR [OUT_DIR] [CASES...]}
@@ -27,7 +28,10 @@ for c in "${cases[@]}"; do
     ni) file=$src/models/dual_kite_paper_ni.yaml ;;
     reference) file=$src/models/dual_kite_paper_ref.yaml ;;
     case_a) file=$src/models/dual_kite_paper_a.yaml ;;
-    *) echo "whole_runs.sh: unknown case '$c' (ni, reference, case_a)" >&2; exit 2 ;;
+    pumping) file=$src/models/single_kite_pumping.yaml ;;
+    pumping_ni) file=$out/pumping_ni.yaml
+      sed 's/^  induction: true/  induction: false/' "$src/models/single_kite_pumping.yaml" > "$file" ;;
+    *) echo "whole_runs.sh: unknown case '$c' (ni, reference, case_a, pumping, pumping_ni)" >&2; exit 2 ;;
   esac
   rm -f "$out/$c.mumps"
   if [ -f "$counter" ]; then

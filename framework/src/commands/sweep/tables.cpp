@@ -134,6 +134,28 @@ void write_results_plot(const fs::path& out, const std::vector<Case>& cases, con
   }
   for (auto& [k, l] : lines) f.series.push_back(l);
   if (f.series.empty()) return;
+  // A sweep with and without the wake: the difference the wake makes beside, in % of the
+  // no-induction case at the same value of the first key (paired by the
+  // other keys).
+  PlotPanel cost{"with the wake - without [%]", {}};
+  for (const auto& [rest, with] : lines) {
+    const std::size_t at = rest.find("optimize.induction=true");
+    if (at == std::string::npos) continue;
+    std::string ni_rest = rest;
+    ni_rest.replace(at, std::string("optimize.induction=true").size(), "optimize.induction=false");
+    const auto ni = lines.find(ni_rest);
+    if (ni == lines.end()) continue;
+    PlotSeries c{with.label, {}, {}, "line"};
+    for (std::size_t i = 0; i < with.x.size(); ++i)
+      for (std::size_t j = 0; j < ni->second.x.size(); ++j)
+        if (ni->second.x[j] == with.x[i] && ni->second.y[j] != 0)
+          c.x.push_back(with.x[i]), c.y.push_back(100 * (with.y[i] - ni->second.y[j]) / std::abs(ni->second.y[j]));
+    if (!c.x.empty()) cost.series.push_back(std::move(c));
+  }
+  if (!cost.series.empty()) {
+    f.panels = {{f.ylabel, f.series}, cost};
+    f.series.clear();
+  }
   try {
     write_plot_png(out / "results.png", f);
   } catch (const RunError& e) {
