@@ -38,6 +38,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
-  kitewake::testing::register_conformance_tests(registry);
+  // The pumping cycle's model (models/single_kite_pumping.yaml): reeling,
+  // with every optional path constraint (the force and airspeed limits) and
+  // a fixed tether diameter, which no range end of a single key reaches.
+  kitewake::testing::register_conformance_tests(
+      registry, {}, {{"single_kite", "pumping limits (models/single_kite_pumping.yaml)",
+                      {{"reeling", "true"}, {"tether_diameter", "0.002"}, {"tether_force_min", "50"},
+                       {"tether_force_max", "1800"}, {"airspeed_min", "10"}, {"airspeed_max", "32"},
+                       {"wind_profile", "power"}, {"guess_reel_stroke", "150"}}}});
   return RUN_ALL_TESTS();
 }
