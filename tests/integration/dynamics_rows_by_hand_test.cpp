@@ -97,6 +97,54 @@ TEST(DynamicsRowsByHand, SingleKiteEveryRowUnderWindShear) {
   expect_rows(r, hand, *M.m);
 }
 
+// The reeling tether of a pumping cycle: the length l is a state, so the
+// constraint c = (|q|^2 - l^2)/2 has c' = q.v - l l' and c'' = q.a + v.v -
+// l'^2 - l l'', the tether's mass is taken at the current length, and the
+// winch power is F l'. The pumping limits are path constraints h >= 0: the
+// stress, F - F_min, F_max - F, |u_a| - v_min, v_max - |u_a|.
+TEST(DynamicsRowsByHand, SingleKiteReelingEveryRowOutputAndLimit) {
+  const Physics P;
+  const double fmin = 60, fmax = 2500, vmin = 12, vmax = 40, sigma = 1.9e9, d = 0.003;
+  const Model M(P.yaml("single_kite", 0).substr(0, P.yaml("single_kite", 0).size() - 1) +
+                fmt::format(", reeling: true, tether_diameter: {}, stress_limit: {}, tether_force_min: {}, "
+                            "tether_force_max: {}, airspeed_min: {}, airspeed_max: {}}}",
+                            d, sigma, fmin, fmax, vmin, vmax));
+  // x: q, dq, C_L, psi, l, l'; u: dC_L, dpsi, l'', f.
+  const V q{120, 30, 160}, v{3, -25, 8}, qd{2.5, -24, 9}, a{1.2, -0.4, 0.3};
+  const double cl = 0.9, psi = 0.1, cld = 0.05, psid = -0.02, l = 205, dl = 4.5, ld = 4.2, dld = 0.8, ddl = 0.6;
+  const double lambda = 9.5;
+  const V f{100, -50, 20};
+  const std::vector<double> x{q.x, q.y, q.z, v.x, v.y, v.z, cl, psi, l, dl};
+  const std::vector<double> xd{qd.x, qd.y, qd.z, a.x, a.y, a.z, cld, psid, ld, dld};
+  const std::vector<double> u{0.07, -0.03, ddl, f.x, f.y, f.z}, z{lambda};
+  std::vector<double> theta{d, P.u_ref, P.mass, P.rho_t, P.cd0};
+  ASSERT_EQ(theta.size(), M.m->layout().parameters.size());
+  const auto r = M.residual(xd, x, u, z, theta);
+  const double mt = P.rho_t * kPi / 4 * d * d * l;
+  const V F = P.aero(q, v, V{}, cl, psi) + f;
+  const V mom = a * (P.mass + mt / 3) - F + V{0, 0, P.g * (P.mass + mt / 2)} + q * lambda;
+  const double c = 0.5 * (dot(q, q) - l * l), cdot = dot(q, v) - l * dl, cddot = dot(q, a) + dot(v, v) - dl * dl - l * ddl;
+  const std::vector<double> hand{qd.x - v.x, qd.y - v.y, qd.z - v.z, mom.x, mom.y, mom.z,
+                                 cddot + 2 * P.kappa * cdot + P.kappa * P.kappa * c, cld - u[0], psid - u[1],
+                                 ld - dl, dld - ddl};
+  expect_rows(r, hand, *M.m);
+
+  const double force = lambda * norm(q), airspeed = norm(P.wind(q) - v);
+  const auto o = M.outputs(xd, x, u, z, theta);
+  ASSERT_EQ(o.size(), 3u);
+  EXPECT_NEAR(o[0], force, 1e-10 * force);
+  EXPECT_NEAR(o[1], airspeed, 1e-10 * airspeed);
+  EXPECT_NEAR(o[2], force * dl, 1e-10 * force * dl);
+  const auto h = M.path_constraints(xd, x, u, z, theta);
+  const std::vector<double> limits{kPi * d * d * sigma - 4 * force, force - fmin, fmax - force, airspeed - vmin,
+                                   vmax - airspeed};
+  ASSERT_EQ(h.size(), limits.size());
+  for (std::size_t k = 0; k < limits.size(); ++k)
+    EXPECT_NEAR(h[k], limits[k], 1e-10 * (1 + std::abs(limits[k]))) << M.m->layout().path_constraints[k];
+  // The state sits inside every limit, so a sign error cannot pass by a zero.
+  for (double v : limits) EXPECT_GT(v, 1.0);
+}
+
 TEST(DynamicsRowsByHand, DualKiteEveryRowUnderWindShear) {
   const Physics P;
   const Model M(P.yaml("dual_kite", 0));

@@ -30,6 +30,8 @@ mutations=(
   "objective: Radau weights not divided by N|framework/src/ocp/periodic_ocp.cpp|s{objective_output_, rc_.weights\[j\] / N, weights_}{objective_output_, rc_.weights[j], weights_}|^OcpQuadrature\.Objective"
   "single kite: every carried wind speed reverts to the member value|models/single_kite/single_kite.cpp|s{s.wind_speed = a.theta\[settings_\],}{s.wind_speed = S(wind_.speed),}|^(dynamics/single_kite\.carried_settings_change_the_residual|DynamicsRowsByHand\.SingleKite)"
   "single kite: tether inertia m_t / 2 instead of m_t / 3|models/single_kite/single_kite.cpp|s{s.wing_mass \+ mt / 3.0}{s.wing_mass + mt / 2.0}|^DynamicsRowsByHand\.SingleKiteEveryRow"
+  "single kite reeling: the l l'' term of the tether constraint dropped|models/single_kite/single_kite.cpp|s{- s.dl \* s.dl - s.l \* s.ddl;}{- s.dl * s.dl;}|^DynamicsRowsByHand\.SingleKiteReeling"
+  "single kite: the tether-force limit's sign flipped|models/single_kite/single_kite.cpp|s{h\[k\+\+\] = tether_force_max_ - force;}{h[k++] = force - tether_force_max_;}|^DynamicsRowsByHand\.SingleKiteReeling"
   "dual kite: the wings' aerodynamics in the wind at node 0|models/dual_kite/dual_kite.cpp|s{wind.at\(qi\), a.induced\[i\]}{wind.at(q0), a.induced[i]}|^DynamicsRowsByHand\.DualKite"
   "dual kite: Baumgarte's damping term halved on the secondary tethers|models/dual_kite/dual_kite.cpp|s{2.0 \* k \* dot\(ri, vi\)}{k * dot(ri, vi)}|^DynamicsRowsByHand\.DualKite"
   "dual kite: anticollision sign flipped|models/dual_kite/dual_kite.cpp|s{h\[3\] = dot\(q2 - q1, q2 - q1\) - dmin \* dmin;}{h[3] = dmin * dmin - dot(q2 - q1, q2 - q1);}|^(DynamicsRowsByHand\.PathConstraints|PathConstraints\.)"

@@ -46,6 +46,14 @@ struct DynamicsModel {
     evaluate(xdot, x, u, z, theta_given, [&](const DaeArguments<double>& a) { m->path_constraints(a, h); });
     return h;
   }
+  // The model's outputs (tether force, airspeed, ...), w = 0.
+  std::vector<double> outputs(const std::vector<double>& xdot, const std::vector<double>& x,
+                              const std::vector<double>& u, const std::vector<double>& z,
+                              const std::vector<double>& theta_given) const {
+    std::vector<double> o(m->layout().outputs.size());
+    evaluate(xdot, x, u, z, theta_given, [&](const DaeArguments<double>& a) { m->outputs(a, o); });
+    return o;
+  }
 
  private:
   template <class F>
