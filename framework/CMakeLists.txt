@@ -39,6 +39,7 @@ target_link_libraries(kitewake_sdk
 # config, simulation, optimal control and the commands.
 add_library(kitewake_framework SHARED
   src/commands/command_table.cpp
+  src/commands/optimize/figures.cpp
   src/commands/optimize/homotopy_schedule.cpp
   src/commands/optimize/optimize.cpp
   src/commands/optimize/outputs.cpp

@@ -33,7 +33,7 @@ kitewake_test(plugin_physics_tests integration/wake_plugins_test.cpp integration
 kitewake_test(simulation_tests integration/probe_test.cpp integration/simulate_test.cpp integration/steady_vs_element_wake_test.cpp)
 kitewake_test(ocp_tests integration/ocp_test.cpp integration/nlp_sensitivity_test.cpp
   integration/ocp_wake_vs_periodic_wake_test.cpp integration/ocp_steady_wake_vs_steady_orbit_wake_test.cpp
-  integration/ocp_quadrature_test.cpp)
+  integration/ocp_quadrature_test.cpp integration/ocp_loops_test.cpp)
 target_link_libraries(ocp_tests PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(conformance_tests conformance/conformance_tests.cpp)
@@ -258,6 +258,8 @@ add_test(NAME cli.optimize_ni_reproduces_table4
 set_tests_properties(cli.optimize_ni_reproduces_table4 PROPERTIES TIMEOUT 600)
 cli_test(optimize_window_too_wide 2 "optimize_bad_window.yaml:8:22: optimize.window_neighbours: N_f = 8: the window 2 N_f . 1 = 17 is wider than the 16"
   ${_kw} optimize ${_cfg}/optimize_bad_window.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/optimize_bad)
+cli_test(check_refuses_an_even_loop_count_with_role_reversal 2 "optimize_loops_even_role_reversal.yaml:7:21: optimize.loops_per_period: K = 2: role reversal swaps the wings after half the period"
+  ${_kw} check ${_cfg}/optimize_loops_even_role_reversal.yaml)
 # `check` runs what the command checks before it computes: the same error,
 # at the same place, without solving.
 cli_test(check_catches_what_optimize_rejects 2 "optimize_bad_window.yaml:8:22: optimize.window_neighbours: N_f = 8: the window 2 N_f . 1 = 17 is wider than the 16"
@@ -294,7 +296,7 @@ set_tests_properties(cli.simulate_optimized_orbit PROPERTIES FIXTURES_REQUIRED o
 # quantity and E of Eq. 61 without the undetermined d_t within the bounds of
 # check_summary.py (we get 4.87 %); about 15 s on 2 cores.
 add_test(NAME cli.optimize_hybrid_reference_reproduces_table4
-  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" && for f in solution.json orbit.png induced_velocity.png; do test -s \"$3/$f\" || exit 1; done && python3 ${_it}/check_finite.py \"$3/trajectory.csv\" \"$3/orbit.csv\" && python3 \"$4\" \"$3/summary.json\" hybrid" _
+  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" && for f in solution.json orbit.png orbit_3d.png induced_velocity.png; do test -s \"$3/$f\" || exit 1; done && python3 ${_it}/check_finite.py \"$3/trajectory.csv\" \"$3/orbit.csv\" && python3 \"$4\" \"$3/summary.json\" hybrid" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/dual_kite_paper_ref.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_ref
     ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_summary.py)
 set_tests_properties(cli.optimize_hybrid_reference_reproduces_table4 PROPERTIES TIMEOUT 1200 FIXTURES_SETUP optimized_ref)

@@ -3,6 +3,8 @@
 // central finite differences at random points, with and without the wake.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -170,6 +172,32 @@ TEST(PeriodicOcp, HybridWakeJacobianAndHessianMatchFiniteDifferences) {
   std::printf("hybrid wake: Jacobian %.2e, Hessian %.2e against central differences\n", je, he);
   EXPECT_LT(je, 2e-7);  // we measured 7.7e-8 and 9.2e-5
   EXPECT_LT(he, 2.5e-4);
+}
+
+// Several loops per period (optimize.loops_per_period): the window round a
+// loop of the K, ages across the loops. Two loops with plain periodicity, and
+// three with role reversal (T is a loop and a half).
+TEST(PeriodicOcp, SeveralLoopsHybridWakeJacobianAndHessianMatchFiniteDifferences) {
+  for (const int K : {2, 3}) {
+    kitewake::testing::YamlComponents c(fmt::format(
+        "wake: {{type: hybrid, near_wake_time: {0}, own_loop_time: {0}, other_loop_time: {1}}}\n"
+        "convection: far\ndynamics: {{type: dual_kite, fictitious_forces: true}}\n",
+        1.0 / (K == 2 ? 4 : 3), 2.0 / (K == 2 ? 4 : 3)));
+    OcpSettings s;
+    s.loops_per_period = K, s.role_reversal = K == 3;
+    s.intervals = K == 2 ? 4 : 3, s.degree = 2, s.phase_fix = "dq0.y", s.induction = true;
+    s.period_min = 1, s.period_max = 40;
+    s.wake_elements = 2 * s.intervals, s.duplicates = 1, s.window_intervals = s.intervals, s.window_neighbours = 0;
+    PeriodicOcp ocp(c.make<KiteDynamics>("dynamics", ComponentKind::dynamics),
+                    c.make<ElementWakeModel>("wake", ComponentKind::wake),
+                    c.make<ConvectionLaw>("convection", ComponentKind::convection), s);
+    EXPECT_GT(ocp.wake_blocks(), 0u);
+    double je = 0, he = 0;
+    check_derivatives(ocp, je, he);
+    std::printf("K = %d loops, hybrid wake: Jacobian %.2e, Hessian %.2e against central differences\n", K, je, he);
+    EXPECT_LT(je, 2e-7) << K;  // the one-loop test's bounds
+    EXPECT_LT(he, 2.5e-4) << K;
+  }
 }
 
 // The wake's core radius carried as a parameter (optimize.sensitivities:

@@ -12,8 +12,12 @@
 // convection, and they converge as M grows (midpoint rule with the own near
 // wake's cut at an age between two elements: first order in 1/M).
 //
+// With K loops per period the periodic wake sees one orbit of period T (it
+// has no notion of loops either): the OCP's copies must count periods and its
+// ages run across the loops.
+//
 // The window (Eq. 56-57) is the one piece the periodic wake has no notion
-// of: with plain periodicity N_w = 1, N_f = 0 is the whole loop; with role
+// of: with plain periodicity N_w = K, N_f = 0 is the whole loop; with role
 // reversal the loop has 2 N_w intervals and the window at most 2 N_w - 1, so
 // the elements the window leaves out (those shed in the interval opposite the
 // observer) are summed here from PeriodicWake's own elements by a fine
@@ -65,8 +69,9 @@ std::string components_yaml(const Case& c) {
 OcpAtOptimum ocp_at_optimum(const Case& c, int M) {
   OcpSettings s = c.settings;
   s.induction = true, s.wake_elements = M;
-  s.window_intervals = s.role_reversal ? s.intervals : 1;
-  s.window_neighbours = s.role_reversal ? s.window_intervals - 1 : 0;
+  s.window_intervals = s.role_reversal ? s.intervals : s.loops_per_period;
+  const int loop = (s.role_reversal ? 2 : 1) * s.window_intervals / s.loops_per_period;
+  s.window_neighbours = (loop - 1) / 2;
   OcpAtOptimum o;
   o.components = std::make_unique<kitewake::testing::YamlComponents>(components_yaml(c) + "wake: " + hybrid_yaml(c, 1.0) + "\n");
   auto& oc = *o.components;
@@ -109,7 +114,9 @@ std::vector<std::vector<double>> periodic_wake_at_nodes(const Case& c, const Ocp
   ps.fixed_point_tolerance = 1e-8;
   const PeriodicWake ref(loop_of(ocp, t, 8), wake, sc.make<ConvectionLaw>("convection", ComponentKind::convection), ps);
 
-  const int Nw = s.window_intervals, Nf = s.window_neighbours, loop = (s.role_reversal ? 2 : 1) * Nw;
+  // The window's positions are round one loop of the K (optimize.loops_per_period).
+  const int Nw = s.window_intervals, Nf = s.window_neighbours;
+  const int loop = (s.role_reversal ? 2 : 1) * Nw / s.loops_per_period;
   std::vector<std::vector<double>> out;
   for (std::size_t n = 0; n < t.time.size(); ++n) {
     const double tn = t.time[n] / T;  // node time in T
@@ -157,7 +164,8 @@ std::vector<std::vector<double>> periodic_wake_at_nodes(const Case& c, const Ocp
 // derivative of the interpolated position.
 void expect_convergence(const Case& c, const char* what, double bound) {
   std::vector<OcpAtOptimum> ocps;
-  for (int M : {8, 16, 32}) ocps.push_back(ocp_at_optimum(c, M));
+  const int K = c.settings.loops_per_period;  // M per loop as at K = 1
+  for (int M : {8, 16, 32}) ocps.push_back(ocp_at_optimum(c, K * M));
   // The loop is the stored one whatever M: the reference once, from the first.
   const auto ref = periodic_wake_at_nodes(c, ocps.front());
   double scale = 0;
@@ -191,6 +199,18 @@ Case single_kite_plain() {
   return c;
 }
 
+// The optimum of models/single_kite_two_loops.yaml: two loops per period,
+// which differ (by up to 12 m across the wind), in one period of 8 s.
+Case single_kite_two_loops() {
+  Case c = single_kite_plain();
+  c.optimum = "single_kite_two_loops.json";
+  c.near_wake = 0.25, c.own_loop = 0.25;  // half a loop, in periods
+  c.settings.intervals = 16, c.settings.loops_per_period = 2;
+  c.settings.period_min = 8, c.settings.period_max = 120;
+  c.settings.duplicates = 1;
+  return c;
+}
+
 Case dual_kite_role_reversal() {
   Case c;
   c.optimum = "dual_kite_case_a.json";
@@ -211,4 +231,8 @@ TEST(OcpWakeAgainstPeriodicWake, PlainPeriodicitySingleKiteHybridConvergesToTheQ
 
 TEST(OcpWakeAgainstPeriodicWake, RoleReversalDualKiteCaseAConvergesToTheQuadrature) {
   expect_convergence(dual_kite_role_reversal(), "dual kite, role reversal", 0.01);
+}
+
+TEST(OcpWakeAgainstPeriodicWake, TwoLoopsPerPeriodSingleKiteHybridConvergesToTheQuadrature) {
+  expect_convergence(single_kite_two_loops(), "single kite, two loops per period", 0.01);
 }

@@ -24,6 +24,7 @@ mutations=(
   "role reversal: copy m credited to the tracked wing, not wing (i + m) mod 2|framework/src/ocp/periodic_ocp_wake.cpp|s{const int shedder = s.role_reversal \? \(tracked_wing \+ m\) % 2 : tracked_wing;}{const int shedder = tracked_wing;}|^OcpWakeAgainstPeriodicWake\.RoleReversal"
   "element copies one period older than they are|framework/src/ocp/periodic_ocp_wake.cpp|s{const ElementCopy cp\{node_time - sigma \+ m, shedder == observer\};}{const ElementCopy cp{node_time - sigma + m + 1, shedder == observer};}|^OcpWakeAgainstPeriodicWake\."
   "window of influence without the wrap-around of the loop|framework/src/ocp/periodic_ocp_wake.cpp|s{dist = std::min\(dist, loop - dist\);}{}|^OcpWakeAgainstPeriodicWake\.RoleReversal"
+  "several loops: the window round the period, not round the loop|framework/src/ocp/periodic_ocp_wake.cpp|s{\\* Nw / s_.loops_per_period;}{* Nw;}|^OcpLoops\\."
   "element strength without the period (Gamma u_a / M)|framework/src/ocp/ocp_blocks.hpp|s{g.circulation \* airspeed \* T \* inv_m_}{g.circulation * airspeed * inv_m_}|^OcpWakeAgainstPeriodicWake\."
   "convection over one second, not one period|framework/src/ocp/ocp_blocks.hpp|s{uc\[0\] \* T,     uc\[1\] \* T,}{uc[0],     uc[1] * T,}|^OcpWakeAgainstPeriodicWake\."
   "steady wake: the loop's speed from the apparent wind|framework/src/ocp/steady_wake_blocks.hpp|s{w.lift_coefficient, norm\(w.velocity\)}{w.lift_coefficient, norm(w.apparent_wind)}|^(OcpSteadyWakeAgainstSteadyOrbitWake\.|OcpQuadrature\.SteadyWake)"

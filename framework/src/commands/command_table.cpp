@@ -104,7 +104,7 @@ const std::vector<CommandEntry>& command_table() {
        .check = check_simulate},
       {.name = "optimize",
        .summary = "Wake-aware periodic optimal control (paper B Sect. 5-6): summary.json, trajectory.csv, "
-                  "solution.json, orbit.csv (simulate input), orbit.png, induced_velocity.png",
+                  "solution.json, orbit.csv (simulate input), orbit.png, orbit_3d.png, induced_velocity.png",
        .file_help = "Scenario YAML file with an 'optimize:' section",
        .section_spec = optimize_spec,
        .scenario_rules = optimize_scenario_rules,

@@ -30,10 +30,13 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 styles = {"line": dict(linestyle="-"), "dashed": dict(linestyle="--"), "dotted": dict(linestyle=":"),
-          "markers": dict(linestyle="none", marker="s", markersize=7, markerfacecolor="none", markeredgewidth=1.5)}
+          "markers": dict(linestyle="none", marker="s", markersize=7, markerfacecolor="none", markeredgewidth=1.5),
+          "points": dict(linestyle="none", marker=".", markersize=3)}
+def colour(s):
+    return {"color": "C%d" % s["colour"]} if s.get("colour", -1) >= 0 else {}
 def draw(ax, series):
     for s in series:
-        ax.plot(s["x"], s["y"], label=s["label"], **styles.get(s["style"], {}))
+        ax.plot(s["x"], s["y"], label=s["label"], **colour(s), **styles.get(s["style"], {}))
     ax.grid(True, alpha=0.3)
     if series: ax.legend(fontsize=8)
 def plot(fig, png):
@@ -60,9 +63,9 @@ def plot(fig, png):
     elif any(s.get("z") for s in fig["series"]):
         # Curves in 3-D, on equal axes (a cycle's shape is its geometry).
         f = plt.figure(figsize=(7.5, 6.5)); ax = f.add_subplot(projection="3d")
-        colours = {}  # one colour per line style: the stretches of one kind look alike
+        colours = {}  # unless given, one colour per line style: the stretches of one kind look alike
         for s in fig["series"]:
-            c = colours.setdefault(s["style"], "C%d" % len(colours))
+            c = colour(s).get("color") or colours.setdefault(s["style"], "C%d" % len(colours))
             ax.plot(s["x"], s["y"], s["z"], label=s["label"], color=c, **styles.get(s["style"], {}))
         xyz = [sum((s[k] for s in fig["series"]), []) for k in ("x", "y", "z")]
         ax.set_box_aspect([max(v) - min(v) or 1.0 for v in xyz])
@@ -92,6 +95,7 @@ nlohmann::json figure_json(const PlotFigure& figure) {
     for (const auto& s : list) {
       a.push_back({{"label", s.label}, {"x", s.x}, {"y", s.y}, {"style", s.style}});
       if (!s.z.empty()) a.back()["z"] = s.z;
+      if (s.colour >= 0) a.back()["colour"] = s.colour;
     }
     return a;
   };

@@ -26,7 +26,21 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 std::vector<OcpSettingsProblem> settings_problems(const OcpSettings& s) {
   std::vector<OcpSettingsProblem> out;
   const int N = s.intervals;
+  const int K = s.loops_per_period;
+  // The loop's length in half periods (role reversal) or periods.
+  const int halves = s.role_reversal ? 2 : 1;
   if (N < 1) out.push_back({"intervals", "must be at least 1"});
+  if (K < 1) out.push_back({"loops_per_period", "must be at least 1"});
+  if (K > 1 && s.role_reversal && K % 2 == 0)
+    out.push_back({"loops_per_period",
+                   fmt::format("K = {}: role reversal swaps the wings after half the period, and after half "
+                               "of K loops each wing is where the other one started only if K is odd; with an "
+                               "even K use `periodicity: periodic`",
+                               K)});
+  if (K > 1 && N >= 1 && (halves * N) % K != 0)
+    out.push_back({"intervals", fmt::format("N = {} does not give each of the K = {} loops a whole number of "
+                                            "intervals ({} N must be a multiple of K)",
+                                            N, K, halves)});
   if (s.degree < 1) out.push_back({"degree", "must be at least 1"});
   if (s.period_min <= 0 || s.period_max < s.period_min)
     out.push_back({"period_max", fmt::format("the period bounds [{}, {}] s are empty or not positive", s.period_min,
@@ -40,7 +54,11 @@ std::vector<OcpSettingsProblem> settings_problems(const OcpSettings& s) {
                                                 s.wake_elements, N)});
   if (s.window_intervals < 1 || N % s.window_intervals != 0)
     out.push_back({"window_intervals", fmt::format("N_w = {} must divide intervals (N = {})", s.window_intervals, N)});
-  const int loop = (s.role_reversal ? 2 : 1) * s.window_intervals;
+  if (K > 1 && s.window_intervals >= 1 && (halves * s.window_intervals) % K != 0)
+    out.push_back({"window_intervals", fmt::format("N_w = {} does not give each of the K = {} loops a whole number "
+                                                   "of window intervals ({} N_w must be a multiple of K)",
+                                                   s.window_intervals, K, halves)});
+  const int loop = std::max(1, halves * s.window_intervals / std::max(1, K));
   if (s.window_neighbours < 0 || 2 * s.window_neighbours + 1 > loop)
     out.push_back({"window_neighbours", fmt::format("N_f = {}: the window 2 N_f + 1 = {} is wider than the {} "
                                                     "window intervals of one loop",
@@ -115,13 +133,28 @@ void PeriodicOcp::check_wake() const {
                        "'s position is in the state (WingInfo::position_index)");
 }
 
-// T at the start: optimize.period_initial, else the model's guess loop
-// (half of it with role reversal, where T is the half period).
+// T at the start: optimize.period_initial, else K of the model's guess
+// loops (half of them with role reversal, where T is the half period).
 double PeriodicOcp::initial_period() const {
-  const double T0 = s_.period_initial;
-  if (T0 > 0) return T0;
+  if (s_.period_initial > 0) return s_.period_initial;
   if (loop_period_guess_ <= 0) throw InputError("optimize.period_initial: the model has no guess orbit; give the period");
-  return s_.role_reversal ? loop_period_guess_ / 2 : loop_period_guess_;
+  const double loops = s_.loops_per_period * loop_period_guess_;
+  const double T0 = s_.role_reversal ? loops / 2 : loops;
+  // With several loops the guess's period is K of the one-loop problem's: a
+  // file that gained loops_per_period without new period bounds is told so.
+  // (One loop keeps its old behaviour: a guess outside the bounds starts the
+  // solver at the nearest bound.)
+  if (s_.loops_per_period > 1 && (T0 < s_.period_min || T0 > s_.period_max))
+    throw InputError(fmt::format("optimize.period_max: the guess's {} loop{} of {:.4g} s give T = {:.4g} s, outside "
+                                 "the period bounds [{}, {}] s; widen them or give period_initial",
+                                 s_.loops_per_period, s_.loops_per_period == 1 ? "" : "s", loop_period_guess_, T0,
+                                 s_.period_min, s_.period_max));
+  return T0;
+}
+
+// One loop's duration for a period (or half period with role reversal) T.
+double PeriodicOcp::loop_duration(double T) const {
+  return (s_.role_reversal ? 2 * T : T) / s_.loops_per_period;
 }
 
 void PeriodicOcp::add_variables(std::vector<int>& idx, const std::vector<VariableInfo>& info, const std::string& prefix,
@@ -156,8 +189,7 @@ std::vector<VariableInfo> PeriodicOcp::induced_velocity_info() const {
 void PeriodicOcp::add_node_variables(double T0) {
   const DaeLayout& L = model_->layout();
   const int N = s_.intervals, d = s_.degree;
-  const double loop = s_.role_reversal ? 2 * T0 : T0;
-  const double rate = 2 * std::numbers::pi / loop;  // xdot ~ x / (loop / 2 pi)
+  const double rate = 2 * std::numbers::pi / loop_duration(T0);  // xdot ~ x / (loop / 2 pi)
   v_.state.assign(N, std::vector<std::vector<int>>(d + 1));
   v_.state_rate.assign(N, std::vector<std::vector<int>>(d));
   v_.algebraic = v_.state_rate, v_.induced = v_.state_rate;
@@ -185,21 +217,24 @@ void PeriodicOcp::add_node_variables(double T0) {
   }
 }
 
-// Initial values from the model's periodic guess (a loop of period
-// `loop`, sampled at the nodes; controls at the intervals' midpoints; xdot
+// Initial values from the model's periodic guess (K loops of the period,
+// each sampled at its nodes; controls at the intervals' midpoints; xdot
 // from the collocation derivative). Returns the guessed states at the
 // nodes, which the first homotopy step tracks.
 std::vector<std::vector<std::vector<double>>> PeriodicOcp::set_guess(double T0) {
   const DaeLayout& L = model_->layout();
   const int N = s_.intervals, d = s_.degree;
-  const double loop = s_.role_reversal ? 2 * T0 : T0;
+  const double loop = loop_duration(T0);
   std::vector<double> gx(nx_), gu(nu_), gz(nz_), gth(nth_);
   auto guess_at = [&](double t) {
     for (int c = 0; c < nx_; ++c) gx[c] = L.states[c].nominal;
     for (int c = 0; c < nu_; ++c) gu[c] = 0;
     for (int c = 0; c < nz_; ++c) gz[c] = L.algebraics[c].nominal;
     for (int c = 0; c < nth_; ++c) gth[c] = L.parameters[c].nominal;
-    model_->periodic_guess(t / loop, gx, gu, gz, gth);
+    // K windings: the phase within the loop the node falls in (K = 1 keeps
+    // the period's end at phase 1, as the single loop always had it).
+    const double phase = t / loop;
+    model_->periodic_guess(s_.loops_per_period == 1 ? phase : phase - std::floor(phase), gx, gu, gz, gth);
   };
   auto& V = nlp_.variables();
   guess_at(0);

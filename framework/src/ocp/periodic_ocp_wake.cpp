@@ -130,7 +130,11 @@ void PeriodicOcp::add_elements() {
 namespace {
 // The window of influence (Eq. 56-57) on the loop's window intervals: is an
 // element shed in window interval `shed_at` within `neighbours` of the
-// observer's `observer_at` (both counted round a loop of `loop` intervals)?
+// observer's `observer_at` (both counted along the period, and compared by
+// their position round a loop of `loop` intervals)? With K loops per period
+// the loops pass the same places, so a wing sees the elements every loop
+// shed near where it flies: those of the loop before it, the multi-loop
+// orbit's point, as well as its own loop's (K = 1: Eq. 56-57 as they are).
 bool in_window(int shed_at, int observer_at, int loop, int neighbours) {
   int dist = std::abs(shed_at - observer_at) % loop;
   dist = std::min(dist, loop - dist);
@@ -163,7 +167,7 @@ std::vector<ElementCopy> copies_seen(const ElementWakeModel& wake, const OcpSett
 void PeriodicOcp::add_induced_velocity_rows() {
   const DaeLayout& L = model_->layout();
   const int N = s_.intervals, d = s_.degree, Nw = s_.window_intervals, S = static_cast<int>(shed_time_.size());
-  const int loop = (s_.role_reversal ? 2 : 1) * Nw;
+  const int loop = (s_.role_reversal ? 2 : 1) * Nw / s_.loops_per_period;  // window intervals per loop
   auto& V = nlp_.variables();
   const auto ident = std::make_shared<LinearBlock>(std::vector<double>{1.0});
   for (int k = 0; k < N; ++k)

@@ -9,7 +9,8 @@ src=$(cd "$here/../../.." && pwd)
 build=${1:?usage: make_optima.sh BUILD_DIR}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-for pair in single_kite_hybrid:single_kite_hybrid dual_kite_paper_a:dual_kite_case_a single_kite_trevisi:single_kite_trevisi; do
+for pair in single_kite_hybrid:single_kite_hybrid dual_kite_paper_a:dual_kite_case_a single_kite_trevisi:single_kite_trevisi \
+    single_kite_two_loops:single_kite_two_loops; do
   scenario=${pair%%:*} name=${pair##*:}
   "$build/bin/kitewake" optimize "$src/models/$scenario.yaml" --out "$tmp/$name" > "$tmp/$name.log"
   python3 - "$tmp/$name/solution.json" "$here/$name.json" "models/$scenario.yaml" <<'PY'

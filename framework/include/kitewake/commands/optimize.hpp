@@ -10,8 +10,9 @@
 // DIR/trajectory.csv every collocation node: t, states, controls, algebraics,
 //                    induced velocities, outputs
 // DIR/solution.json  every NLP variable by name (a warm start: `warm_start: DIR/solution.json`)
-// DIR/orbit.csv      the full loop in `kitewake simulate`'s trajectory format
+// DIR/orbit.csv      the full period in `kitewake simulate`'s trajectory format
 // DIR/orbit.png, DIR/induced_velocity.png  (paper B Fig. 10 and 12)
+// DIR/orbit_3d.png   the orbit in 3-D with the element wake at the period's end
 // A failed step keeps its last iterate in these files and exits with code 1.
 
 #include <filesystem>

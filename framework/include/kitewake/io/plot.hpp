@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kitewake/core/export.hpp"
@@ -13,10 +14,15 @@
 namespace kitewake {
 
 struct PlotSeries {
+  // A curve in the plane; z and colour are set after when wanted.
+  PlotSeries(std::string label_ = {}, std::vector<double> x_ = {}, std::vector<double> y_ = {},
+             std::string style_ = "line")
+      : label(std::move(label_)), x(std::move(x_)), y(std::move(y_)), style(std::move(style_)) {}
   std::string label;
   std::vector<double> x, y;
-  std::string style = "line";  // "line", "dashed", "dotted", "markers" (squares)
-  std::vector<double> z;       // given: a curve in 3-D (the figure's series are drawn in a 3-D box)
+  std::string style;       // "line", "dashed", "dotted", "markers" (squares), "points" (small dots)
+  std::vector<double> z;   // given: a curve in 3-D (the figure's series are drawn in a 3-D box)
+  int colour = -1;         // Matplotlib's cycle colour C<n>; -1: the figure's own choice
 };
 
 struct PlotPanel {

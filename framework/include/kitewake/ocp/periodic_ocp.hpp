@@ -42,9 +42,16 @@
 namespace kitewake {
 
 struct OcpSettings {
-  int intervals = 8;  // N
+  int intervals = 8;  // N over the period T
   int degree = 4;     // d
   bool role_reversal = true;  // if the model has a symmetry map
+  // K: the loops the wings fly per period (paper B Sect. 7's multi-loop
+  // orbit). The guess winds K times; the window of influence compares loop
+  // positions, so a wing sees the elements the earlier loops shed where it
+  // flies; ages, duplicates and the wake's age thresholds count periods T.
+  // The loops share the period equally (T / K each, half of that per half
+  // period with role reversal), their shapes are free. K = 1: one loop.
+  int loops_per_period = 1;
   std::string objective_output = "tether_force";  // maximize its average
   double period_min = 1, period_max = 10;  // bounds on T (the half period with role reversal), s
   double period_initial = 0;               // s; 0: from the model's guess loop period
@@ -191,6 +198,7 @@ class KITEWAKE_API PeriodicOcp {
   void check_periodicity() const;
   void check_wake() const;
   double initial_period() const;
+  double loop_duration(double T) const;
   void add_variables(std::vector<int>& idx, const std::vector<VariableInfo>& info, const std::string& prefix,
                      double scale_factor = 1.0);
   void add_node_variables(double T0);

@@ -38,11 +38,19 @@ const BoundSpec<OptimizeSettings>& binding() {
     using S = OptimizeSettings;
     auto ocp = [](auto member) { return [member](S& s) -> auto& { return s.ocp.*member; }; };
     BoundSpec<S> b("Periodic optimal control with or without the wake (paper B Sect. 5-6).");
-    b.integer("intervals", ocp(&OcpSettings::intervals), "Collocation intervals N.").at_least(1).at_most(200);
+    b.integer("intervals", ocp(&OcpSettings::intervals), "Collocation intervals N over the period T.").at_least(1).at_most(200);
     b.integer("degree", ocp(&OcpSettings::degree), "Radau IIA collocation degree d.").at_least(1).at_most(9);
     b.choice("periodicity", ocp(&OcpSettings::role_reversal), "role_reversal", "periodic",
              "role_reversal: optimize half a loop and match each wing's end state to the other's start "
              "(paper B Eq. 60; needs a model with a symmetry map); periodic: x(T) = x(0).");
+    b.integer("loops_per_period", ocp(&OcpSettings::loops_per_period),
+              "K: loops per period (paper B Sect. 7's multi-loop orbit), each free in shape, each T / K long "
+              "(with role reversal: K odd, T is half of K loops). intervals, wake_elements and window_intervals "
+              "count over the period, and so do the wake's ages and duplicates: to resolve each loop as one loop "
+              "is at K = 1, multiply them by K; the window compares loop positions, so a wing sees the earlier "
+              "loops' elements where it flies. The guess winds K times.")
+        .at_least(1)
+        .at_most(12);
     b.string("objective_output", ocp(&OcpSettings::objective_output),
              "The model output whose average is maximized (Eq. 35).");
     b.real("period_min", ocp(&OcpSettings::period_min), "s",
@@ -133,8 +141,8 @@ const BoundSpec<OptimizeSettings>& binding() {
                     "pages): "
                     "sensitivities.json and .csv, from the KKT system at the solution (SuiteSparse UMFPACK).");
     // Rules across settings, each placed at its own key.
-    for (const char* key : {"intervals", "degree", "period_max", "period_initial", "wake_elements", "window_intervals",
-                            "window_neighbours", "duplicates"})
+    for (const char* key : {"intervals", "degree", "loops_per_period", "period_max", "period_initial", "wake_elements",
+                            "window_intervals", "window_neighbours", "duplicates"})
       b.rule({key}, [key = std::string(key)](const S& s) -> std::optional<std::string> {
         for (const auto& problem : settings_problems(s.ocp))
           if (problem.key == key) return problem.message;

@@ -10,6 +10,7 @@
 #include "kitewake/core/error.hpp"
 #include "kitewake/io/csv.hpp"
 #include "kitewake/io/plot.hpp"
+#include "figures.hpp"
 
 namespace fs = std::filesystem;
 
@@ -145,55 +146,8 @@ std::string write_summary_json(const fs::path& out, const PeriodicOcp& ocp, cons
 
 }
 
-// A pumping cycle in 3-D (the wing's path, reel-out and reel-in apart).
-PlotFigure pumping_cycle_figure(const DaeLayout& L, const OcpTrajectory& t) {
-  PlotFigure f;
-  f.title = fmt::format("Pumping cycle, T = {:.2f} s", t.period);
-  f.xlabel = "x (downwind) [m]", f.ylabel = "y [m]", f.zlabel = "z [m]";
-  const int p = L.wings[0].position_index, dl = L.reel_speed_index;
-  bool labelled[2] = {false, false};
-  // One series per stretch of one reeling direction, each joined to the next.
-  for (std::size_t n = 0; n < t.time.size();) {
-    const bool out = t.x[n][dl] >= 0;
-    PlotSeries s;
-    s.label = labelled[out] ? "_nolegend_" : (out ? "reel-out" : "reel-in");
-    s.style = out ? "line" : "dashed";
-    labelled[out] = true;
-    std::size_t m = n;
-    for (; m < t.time.size() && (t.x[m][dl] >= 0) == out; ++m)
-      s.x.push_back(t.x[m][p]), s.y.push_back(t.x[m][p + 1]), s.z.push_back(t.x[m][p + 2]);
-    const std::size_t next = m < t.time.size() ? m : 0;  // the cycle closes on its start
-    s.x.push_back(t.x[next][p]), s.y.push_back(t.x[next][p + 1]), s.z.push_back(t.x[next][p + 2]);
-    f.series.push_back(std::move(s));
-    n = m;
-  }
-  return f;
-}
-
-// The tether length, reel speed, tether force and power at the winch over
-// the cycle.
-PlotFigure reeling_figure(const DaeLayout& L, const OcpTrajectory& t) {
-  PlotFigure f;
-  f.title = fmt::format("Pumping cycle, T = {:.2f} s", t.period);
-  f.xlabel = "t [s]";
-  PlotSeries length{"tether length", t.time, {}, "line"}, speed{"reel-out speed", t.time, {}, "line"};
-  PlotSeries force{"tether force", t.time, {}, "line"}, power{"F l' (at the winch)", t.time, {}, "line"};
-  for (std::size_t n = 0; n < t.time.size(); ++n) {
-    const double dl = t.x[n][L.reel_speed_index];
-    length.y.push_back(t.x[n][L.tether_length_index]);
-    speed.y.push_back(dl);
-    if (L.tether_force_output >= 0) {
-      const double F = t.outputs[n][L.tether_force_output];
-      force.y.push_back(F / 1e3), power.y.push_back(F * dl / 1e3);
-    }
-  }
-  f.panels = {{"l [m]", {length}}, {"l' [m/s]", {speed}}};
-  if (L.tether_force_output >= 0) f.panels.push_back({"F [kN]", {force}}), f.panels.push_back({"P [kW]", {power}});
-  return f;
-}
-
-// orbit.csv (simulate's trajectory format, from the layout's roles), orbit.png
-// and induced_velocity.png (paper B Fig. 10 and 12).
+// orbit.csv (simulate's trajectory format, from the layout's roles) and the
+// figures (figures.hpp).
 void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x, PlotProcess* plots,
                        const OcpTrajectory& t) {
   const DaeLayout& L = ocp.model().layout();
@@ -207,7 +161,6 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
   const int nw = static_cast<int>(L.wings.size());
   const int anchor = L.anchor_position_index;
   const bool simulate_format = writes_orbit_csv(L);
-  std::vector<double> loop_t, w1x;
   if (simulate_format) {
     std::vector<std::string> oc{"t"};
     for (int i = 0; i < nw; ++i)
@@ -227,43 +180,23 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
         if (anchor >= 0)
           for (int c = 0; c < 3; ++c) r.push_back(t.x[n][anchor + c]);
         orows.push_back(std::move(r));
-        loop_t.push_back(t.time[n] + h * t.period);
-        w1x.push_back(t.w[n][3 * (halves == 2 ? h % 2 : 0)]);
       }
     write_csv(out / "orbit.csv", oc, orows);
   }
-  // Plots: the orbit seen from downwind (y, z) and from the side (x, z) (Fig. 10),
-  // and the induced velocity at wing 1 over the loop (Fig. 12).
+  // Plots: the orbit seen from downwind (Fig. 10), in 3-D with the element
+  // wake, and the induced velocity at the wings over the period (Fig. 12).
   try {
-    PlotFigure f;
-    const int objective = ocp.output_index(ocp.settings().objective_output);
-    f.title = fmt::format("Optimal orbit, T = {:.3f} s, average {} = {:.4g}{}", t.period, ocp.settings().objective_output,
-                          ocp.average_output(x, objective),
-                          L.output_units.empty() ? "" : " " + L.output_units[objective]);
-    f.xlabel = "y [m]", f.ylabel = "z [m]";
-    // The whole loop: with role reversal the second half of wing i is the
-    // first half of the other wing.
-    const int halves = ocp.settings().role_reversal && nw == 2 ? 2 : 1;
-    for (int i = 0; i < nw; ++i) {
-      PlotSeries s;
-      s.label = L.wings[i].name;
-      for (int h = 0; h < halves; ++h) {
-        const int src = halves == 2 ? (i + h) % 2 : i;
-        for (std::size_t n = 0; n < t.time.size(); ++n)
-          s.x.push_back(t.x[n][pos[src] + 1]), s.y.push_back(t.x[n][pos[src] + 2]);
-      }
-      s.x.push_back(s.x.front()), s.y.push_back(s.y.front());
-      f.series.push_back(s);
-    }
-    f.title += " (seen from downwind)";
-    std::vector<PlotJob> figures{{out / "orbit.png", f}};
-    if (!w1x.empty()) {
-      PlotFigure g;
-      g.title = "Induced velocity at wing 1 (x), over one loop";
-      g.xlabel = "t [s]", g.ylabel = "w_x [m/s]";
-      g.series.push_back(PlotSeries{"wing 1", loop_t, w1x, "line"});
-      figures.push_back({out / "induced_velocity.png", g});
-    }
+    const OcpSettings& s = ocp.settings();
+    const int objective = ocp.output_index(s.objective_output);
+    const std::string title =
+        fmt::format("Optimal orbit, T = {:.3f} s, average {} = {:.4g}{} (seen from downwind)", t.period,
+                    s.objective_output, ocp.average_output(x, objective),
+                    L.output_units.empty() ? "" : " " + L.output_units[objective]);
+    std::vector<PlotJob> figures{{out / "orbit.png", orbit_figure(L, s, t, title)}};
+    if (std::all_of(pos.begin(), pos.end(), [](int p) { return p >= 0; }))
+      figures.push_back({out / "orbit_3d.png", orbit_and_wake_figure(L, s, t)});
+    if (simulate_format && !t.w.empty() && !t.w.front().empty())
+      figures.push_back({out / "induced_velocity.png", induced_velocity_figure(L, s, t)});
     if (L.reel_speed_index >= 0 && nw == 1) {
       figures.push_back({out / "cycle.png", pumping_cycle_figure(L, t)});
       figures.push_back({out / "reeling.png", reeling_figure(L, t)});

@@ -1,0 +1,32 @@
+#pragma once
+// The figures of an optimal orbit (drawn by write_orbit_files): the orbit
+// seen from downwind (paper B Fig. 10), the orbit in 3-D with the element
+// wake the OCP counts, the induced velocity at each wing over the period
+// (Fig. 12), and a pumping cycle's shape and reeling. Private to optimize.
+
+#include <string>
+
+#include "kitewake/io/plot.hpp"
+#include "kitewake/ocp/periodic_ocp.hpp"
+
+namespace kitewake {
+
+// The orbit's (y, z) over the whole period, a curve per wing; `title` heads it.
+PlotFigure orbit_figure(const DaeLayout& L, const OcpSettings& s, const OcpTrajectory& t, const std::string& title);
+
+// The orbit in 3-D over the whole period, and where an element wake's
+// elements are at the period's end: every shed element and its N_d
+// duplicates (the copies the OCP's window counts from), coloured by the
+// wing that shed them.
+PlotFigure orbit_and_wake_figure(const DaeLayout& L, const OcpSettings& s, const OcpTrajectory& t);
+
+// The x component of the induced velocity at each wing over the whole
+// period (K loops; with role reversal both halves).
+PlotFigure induced_velocity_figure(const DaeLayout& L, const OcpSettings& s, const OcpTrajectory& t);
+
+// A pumping cycle in 3-D (reel-out and reel-in apart), and its tether
+// length, reel speed, force and power at the winch against time.
+PlotFigure pumping_cycle_figure(const DaeLayout& L, const OcpTrajectory& t);
+PlotFigure reeling_figure(const DaeLayout& L, const OcpTrajectory& t);
+
+}  // namespace kitewake
