@@ -33,5 +33,8 @@ optimize:
   duplicates: 1
   window_intervals: 16
   window_neighbours: 2
-  induction_steps: [0.1, 0.3, 0.6, 1.0]
+  # The wake at once: the same optimum (to 1e-9) in 14 wake iterations
+  # against 56 through 0.1, 0.3, 0.6, 1 (the first step, where the identical
+  # loops of the NI optimum start to differ, took 45).
+  induction_steps: [1.0]
   hold_period_for_wake: false

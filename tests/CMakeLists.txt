@@ -365,6 +365,14 @@ add_test(NAME cli.optimize_single_kite_hybrid_wake_costs_force
   COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3/wake\" && sed 's/  induction: true/  induction: false/' \"$2\" > \"$3/ni.yaml\" && \"$1\" optimize \"$3/ni.yaml\" --out \"$3/ni\" && python3 -c \"import json,sys; w=json.load(open(sys.argv[1]))['avg_tether_force_N']; n=json.load(open(sys.argv[2]))['avg_tether_force_N']; print(w, n, (w-n)/n); sys.exit(0 if -0.035 < (w-n)/n < -0.015 else 1)\" \"$3/wake/summary.json\" \"$3/ni/summary.json\"" _
     ${_kw} ${PROJECT_SOURCE_DIR}/models/single_kite_hybrid.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_single_kite)
 set_tests_properties(cli.optimize_single_kite_hybrid_wake_costs_force PROPERTIES FIXTURES_SETUP optimized_single_kite)
+# optimize.induced_speed_max: the single kite's hybrid optimum under a bound
+# of 0.2 m/s on each induced-velocity component (its own largest is 0.37
+# m/s): every component within it and the bound reached (we get 0.198 m/s at
+# the nodes; the force falls to 212.2 kN from 216.1).
+add_test(NAME cli.optimize_induced_speed_max_bounds_the_wake
+  COMMAND sh -c "\"$1\" optimize \"$2\" --out \"$3\" && python3 \"$4\" \"$3/trajectory.csv\" \"$3/summary.json\" 0.2" _
+    ${_kw} ${_cfg}/optimize_single_kite_induced_speed_max.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_induced_speed_max
+    ${_it}/check_induced_speed_bound.py)
 # A pumping cycle without gravity, tether mass and drag
 # (integration/pumping_loyd.yaml) against the physics, from its
 # trajectory.csv (integration/check_pumping_loyd.py): the winch's average

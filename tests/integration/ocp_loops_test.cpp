@@ -83,9 +83,11 @@ void expect_repeated_loop_sees_the_one_loop_wake(int K, int duplicates_one_loop,
                           cK->make<ConvectionLaw>("convection", ComponentKind::convection),
                           single_kite_settings(K, (duplicates_one_loop + 1) / K - 1));
   int unused = -1;
-  const auto t1 = one.trajectory(point_from(one, stored, &unused));
+  const auto x1 = point_from(one, stored, &unused);
+  const auto t1 = one.trajectory(x1);
   EXPECT_EQ(unused, 0);
-  const auto tK = loops.trajectory(point_from(loops, repeated(stored, K), &unused));
+  const auto xK = point_from(loops, repeated(stored, K), &unused);
+  const auto tK = loops.trajectory(xK);
   EXPECT_EQ(unused, 0);  // every renamed value has its variable
   ASSERT_EQ(tK.time.size(), K * t1.time.size());
   EXPECT_GT(loops.wake_blocks(), one.wake_blocks());  // different transcriptions of the same wake
@@ -102,6 +104,13 @@ void expect_repeated_loop_sees_the_one_loop_wake(int K, int duplicates_one_loop,
               K, err, scale, loops.wake_blocks(), one.wake_blocks());
   ASSERT_GT(scale, 0.1);  // the wake is felt (m/s)
   EXPECT_LT(err, bound * scale);
+  // Each loop's average tether force is the one loop's (the same nodes, the
+  // same Radau weights), and so is the period's.
+  const double f1 = one.average_output(x1, one.output_index("tether_force"));
+  const auto per_loop = loops.loop_averages(xK, loops.output_index("tether_force"));
+  ASSERT_EQ(per_loop.size(), static_cast<std::size_t>(K));
+  for (double f : per_loop) EXPECT_NEAR(f, f1, 1e-12 * f1);
+  EXPECT_NEAR(loops.average_output(xK, loops.output_index("tether_force")), f1, 1e-12 * f1);
 }
 
 }  // namespace

@@ -178,6 +178,7 @@ std::vector<VariableInfo> PeriodicOcp::induced_velocity_info() const {
     for (const char* c : {"x", "y", "z"}) {
       VariableInfo v;
       v.name = fmt::format("w_{}.{}", w.name, c), v.unit = "m/s", v.scale = 1.0;
+      v.lower = -s_.induced_speed_max, v.upper = s_.induced_speed_max;
       info.push_back(v);
     }
   return info;

@@ -160,4 +160,17 @@ double PeriodicOcp::average_output(std::span<const double> x, int output) const 
   return s / s_.intervals;
 }
 
+// The same quadrature over each loop's intervals (settings_problems makes
+// them a whole number, halves N / K).
+std::vector<double> PeriodicOcp::loop_averages(std::span<const double> x, int output) const {
+  const auto t = trajectory(x);
+  const int halves = s_.role_reversal ? 2 : 1, K = s_.loops_per_period, N = s_.intervals;
+  const int per_loop = halves * N / K;
+  std::vector<double> avg(static_cast<std::size_t>(K), 0.0);
+  for (int k = 0; k < halves * N; ++k)
+    for (int j = 0; j < s_.degree; ++j)
+      avg[static_cast<std::size_t>(k / per_loop)] += rc_.weights[j] * t.outputs[(k % N) * s_.degree + j][output] / per_loop;
+  return avg;
+}
+
 }  // namespace kitewake

@@ -28,6 +28,7 @@
 // shedding wing; variable bounds hold at every collocation node.
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -61,6 +62,12 @@ struct OcpSettings {
   int duplicates = 3;         // N_d
   int window_intervals = 8;   // N_w
   int window_neighbours = 4;  // N_f
+  // A bound on each component of the induced velocity at the wings, m/s
+  // (infinite: none). Element wakes hold only away from the vortex cores;
+  // with loops that differ, a wing can place itself in the core of the wake
+  // an earlier loop shed, and the strengths, which grow with the airspeed
+  // the wake induces, feed back round the period (docs/validation.md).
+  double induced_speed_max = std::numeric_limits<double>::infinity();
   bool induction_in_shedding = false;  // apparent wind for shedding with or without induction
   // Variable bounds of x and z at every collocation node (default) or only at
   // each interval's end, which is the next interval's start (paper B's code
@@ -154,6 +161,10 @@ class KITEWAKE_API PeriodicOcp {
 
   OcpTrajectory trajectory(std::span<const double> x) const;
   double average_output(std::span<const double> x, int output) const;
+  // Its average over each of the K loops of the period, in flying order (an
+  // output the role reversal's wing swap leaves alone, as the objective:
+  // the second half period repeats the first's values).
+  std::vector<double> loop_averages(std::span<const double> x, int output) const;
   // Its derivative along dx (exact: forward mode through the model's outputs).
   double average_output_derivative(std::span<const double> x, std::span<const double> dx, int output) const;
   int output_index(const std::string& name) const;

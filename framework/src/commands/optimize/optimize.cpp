@@ -60,6 +60,12 @@ const BoundSpec<OptimizeSettings>& binding() {
     b.real("period_initial", ocp(&OcpSettings::period_initial), "s",
            "Initial T; 0 takes it from the model's guess orbit.")
         .at_least(0);
+    b.real("induced_speed_max", ocp(&OcpSettings::induced_speed_max), "m/s",
+           "A bound on each component of the induced velocity at the wings (.inf: none). The element wake holds "
+           "away from the vortex cores; with several loops per period a wing can fly into the core of the wake "
+           "an earlier loop shed, where the wake's strength, which grows with the airspeed it induces, runs away "
+           "round the period (summary.json's max_induced_speed_mps says how close a run came).")
+        .above(0);
     b.string("phase_fix", ocp(&OcpSettings::phase_fix), "A state fixed at 0 at t = 0 to remove the time shift (e.g. dq0.y).");
     b.boolean("induction", ocp(&OcpSettings::induction),
               "Include the wake (the `wake:` and `convection:` components); false is the no-induction (NI) case.");

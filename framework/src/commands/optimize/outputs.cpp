@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "kitewake/core/atomic_file.hpp"
@@ -138,6 +139,24 @@ std::string write_summary_json(const fs::path& out, const PeriodicOcp& ocp, cons
   summary["max_violation_at"] = v.where;
   summary["max_violation_si"] = v.si;
   summary["averages"] = avg;
+  // With several loops, the objective's average over each one (how the loops differ).
+  if (ocp.settings().loops_per_period > 1) summary["loop_averages"] = ocp.loop_averages(x, objective);
+  // The largest induced speed at a wing: above the wings' average airspeed
+  // an orbit rides a vortex core, the runaway of a wake whose strength grows
+  // with the airspeed it induces (met starting full induction from an NI
+  // optimum), not a physical optimum; said on standard error too.
+  if (ocp.settings().induction && !t.w.empty()) {
+    double w_max = 0;
+    for (const auto& w : t.w)
+      for (std::size_t c = 0; c + 2 < w.size(); c += 3)
+        w_max = std::max(w_max, std::sqrt(w[c] * w[c] + w[c + 1] * w[c + 1] + w[c + 2] * w[c + 2]));
+    summary["max_induced_speed_mps"] = w_max;
+    if (rs.avg_airspeed_mps && w_max > *rs.avg_airspeed_mps)
+      fmt::print(stderr,
+                 "warning: the induced velocity at a wing reaches {:.4g} m/s, above the average airspeed {:.4g} m/s: "
+                 "the orbit rides a vortex core (the wake's self-induction run away), not a physical optimum\n",
+                 w_max, *rs.avg_airspeed_mps);
+  }
   for (std::size_t k = 0; k < L.parameters.size(); ++k)
     if (L.parameters[k].setting.empty()) summary[L.parameters[k].name + "_" + L.parameters[k].unit] = t.theta[k];
   std::string text = summary.dump(2) + "\n";
