@@ -44,7 +44,8 @@ PlotFigure orbit_and_wake_figure(const DaeLayout& L, const OcpSettings& s, const
                 : fmt::format("Optimal orbit, {} loops over the period {:.3f} s", s.loops_per_period, period);
   f.xlabel = "x (downwind) [m]", f.ylabel = "y [m]", f.zlabel = "z [m]";
   for (int i = 0; i < nw; ++i) {
-    PlotSeries c(L.wings[i].name);
+    // Dashed after the first: with role reversal the wings fly one path.
+    PlotSeries c(L.wings[i].name, {}, {}, i == 0 ? "line" : "dashed");
     c.colour = i;
     for (int h = 0; h < halves; ++h) {
       const int p = L.wings[source_wing(halves, i, h)].position_index;
