@@ -158,6 +158,19 @@ TEST(PeriodicOcp, NoInductionJacobianAndHessianMatchFiniteDifferences) {
   EXPECT_LT(he, 4e-4);  // the differences' own noise: it falls with the step from 1e-7 to 1e-4
 }
 
+namespace {
+// An OCP with an element wake: its Jacobian and Hessian against central
+// differences, within the bounds of the hybrid-wake test (2e-7 and 2.5e-4).
+void expect_wake_derivatives(PeriodicOcp& ocp, const std::string& what) {
+  EXPECT_GT(ocp.wake_blocks(), 0u) << what;
+  double je = 0, he = 0;
+  check_derivatives(ocp, je, he);
+  std::printf("%s: Jacobian %.2e, Hessian %.2e against central differences\n", what.c_str(), je, he);
+  EXPECT_LT(je, 2e-7) << what;
+  EXPECT_LT(he, 2.5e-4) << what;
+}
+}  // namespace
+
 TEST(PeriodicOcp, HybridWakeJacobianAndHessianMatchFiniteDifferences) {
   Components c;
   OcpSettings s;
@@ -166,12 +179,7 @@ TEST(PeriodicOcp, HybridWakeJacobianAndHessianMatchFiniteDifferences) {
   PeriodicOcp ocp(c.make<KiteDynamics>("dynamics", ComponentKind::dynamics),
                   c.make<ElementWakeModel>("wake", ComponentKind::wake),
                   c.make<ConvectionLaw>("convection", ComponentKind::convection), s);
-  EXPECT_GT(ocp.wake_blocks(), 0u);
-  double je = 0, he = 0;
-  check_derivatives(ocp, je, he);
-  std::printf("hybrid wake: Jacobian %.2e, Hessian %.2e against central differences\n", je, he);
-  EXPECT_LT(je, 2e-7);  // we measured 7.7e-8 and 9.2e-5
-  EXPECT_LT(he, 2.5e-4);
+  expect_wake_derivatives(ocp, "hybrid wake");  // we measured 7.7e-8 and 9.2e-5
 }
 
 // Several loops per period (optimize.loops_per_period): the window round a
@@ -191,12 +199,7 @@ TEST(PeriodicOcp, SeveralLoopsHybridWakeJacobianAndHessianMatchFiniteDifferences
     PeriodicOcp ocp(c.make<KiteDynamics>("dynamics", ComponentKind::dynamics),
                     c.make<ElementWakeModel>("wake", ComponentKind::wake),
                     c.make<ConvectionLaw>("convection", ComponentKind::convection), s);
-    EXPECT_GT(ocp.wake_blocks(), 0u);
-    double je = 0, he = 0;
-    check_derivatives(ocp, je, he);
-    std::printf("K = %d loops, hybrid wake: Jacobian %.2e, Hessian %.2e against central differences\n", K, je, he);
-    EXPECT_LT(je, 2e-7) << K;  // the one-loop test's bounds
-    EXPECT_LT(he, 2.5e-4) << K;
+    expect_wake_derivatives(ocp, fmt::format("K = {} loops, hybrid wake", K));  // the one-loop test's bounds
   }
 }
 
