@@ -186,7 +186,8 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
       for (const char* c : {"x", "y", "z", "CL", "psi"}) oc.push_back(fmt::format("{}{}", c, i + 1));
     if (anchor >= 0) oc.insert(oc.end(), {"xa", "ya", "za"});
     std::vector<std::vector<double>> orows;
-    const int halves = ocp.settings().role_reversal ? 2 : 1;
+    // Role reversal swaps two wings; a one-wing model has its half period only.
+    const int halves = ocp.settings().role_reversal && nw == 2 ? 2 : 1;
     for (int h = 0; h < halves; ++h)
       for (std::size_t n = 0; n < t.time.size(); ++n) {
         if (h == 1 && n + 1 == t.time.size()) continue;  // the loop's end is its start
