@@ -68,7 +68,8 @@ def plot(fig, png):
             c = colour(s).get("color") or colours.setdefault(s["style"], "C%d" % len(colours))
             ax.plot(s["x"], s["y"], s["z"], label=s["label"], color=c, **styles.get(s["style"], {}))
         xyz = [sum((s[k] for s in fig["series"]), []) for k in ("x", "y", "z")]
-        ax.set_box_aspect([max(v) - min(v) or 1.0 for v in xyz])
+        # A little smaller than the figure: at full size Matplotlib clips the x label.
+        ax.set_box_aspect([max(v) - min(v) or 1.0 for v in xyz], zoom=0.9)
         if fig["series"]: ax.legend(fontsize=8)
         ax.set_title(fig["title"], fontsize=10); ax.set_xlabel(fig["xlabel"]); ax.set_ylabel(fig["ylabel"])
         ax.set_zlabel(fig["zlabel"])
