@@ -24,5 +24,5 @@ if largest > bound * (1 + 1e-6):
 # between them, which trajectory.csv does not list: 0.198 of 0.2 m/s here).
 if largest < bound * 0.97:
     sys.exit("the bound is not reached: it did not constrain the optimum")
-if abs(s["max_induced_speed_mps"] - largest) > 1e-9 and s["max_induced_speed_mps"] < largest:
+if s["max_induced_speed_mps"] < largest:  # a speed is at least each of its components
     sys.exit("summary.json's max_induced_speed_mps is below the largest component")

@@ -145,10 +145,10 @@ double PeriodicOcp::initial_period() const {
   // (One loop keeps its old behaviour: a guess outside the bounds starts the
   // solver at the nearest bound.)
   if (s_.loops_per_period > 1 && (T0 < s_.period_min || T0 > s_.period_max))
-    throw InputError(fmt::format("optimize.period_max: the guess's {} loop{} of {:.4g} s give T = {:.4g} s, outside "
-                                 "the period bounds [{}, {}] s; widen them or give period_initial",
-                                 s_.loops_per_period, s_.loops_per_period == 1 ? "" : "s", loop_period_guess_, T0,
-                                 s_.period_min, s_.period_max));
+    throw InputError(fmt::format("optimize.{}: the guess's {} loops of {:.4g} s give T = {:.4g} s, outside the "
+                                 "period bounds [{}, {}] s; widen them or give period_initial",
+                                 T0 < s_.period_min ? "period_min" : "period_max", s_.loops_per_period,
+                                 loop_period_guess_, T0, s_.period_min, s_.period_max));
   return T0;
 }
 

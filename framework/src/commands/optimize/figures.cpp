@@ -6,15 +6,23 @@
 
 namespace kitewake {
 
+int period_halves(const DaeLayout& L, const OcpSettings& s) { return s.role_reversal && L.wings.size() == 2 ? 2 : 1; }
+
+int source_wing(int halves, int wing, int half) { return halves == 2 ? (wing + half) % 2 : wing; }
+
 namespace {
 
-// The halves of the period the trajectory's nodes cover: two with role
-// reversal for two wings (the second half of wing i is the first half of
-// the other wing, Eq. 60), else one.
-int halves_of(const DaeLayout& L, const OcpSettings& s) { return s.role_reversal && L.wings.size() == 2 ? 2 : 1; }
-
-// The wing whose first-half nodes wing `wing` flies in half `half`.
-int source_wing(int halves, int wing, int half) { return halves == 2 ? (wing + half) % 2 : wing; }
+// Wing i's path over the whole period in 3-D, closed on its start.
+PlotSeries wing_path(const DaeLayout& L, const OcpSettings& s, const OcpTrajectory& t, int i) {
+  const int halves = period_halves(L, s);
+  PlotSeries c(L.wings[i].name);
+  for (int h = 0; h < halves; ++h) {
+    const int p = L.wings[source_wing(halves, i, h)].position_index;
+    for (const auto& x : t.x) c.x.push_back(x[p]), c.y.push_back(x[p + 1]), c.z.push_back(x[p + 2]);
+  }
+  c.x.push_back(c.x.front()), c.y.push_back(c.y.front()), c.z.push_back(c.z.front());
+  return c;
+}
 
 }  // namespace
 
@@ -22,14 +30,9 @@ PlotFigure orbit_figure(const DaeLayout& L, const OcpSettings& s, const OcpTraje
   PlotFigure f;
   f.title = title;
   f.xlabel = "y [m]", f.ylabel = "z [m]";
-  const int halves = halves_of(L, s);
-  for (std::size_t i = 0; i < L.wings.size(); ++i) {
-    PlotSeries c(L.wings[i].name);
-    for (int h = 0; h < halves; ++h) {
-      const int p = L.wings[source_wing(halves, static_cast<int>(i), h)].position_index;
-      for (const auto& x : t.x) c.x.push_back(x[p + 1]), c.y.push_back(x[p + 2]);
-    }
-    c.x.push_back(c.x.front()), c.y.push_back(c.y.front());
+  for (int i = 0; i < static_cast<int>(L.wings.size()); ++i) {
+    PlotSeries c = wing_path(L, s, t, i);  // seen from downwind: (y, z)
+    c.x = std::move(c.y), c.y = std::move(c.z), c.z.clear();
     f.series.push_back(std::move(c));
   }
   return f;
@@ -37,21 +40,16 @@ PlotFigure orbit_figure(const DaeLayout& L, const OcpSettings& s, const OcpTraje
 
 PlotFigure orbit_and_wake_figure(const DaeLayout& L, const OcpSettings& s, const OcpTrajectory& t) {
   PlotFigure f;
-  const int halves = halves_of(L, s), nw = static_cast<int>(L.wings.size());
+  const int halves = period_halves(L, s), nw = static_cast<int>(L.wings.size());
   const double period = halves * t.period;
   f.title = s.loops_per_period == 1
                 ? fmt::format("Optimal orbit over the period {:.3f} s", period)
                 : fmt::format("Optimal orbit, {} loops over the period {:.3f} s", s.loops_per_period, period);
   f.xlabel = "x (downwind) [m]", f.ylabel = "y [m]", f.zlabel = "z [m]";
   for (int i = 0; i < nw; ++i) {
-    // Dashed after the first: with role reversal the wings fly one path.
-    PlotSeries c(L.wings[i].name, {}, {}, i == 0 ? "line" : "dashed");
+    PlotSeries c = wing_path(L, s, t, i);
+    c.style = i == 0 ? "line" : "dashed";  // with role reversal the wings fly one path
     c.colour = i;
-    for (int h = 0; h < halves; ++h) {
-      const int p = L.wings[source_wing(halves, i, h)].position_index;
-      for (const auto& x : t.x) c.x.push_back(x[p]), c.y.push_back(x[p + 1]), c.z.push_back(x[p + 2]);
-    }
-    c.x.push_back(c.x.front()), c.y.push_back(c.y.front()), c.z.push_back(c.z.front());
     f.series.push_back(std::move(c));
   }
   if (t.elements.empty()) return f;
@@ -60,7 +58,10 @@ PlotFigure orbit_and_wake_figure(const DaeLayout& L, const OcpSettings& s, const
   // periods, copy m one period more (paper B Eq. 53); with role reversal T
   // is the half period and copy m was shed by wing (i + m) mod 2.
   std::vector<PlotSeries> shed(nw);
-  for (int i = 0; i < nw; ++i) shed[i] = PlotSeries(fmt::format("elements shed by {}", L.wings[i].name), {}, {}, "points"), shed[i].colour = i;
+  for (int i = 0; i < nw; ++i) {
+    shed[i] = PlotSeries(fmt::format("elements shed by {}", L.wings[i].name), {}, {}, "points");
+    shed[i].colour = i;
+  }
   for (int i = 0; i < nw; ++i)
     for (std::size_t k = 0; k < t.shed_time.size(); ++k)
       for (int m = 0; m <= s.duplicates; ++m) {
@@ -75,7 +76,7 @@ PlotFigure orbit_and_wake_figure(const DaeLayout& L, const OcpSettings& s, const
 
 PlotFigure induced_velocity_figure(const DaeLayout& L, const OcpSettings& s, const OcpTrajectory& t) {
   PlotFigure f;
-  const int halves = halves_of(L, s), nw = static_cast<int>(L.wings.size());
+  const int halves = period_halves(L, s), nw = static_cast<int>(L.wings.size());
   f.title = s.loops_per_period == 1 ? "Induced velocity at the wings (x), over the period"
                                     : fmt::format("Induced velocity at the wings (x), over the period of {} loops",
                                                   s.loops_per_period);

@@ -11,6 +11,13 @@
 
 namespace kitewake {
 
+// The halves of the period the trajectory's nodes cover: two with role
+// reversal for two wings (the second half of wing i is the first half of
+// the other wing, Eq. 60), else one. orbit.csv and the figures share them.
+int period_halves(const DaeLayout& L, const OcpSettings& s);
+// The wing whose first-half nodes wing `wing` flies in half `half`.
+int source_wing(int halves, int wing, int half);
+
 // The orbit's (y, z) over the whole period, a curve per wing; `title` heads it.
 PlotFigure orbit_figure(const DaeLayout& L, const OcpSettings& s, const OcpTrajectory& t, const std::string& title);
 

@@ -143,8 +143,8 @@ std::string write_summary_json(const fs::path& out, const PeriodicOcp& ocp, cons
   if (ocp.settings().loops_per_period > 1) summary["loop_averages"] = ocp.loop_averages(x, objective);
   // The largest induced speed at a wing: above the wings' average airspeed
   // an orbit rides a vortex core, the runaway of a wake whose strength grows
-  // with the airspeed it induces (met starting full induction from an NI
-  // optimum), not a physical optimum; said on standard error too.
+  // with the airspeed it induces, not a physical optimum; said on standard
+  // error too.
   if (ocp.settings().induction && !t.w.empty()) {
     double w_max = 0;
     for (const auto& w : t.w)
@@ -186,14 +186,13 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
       for (const char* c : {"x", "y", "z", "CL", "psi"}) oc.push_back(fmt::format("{}{}", c, i + 1));
     if (anchor >= 0) oc.insert(oc.end(), {"xa", "ya", "za"});
     std::vector<std::vector<double>> orows;
-    // Role reversal swaps two wings; a one-wing model has its half period only.
-    const int halves = ocp.settings().role_reversal && nw == 2 ? 2 : 1;
+    const int halves = period_halves(L, ocp.settings());  // a one-wing model: its half period only
     for (int h = 0; h < halves; ++h)
       for (std::size_t n = 0; n < t.time.size(); ++n) {
         if (h == 1 && n + 1 == t.time.size()) continue;  // the loop's end is its start
         std::vector<double> r{t.time[n] + h * t.period};
         for (int i = 0; i < nw; ++i) {
-          const int src = halves == 2 ? (i + h) % 2 : i;
+          const int src = source_wing(halves, i, h);
           for (int c = 0; c < 3; ++c) r.push_back(t.x[n][pos[src] + c]);
           r.push_back(t.x[n][cl[src]]), r.push_back(t.x[n][psi[src]]);
         }
