@@ -182,6 +182,22 @@ TEST(PeriodicOcp, HybridWakeJacobianAndHessianMatchFiniteDifferences) {
   expect_wake_derivatives(ocp, "hybrid wake");  // we measured 7.7e-8 and 9.2e-5
 }
 
+// The continuous window (optimize.window: continuous): weights between 0 and
+// 1 on the blocks of the elements at its edge, on an OCP whose window has
+// an edge (a loop of 4 window intervals, 2 N_f + 1 = 3 of them, e = 1) and
+// the dual kite's role reversal.
+TEST(PeriodicOcp, ContinuousWindowHybridWakeJacobianAndHessianMatchFiniteDifferences) {
+  Components c;
+  OcpSettings s;
+  s.intervals = 2, s.degree = 2, s.phase_fix = "dq0.y", s.induction = true;
+  s.wake_elements = 6, s.duplicates = 2, s.window_intervals = 2, s.window_neighbours = 1;
+  s.continuous_window = true, s.window_edge = 1.0;
+  PeriodicOcp ocp(c.make<KiteDynamics>("dynamics", ComponentKind::dynamics),
+                  c.make<ElementWakeModel>("wake", ComponentKind::wake),
+                  c.make<ConvectionLaw>("convection", ComponentKind::convection), s);
+  expect_wake_derivatives(ocp, "continuous window, hybrid wake");  // the discrete window's bounds
+}
+
 // Several loops per period (optimize.loops_per_period): the window round a
 // loop of the K, ages across the loops. Two loops with plain periodicity, and
 // three with role reversal (T is a loop and a half).
@@ -307,9 +323,14 @@ TEST(PeriodicOcp, InvalidWakeDiscretizationIsAnInputError) {
   auto wake = c.make<ElementWakeModel>("wake", ComponentKind::wake);
   auto conv = c.make<ConvectionLaw>("convection", ComponentKind::convection);
   OcpSettings s;
-  s.induction = true, s.wake_elements = 20;  // not a multiple of N = 8
+  s.induction = true, s.wake_elements = 0;
   EXPECT_THROW(PeriodicOcp(model, wake, conv, s), InputError);
-  s.wake_elements = 24, s.window_neighbours = 8;  // 17 > 16 loop intervals
+  s.wake_elements = 24, s.continuous_window = true, s.window_neighbours = 7;  // 15 + e = 1 fits the 16 of a loop
+  EXPECT_NO_THROW(PeriodicOcp(model, wake, conv, s));
+  s.window_edge = 1.5;  // 15 + 1.5 does not
+  EXPECT_THROW(PeriodicOcp(model, wake, conv, s), InputError);
+  s.continuous_window = false, s.window_edge = 1.0;
+  s.window_neighbours = 8;  // 17 > 16 loop intervals
   EXPECT_THROW(PeriodicOcp(model, wake, conv, s), InputError);
   s.window_neighbours = 4, s.window_intervals = 3;  // does not divide N
   EXPECT_THROW(PeriodicOcp(model, wake, conv, s), InputError);

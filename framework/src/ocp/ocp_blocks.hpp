@@ -277,10 +277,12 @@ struct ElementCopy {
 
 class InducedVelocityBlock final : public NlpBlockT<InducedVelocityBlock> {
  public:
+  // `window_weight`: how much of the element the window of influence lets
+  // the observer see (window_of_influence.hpp; 1 in the discrete window).
   InducedVelocityBlock(std::shared_ptr<const ElementWakeModel> wake, std::vector<ElementCopy> copies, double width,
-                       std::shared_ptr<const OcpWeights> w, int carried_settings = 0)
+                       std::shared_ptr<const OcpWeights> w, int carried_settings = 0, double window_weight = 1.0)
       : wake_(std::move(wake)), copies_(std::move(copies)), width_(width), w_(std::move(w)),
-        carried_(carried_settings) {}
+        carried_(carried_settings), window_weight_(window_weight) {}
   int num_inputs() const override { return 3 + kElementSize + carried_; }
   int num_outputs() const override { return 3; }
   template <class S>
@@ -294,7 +296,8 @@ class InducedVelocityBlock final : public NlpBlockT<InducedVelocityBlock> {
       const ElementTag tag{c.age, c.own, AgeUnit::periods};
       u += carried_ > 0 ? wake_->element_velocity(q, el, tag, carried) : wake_->element_velocity(q, el, tag);
     }
-    for (int k = 0; k < 3; ++k) out[k] = u[k] * (-w_->induction);
+    const double factor = -w_->induction * window_weight_;
+    for (int k = 0; k < 3; ++k) out[k] = u[k] * factor;
   }
 
  private:
@@ -303,6 +306,7 @@ class InducedVelocityBlock final : public NlpBlockT<InducedVelocityBlock> {
   double width_;
   std::shared_ptr<const OcpWeights> w_;
   int carried_;
+  double window_weight_;
 };
 
 }  // namespace kitewake::ocp_blocks

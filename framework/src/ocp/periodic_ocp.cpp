@@ -49,9 +49,11 @@ std::vector<OcpSettingsProblem> settings_problems(const OcpSettings& s) {
     out.push_back({"period_initial", fmt::format("{} s is outside the bounds [{}, {}] s", s.period_initial,
                                                  s.period_min, s.period_max)});
   if (!s.induction || N < 1) return out;
-  if (s.wake_elements < 1 || s.wake_elements % N != 0)
-    out.push_back({"wake_elements", fmt::format("M = {} must be a positive multiple of intervals (N = {})",
-                                                s.wake_elements, N)});
+  if (s.wake_elements < 1) out.push_back({"wake_elements", "must be at least 1"});
+  if (K > 1 && s.wake_elements >= 1 && (halves * s.wake_elements) % K != 0)
+    out.push_back({"wake_elements", fmt::format("M = {} does not give each of the K = {} loops a whole number of "
+                                                "elements ({} M must be a multiple of K)",
+                                                s.wake_elements, K, halves)});
   if (s.window_intervals < 1 || N % s.window_intervals != 0)
     out.push_back({"window_intervals", fmt::format("N_w = {} must divide intervals (N = {})", s.window_intervals, N)});
   if (K > 1 && s.window_intervals >= 1 && (halves * s.window_intervals) % K != 0)
@@ -63,6 +65,15 @@ std::vector<OcpSettingsProblem> settings_problems(const OcpSettings& s) {
     out.push_back({"window_neighbours", fmt::format("N_f = {}: the window 2 N_f + 1 = {} is wider than the {} "
                                                     "window intervals of one loop",
                                                     s.window_neighbours, 2 * s.window_neighbours + 1, loop)});
+  if (s.continuous_window && 2 * s.window_neighbours + 1 < loop) {
+    // The blend must fit between the window's centre and the far side of the
+    // loop, where the distance round it turns back (a kink in the weight).
+    const int width = 2 * s.window_neighbours + 1;
+    if (!(s.window_edge > 0) || s.window_edge > width || width + s.window_edge > loop)
+      out.push_back({"window_edge", fmt::format("e = {}: the continuous window's edge must lie in (0, 2 N_f + 1 = {}] "
+                                                "and 2 N_f + 1 + e within the {} window intervals of one loop",
+                                                s.window_edge, width, loop)});
+  }
   if (s.duplicates < 0) out.push_back({"duplicates", "must be at least 0"});
   return out;
 }

@@ -1,8 +1,10 @@
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "kitewake/ocp/periodic_ocp.hpp"
+#include "kitewake/ocp/window_of_influence.hpp"
 #include "ocp_blocks.hpp"
 
 // The element wake of paper B Sect. 5.2-5.3 in the OCP: M elements per wing
@@ -28,51 +30,51 @@ void PeriodicOcp::build_wake() {
 // start and its nodes, z and w through its nodes).
 void PeriodicOcp::add_shedding_points() {
   const DaeLayout& L = model_->layout();
-  const int N = s_.intervals, d = s_.degree, per_interval = s_.wake_elements / N;
+  const int N = s_.intervals, d = s_.degree, M = s_.wake_elements;
   auto& V = nlp_.variables();
   std::vector<double> nodes{0.0};
   nodes.insert(nodes.end(), rc_.points.begin(), rc_.points.end());
-  const int S = N * per_interval;
-  v_.shed_state.assign(S, {}), v_.shed_algebraic.assign(S, {}), v_.shed_induced.assign(S, {});
-  shed_time_.assign(S, 0.0);
+  v_.shed_state.assign(M, {}), v_.shed_algebraic.assign(M, {}), v_.shed_induced.assign(M, {});
+  shed_time_.assign(M, 0.0), shed_interval_.assign(M, 0);
   const auto w_info = induced_velocity_info();
-  for (int k = 0; k < N; ++k)
-    for (int e = 0; e < per_interval; ++e) {
-      const int s = k * per_interval + e;
-      const double tau = (e + 0.5) / per_interval;  // within the interval (midpoint rule, Eq. 51)
-      shed_time_[s] = (k + tau) / N;
-      const std::string p = fmt::format("shed[{}] ", s);
-      add_variables(v_.shed_state[s], L.states, p);
-      add_variables(v_.shed_algebraic[s], L.algebraics, p);
-      add_variables(v_.shed_induced[s], w_info, p);
-      if (s_.bounds_at_interval_ends)
-        for (const auto* vars : {&v_.shed_state[s], &v_.shed_algebraic[s]})
-          for (int v : *vars) V[v].lower = -1e20, V[v].upper = 1e20;
-      const auto lx = lagrange_basis(nodes, tau);
-      const auto lz = lagrange_basis(rc_.points, tau);
-      for (int c = 0; c < nx_; ++c) {
-        std::vector<double> coef{1.0};
-        std::vector<int> in{v_.shed_state[s][c]};
-        for (int r = 0; r <= d; ++r) coef.push_back(-lx[r]), in.push_back(v_.state[k][r][c]);
-        const int row = nlp_.add_constraint({p + "interpolation " + L.states[c].name, 0, 0, L.states[c].scale});
-        nlp_.add_block(std::make_shared<LinearBlock>(coef), in, {row});
-        lift_interpolation_.push_back({v_.shed_state[s][c], row});
-      }
-      auto node_rows = [&](const std::vector<int>& target, const std::vector<std::vector<int>>& at_nodes,
-                           const std::string& what) {
-        for (std::size_t c = 0; c < target.size(); ++c) {
-          std::vector<double> coef{1.0};
-          std::vector<int> in{target[c]};
-          for (int r = 0; r < d; ++r) coef.push_back(-lz[r]), in.push_back(at_nodes[r][c]);
-          const int row =
-              nlp_.add_constraint({p + "interpolation " + what + std::to_string(c), 0, 0, V[target[c]].scale});
-          nlp_.add_block(std::make_shared<LinearBlock>(coef), in, {row});
-          lift_interpolation_.push_back({target[c], row});
-        }
-      };
-      node_rows(v_.shed_algebraic[s], v_.algebraic[k], "z");
-      node_rows(v_.shed_induced[s], v_.induced[k], "w");
+  for (int s = 0; s < M; ++s) {
+    // Shedding point s at the midpoint (s + 1/2) / M of its share of the
+    // period (midpoint rule, Eq. 51), in interval k at tau within it.
+    const int k = (2 * s + 1) * N / (2 * M);
+    const double tau = static_cast<double>((2 * s + 1) * N - 2 * M * k) / (2 * M);
+    shed_time_[s] = (k + tau) / N, shed_interval_[s] = k;
+    const std::string p = fmt::format("shed[{}] ", s);
+    add_variables(v_.shed_state[s], L.states, p);
+    add_variables(v_.shed_algebraic[s], L.algebraics, p);
+    add_variables(v_.shed_induced[s], w_info, p);
+    if (s_.bounds_at_interval_ends)
+      for (const auto* vars : {&v_.shed_state[s], &v_.shed_algebraic[s]})
+        for (int v : *vars) V[v].lower = -1e20, V[v].upper = 1e20;
+    const auto lx = lagrange_basis(nodes, tau);
+    const auto lz = lagrange_basis(rc_.points, tau);
+    for (int c = 0; c < nx_; ++c) {
+      std::vector<double> coef{1.0};
+      std::vector<int> in{v_.shed_state[s][c]};
+      for (int r = 0; r <= d; ++r) coef.push_back(-lx[r]), in.push_back(v_.state[k][r][c]);
+      const int row = nlp_.add_constraint({p + "interpolation " + L.states[c].name, 0, 0, L.states[c].scale});
+      nlp_.add_block(std::make_shared<LinearBlock>(coef), in, {row});
+      lift_interpolation_.push_back({v_.shed_state[s][c], row});
     }
+    auto node_rows = [&](const std::vector<int>& target, const std::vector<std::vector<int>>& at_nodes,
+                         const std::string& what) {
+      for (std::size_t c = 0; c < target.size(); ++c) {
+        std::vector<double> coef{1.0};
+        std::vector<int> in{target[c]};
+        for (int r = 0; r < d; ++r) coef.push_back(-lz[r]), in.push_back(at_nodes[r][c]);
+        const int row =
+            nlp_.add_constraint({p + "interpolation " + what + std::to_string(c), 0, 0, V[target[c]].scale});
+        nlp_.add_block(std::make_shared<LinearBlock>(coef), in, {row});
+        lift_interpolation_.push_back({target[c], row});
+      }
+    };
+    node_rows(v_.shed_algebraic[s], v_.algebraic[k], "z");
+    node_rows(v_.shed_induced[s], v_.induced[k], "w");
+  }
 }
 
 // The wake's own settings as parameters, when asked (optimize.sensitivities:
@@ -94,7 +96,7 @@ void PeriodicOcp::add_wake_settings() {
 // (the jump of Eq. 45-46): element - g(node arguments, T) = 0.
 void PeriodicOcp::add_elements() {
   const DaeLayout& L = model_->layout();
-  const int per_interval = s_.wake_elements / s_.intervals, S = static_cast<int>(shed_time_.size());
+  const int S = static_cast<int>(shed_time_.size());
   const NodeSizes ns{nx_, nu_, nz_, nth_, nw_, nwings_};
   v_.element.assign(nwings_, std::vector<std::vector<int>>(S));
   for (int i = 0; i < nwings_; ++i) {
@@ -106,7 +108,7 @@ void PeriodicOcp::add_elements() {
     for (int s = 0; s < S; ++s) {
       const std::string p = fmt::format("element[{},{}] ", w.name, s);
       std::vector<int> in = v_.shed_state[s];
-      const auto& u = v_.control[s / per_interval];
+      const auto& u = v_.control[shed_interval_[s]];
       in.insert(in.end(), u.begin(), u.end());
       in.insert(in.end(), v_.shed_algebraic[s].begin(), v_.shed_algebraic[s].end());
       in.insert(in.end(), v_.theta.begin(), v_.theta.end());
@@ -128,20 +130,6 @@ void PeriodicOcp::add_elements() {
 }
 
 namespace {
-// The window of influence (Eq. 56-57) on the loop's window intervals: is an
-// element shed in window interval `shed_at` within `neighbours` of the
-// observer's `observer_at` (both counted along the period, and compared by
-// their position round a loop of `loop` intervals)? With K loops per period
-// the loops pass the same places, so a wing sees the elements every loop
-// shed near where it flies: those of the loop before it, the multi-loop
-// orbit's point, as well as its own loop's (K = 1: Eq. 56-57 as they are).
-bool in_window(int shed_at, int observer_at, int loop, int neighbours) {
-  int dist = std::abs(shed_at - observer_at) % loop;
-  dist = std::min(dist, loop - dist);
-  return dist <= neighbours;
-}
-
-
 // The copies of one tracked element that an observing wing sees (Eq. 48):
 // m = m0 .. m0 + N_d, at age node time - shedding time + m (in T), each of
 // the form the wake model gives it for its age and origin; with role
@@ -163,17 +151,63 @@ std::vector<ElementCopy> copies_seen(const ElementWakeModel& wake, const OcpSett
 }
 }  // namespace
 
+struct PeriodicOcp::SeenElement {
+  int wing, shed;  // the tracked element v_.element[wing][shed]
+  std::vector<ElementCopy> copies;
+  double weight;   // the window's
+};
+
+// The window of influence on the loop's window intervals (Eq. 56-57, or
+// centred on the node's own time): window interval n of the period is
+// position n mod (halves N_w / K) round the loop. With K loops per period
+// the loops pass the same places, so a wing sees the elements every loop
+// shed near where it flies: those of the loop before it, the multi-loop
+// orbit's point, as well as its own loop's (K = 1: Eq. 56-57 as they are).
+WindowOfInfluence PeriodicOcp::window() const {
+  WindowOfInfluence w;
+  w.continuous = s_.continuous_window;
+  w.loop = (s_.role_reversal ? 2 : 1) * s_.window_intervals / s_.loops_per_period;
+  w.neighbours = s_.window_neighbours;
+  w.edge = s_.window_edge;
+  return w;
+}
+
+// What wing `observer` sees at time (k + tau) T / N in interval k: each
+// element in its window with the copies it sees and the window's weight.
+// With role reversal the loop is two half periods, the second flown by the
+// other wing, so wing l's place in it is half a loop on (l N_w), and so is
+// that of the elements wing i shed.
+std::vector<PeriodicOcp::SeenElement> PeriodicOcp::elements_seen(int k, double tau, int observer) const {
+  const int N = s_.intervals, Nw = s_.window_intervals, S = static_cast<int>(shed_time_.size());
+  const WindowOfInfluence win = window();
+  const double tn = (k + tau) / N;  // node time in units of T
+  const int half_loop = s_.role_reversal ? Nw : 0;
+  std::vector<SeenElement> seen;
+  for (int i = 0; i < nwings_; ++i)
+    for (int s = 0; s < S; ++s) {
+      const double sigma = shed_time_[s];
+      const double weight =
+          win.continuous
+              ? win.continuous_weight(sigma * Nw + i * half_loop, tn * Nw + observer * half_loop)
+              : win.discrete_weight(static_cast<int>(std::floor(sigma * Nw)) + i * half_loop,
+                                    k * Nw / N + observer * half_loop);
+      if (weight == 0.0) continue;
+      auto copies = copies_seen(*wake_, s_, i, sigma, tn, observer);
+      if (copies.empty()) continue;
+      seen.push_back({i, s, std::move(copies), weight});
+    }
+  return seen;
+}
+
 // The induced velocity at each wing and node: w - sum(window, copies) = 0.
 void PeriodicOcp::add_induced_velocity_rows() {
   const DaeLayout& L = model_->layout();
-  const int N = s_.intervals, d = s_.degree, Nw = s_.window_intervals, S = static_cast<int>(shed_time_.size());
-  const int loop = (s_.role_reversal ? 2 : 1) * Nw / s_.loops_per_period;  // window intervals per loop
+  const int N = s_.intervals, d = s_.degree;
   auto& V = nlp_.variables();
   const auto ident = std::make_shared<LinearBlock>(std::vector<double>{1.0});
+  const int carried = static_cast<int>(v_.wake_settings.size());
   for (int k = 0; k < N; ++k)
-    for (int j = 1; j <= d; ++j) {
-      const double tn = (k + rc_.points[j - 1]) / N;  // node time in units of T
-      const int kw = k * Nw / N;
+    for (int j = 1; j <= d; ++j)
       for (int l = 0; l < nwings_; ++l) {
         std::vector<int> rows;
         for (int c = 0; c < 3; ++c) {
@@ -183,27 +217,65 @@ void PeriodicOcp::add_induced_velocity_rows() {
           nlp_.add_block(ident, {var}, {rows.back()});
           lift_induced_.push_back({var, rows.back()});
         }
-        const int observer_at = s_.role_reversal ? kw + l * Nw : kw;
         const int pos = L.wings[l].position_index;
         const std::vector<int> q{v_.state[k][j][pos], v_.state[k][j][pos + 1], v_.state[k][j][pos + 2]};
-        for (int i = 0; i < nwings_; ++i)
-          for (int s = 0; s < S; ++s) {
-            const double sigma = shed_time_[s];
-            const int shed_at = static_cast<int>(std::floor(sigma * Nw)) + (s_.role_reversal ? i * Nw : 0);
-            if (!in_window(shed_at, observer_at, loop, s_.window_neighbours)) continue;
-            const auto copies = copies_seen(*wake_, s_, i, sigma, tn, l);
-            if (copies.empty()) continue;
-            std::vector<int> in = q;
-            in.insert(in.end(), v_.element[i][s].begin(), v_.element[i][s].end());
-            in.insert(in.end(), v_.wake_settings.begin(), v_.wake_settings.end());
-            nlp_.add_block(std::make_shared<InducedVelocityBlock>(wake_, copies, element_width_[i], weights_,
-                                                                  static_cast<int>(v_.wake_settings.size())),
-                           in, rows);
-            ++wake_blocks_;
-            wake_copies_ += copies.size();
-          }
+        for (auto& e : elements_seen(k, rc_.points[j - 1], l)) {
+          std::vector<int> in = q;
+          in.insert(in.end(), v_.element[e.wing][e.shed].begin(), v_.element[e.wing][e.shed].end());
+          in.insert(in.end(), v_.wake_settings.begin(), v_.wake_settings.end());
+          wake_copies_ += e.copies.size();
+          nlp_.add_block(std::make_shared<InducedVelocityBlock>(wake_, std::move(e.copies), element_width_[e.wing],
+                                                                weights_, carried, e.weight),
+                         in, rows);
+          ++wake_blocks_;
+        }
       }
+}
+
+// The same sum between the nodes: the wing where the interval's collocation
+// polynomial puts it, each element where its age puts it, the window at the
+// sample's own time (so the profile shows what the window does between the
+// nodes, where the NLP does not look).
+InducedVelocityProfile PeriodicOcp::induced_velocity_profile(std::span<const double> x, int samples_per_interval) const {
+  InducedVelocityProfile out;
+  if (!s_.induction || !wake_) return out;
+  const DaeLayout& L = model_->layout();
+  const int N = s_.intervals, d = s_.degree;
+  const double T = x[v_.period];
+  std::vector<double> nodes{0.0};
+  nodes.insert(nodes.end(), rc_.points.begin(), rc_.points.end());
+  std::vector<double> carried;
+  for (int v : v_.wake_settings) carried.push_back(x[v]);
+  for (int k = 0; k < N; ++k) {
+    // tau = r / samples (r = 0 .. samples - 1) and the collocation nodes.
+    std::vector<std::pair<double, bool>> taus;
+    for (int r = 0; r < samples_per_interval; ++r) taus.push_back({static_cast<double>(r) / samples_per_interval, false});
+    for (double p : rc_.points) taus.push_back({p, true});
+    std::sort(taus.begin(), taus.end());
+    for (const auto& [tau, at_node] : taus) {
+      const auto basis = lagrange_basis(nodes, tau);
+      std::vector<double> w(3 * nwings_, 0.0);
+      for (int l = 0; l < nwings_; ++l) {
+        std::vector<double> in(3, 0.0);
+        for (int r = 0; r <= d; ++r)
+          for (int c = 0; c < 3; ++c) in[c] += basis[r] * x[v_.state[k][r][L.wings[l].position_index + c]];
+        in.resize(3 + kElementSize + carried.size());
+        std::copy(carried.begin(), carried.end(), in.begin() + 3 + kElementSize);
+        for (auto& e : elements_seen(k, tau, l)) {
+          for (int c = 0; c < kElementSize; ++c) in[3 + c] = x[v_.element[e.wing][e.shed][c]];
+          const InducedVelocityBlock block(wake_, std::move(e.copies), element_width_[e.wing], weights_,
+                                           static_cast<int>(carried.size()), e.weight);
+          double u[3];
+          block.eval<double>(std::span<const double>(in), std::span<double>(u, 3));
+          for (int c = 0; c < 3; ++c) w[3 * l + c] -= u[c];
+        }
+      }
+      out.time.push_back((k + tau) / N * T);
+      out.at_node.push_back(at_node);
+      out.w.push_back(std::move(w));
     }
+  }
+  return out;
 }
 
 }  // namespace kitewake

@@ -39,6 +39,7 @@
 #include "kitewake/interfaces/wake_model.hpp"
 #include "kitewake/ocp/block_nlp.hpp"
 #include "kitewake/ocp/radau.hpp"
+#include "kitewake/ocp/window_of_influence.hpp"
 
 namespace kitewake {
 
@@ -62,6 +63,11 @@ struct OcpSettings {
   int duplicates = 3;         // N_d
   int window_intervals = 8;   // N_w
   int window_neighbours = 4;  // N_f
+  // The window centred on each node's own time with a blended edge `window_edge`
+  // window intervals wide (ocp/window_of_influence.hpp), instead of Eq. 56-57's
+  // window that updates from one window interval to the next.
+  bool continuous_window = false;
+  double window_edge = 1.0;
   // A bound on each component of the induced velocity at the wings, m/s
   // (infinite: none). Element wakes hold only away from the vortex cores;
   // with loops that differ, a wing can place itself in the core of the wake
@@ -135,6 +141,15 @@ struct OcpTrajectory {
   std::vector<double> element_width;
 };
 
+// The induced velocity the element-wake transcription assigns to each wing,
+// at the collocation nodes (at_node) and between them (PeriodicOcp::
+// induced_velocity_profile).
+struct InducedVelocityProfile {
+  std::vector<double> time;                 // s, over the period T
+  std::vector<bool> at_node;                // a collocation node (its lifted w), or between nodes
+  std::vector<std::vector<double>> w;       // [sample][3 per wing], m/s
+};
+
 class KITEWAKE_API PeriodicOcp {
  public:
   // `wake` of either face: an element wake (with `convection`) or a steady
@@ -176,6 +191,10 @@ class KITEWAKE_API PeriodicOcp {
   const std::vector<std::string>& wake_setting_units() const { return wake_setting_units_; }
   std::vector<double> initial() const;
   void set_initial(std::span<const double> x);
+  // An element wake's induced velocity at `samples_per_interval` evenly
+  // spaced times in each interval and at its collocation nodes: the sum the
+  // NLP's rows hold at the nodes, taken at any time (empty without one).
+  InducedVelocityProfile induced_velocity_profile(std::span<const double> x, int samples_per_interval) const;
   // Largest |w| over the wings and nodes (0 without induction).
   double max_induced_velocity(std::span<const double> x) const;
   // Number of element-velocity blocks (for reports).
@@ -226,6 +245,9 @@ class KITEWAKE_API PeriodicOcp {
   void add_wake_settings();
   void add_elements();
   void add_induced_velocity_rows();
+  struct SeenElement;  // an element in a node's window, its copies and weight (periodic_ocp_wake.cpp)
+  WindowOfInfluence window() const;
+  std::vector<SeenElement> elements_seen(int k, double tau, int observer) const;
   // A steady wake (paper T at the loop's operating point).
   void build_steady_wake();
 
@@ -243,6 +265,7 @@ class KITEWAKE_API PeriodicOcp {
   Variables v_;
   std::vector<std::string> wake_setting_units_;
   std::vector<double> shed_time_;      // sigma_s in units of T, per shedding point
+  std::vector<int> shed_interval_;     // the interval each shedding point lies in
   std::vector<double> element_width_;  // per wing
   // What lift_wake makes consistent, in this order: the interpolated node
   // arguments, the elements, the induced velocities; a steady wake's levels

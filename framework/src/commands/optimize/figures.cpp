@@ -74,22 +74,39 @@ PlotFigure orbit_and_wake_figure(const DaeLayout& L, const OcpSettings& s, const
   return f;
 }
 
-PlotFigure induced_velocity_figure(const DaeLayout& L, const OcpSettings& s, const OcpTrajectory& t) {
-  PlotFigure f;
+std::vector<std::vector<double>> induced_velocity_rows(const DaeLayout& L, const OcpSettings& s, double T,
+                                                       const InducedVelocityProfile& p) {
   const int halves = period_halves(L, s), nw = static_cast<int>(L.wings.size());
-  f.title = s.loops_per_period == 1 ? "Induced velocity at the wings (x), over the period"
-                                    : fmt::format("Induced velocity at the wings (x), over the period of {} loops",
-                                                  s.loops_per_period);
+  std::vector<std::vector<double>> rows;
+  for (int h = 0; h < halves; ++h)
+    for (std::size_t n = h == 0 ? 0 : 1; n < p.time.size(); ++n) {  // a half's start is the last one's end
+      std::vector<double> r{p.time[n] + h * T, p.at_node[n] ? 1.0 : 0.0};
+      for (int i = 0; i < nw; ++i) {
+        const int src = source_wing(halves, i, h);
+        r.insert(r.end(), p.w[n].begin() + 3 * src, p.w[n].begin() + 3 * src + 3);
+      }
+      rows.push_back(std::move(r));
+    }
+  return rows;
+}
+
+PlotFigure induced_velocity_figure(const DaeLayout& L, const OcpSettings& s, const std::vector<std::vector<double>>& rows) {
+  PlotFigure f;
+  const int nw = static_cast<int>(L.wings.size());
+  f.title = fmt::format("Induced velocity at the wings (x) over the period{}, {} window",
+                        s.loops_per_period == 1 ? "" : fmt::format(" of {} loops", s.loops_per_period),
+                        s.continuous_window ? "continuous" : "discrete");
   f.xlabel = "t [s]", f.ylabel = "w_x [m/s]";
   for (int i = 0; i < nw; ++i) {
-    PlotSeries c(L.wings[i].name, {}, {}, i == 0 ? "line" : "dashed");
-    for (int h = 0; h < halves; ++h)
-      for (std::size_t n = 0; n < t.time.size(); ++n) {
-        if (h == 1 && n + 1 == t.time.size()) continue;  // the half's end is the next half's start
-        c.x.push_back(t.time[n] + h * t.period);
-        c.y.push_back(t.w[n][3 * source_wing(halves, i, h)]);
-      }
-    f.series.push_back(std::move(c));
+    PlotSeries between(L.wings[i].name, {}, {}, i == 0 ? "line" : "dashed");
+    PlotSeries nodes(fmt::format("{}, collocation nodes", L.wings[i].name), {}, {}, "points");
+    between.colour = nodes.colour = i;
+    for (const auto& r : rows) {
+      between.x.push_back(r[0]), between.y.push_back(r[2 + 3 * i]);
+      if (r[1] != 0) nodes.x.push_back(r[0]), nodes.y.push_back(r[2 + 3 * i]);
+    }
+    f.series.push_back(std::move(between));
+    f.series.push_back(std::move(nodes));
   }
   return f;
 }

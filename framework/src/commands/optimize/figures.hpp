@@ -27,9 +27,16 @@ PlotFigure orbit_figure(const DaeLayout& L, const OcpSettings& s, const OcpTraje
 // wing that shed them.
 PlotFigure orbit_and_wake_figure(const DaeLayout& L, const OcpSettings& s, const OcpTrajectory& t);
 
+// The induced-velocity profile over the whole period (with role reversal
+// the second half is the first with the wings swapped): a row per sample,
+// t [s], 1 at a collocation node (else 0), then (x, y, z) per wing.
+std::vector<std::vector<double>> induced_velocity_rows(const DaeLayout& L, const OcpSettings& s, double T,
+                                                       const InducedVelocityProfile& p);
+
 // The x component of the induced velocity at each wing over the whole
-// period (K loops; with role reversal both halves).
-PlotFigure induced_velocity_figure(const DaeLayout& L, const OcpSettings& s, const OcpTrajectory& t);
+// period (K loops; with role reversal both halves): the profile between the
+// nodes as lines, the nodes (the NLP's lifted values) as points.
+PlotFigure induced_velocity_figure(const DaeLayout& L, const OcpSettings& s, const std::vector<std::vector<double>>& rows);
 
 // A pumping cycle in 3-D (reel-out and reel-in apart), and its tether
 // length, reel speed, force and power at the winch against time.

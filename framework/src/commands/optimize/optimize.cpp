@@ -70,7 +70,7 @@ const BoundSpec<OptimizeSettings>& binding() {
     b.boolean("induction", ocp(&OcpSettings::induction),
               "Include the wake (the `wake:` and `convection:` components); false is the no-induction (NI) case.");
     b.integer("wake_elements", ocp(&OcpSettings::wake_elements),
-              "M: wake elements per wing per period T (a multiple of intervals).")
+              "M: wake elements per wing per period T, shed at evenly spaced times.")
         .at_least(1);
     b.integer("duplicates", ocp(&OcpSettings::duplicates),
               "N_d: copies of each element convected one more period each (Eq. 48).")
@@ -81,6 +81,16 @@ const BoundSpec<OptimizeSettings>& binding() {
     b.integer("window_neighbours", ocp(&OcpSettings::window_neighbours),
               "N_f: neighbouring window intervals on each side in the window (Eq. 54-55).")
         .at_least(0);
+    b.choice("window", ocp(&OcpSettings::continuous_window), "continuous", "discrete",
+             "discrete: each node sees the elements shed within N_f window intervals of its own (Eq. 56-57), a "
+             "window that jumps from one interval to the next; continuous: a window centred on the node's own "
+             "time, 2 N_f + 1 window intervals wide on average, whose elements enter and leave it smoothly over "
+             "window_edge (paper B's remedy for the oscillating induced velocity of few elements, Sect. 6.2).");
+    b.real("window_edge", ocp(&OcpSettings::window_edge), "1",
+           "The continuous window's blended edge, in window intervals: weight 1 up to N_f + 1/2 - e/2 from the "
+           "node, 0 from N_f + 1/2 + e/2, a quintic smooth step between.")
+        .above(0)
+        .only_when("window", {"continuous"});
     b.boolean("induction_in_shedding", ocp(&OcpSettings::induction_in_shedding),
               "Shed elements with the apparent wind including the induced velocity (default: kinematic, as AWEbox).");
     b.choice("bounds_at", ocp(&OcpSettings::bounds_at_interval_ends), "interval_ends", "collocation_nodes",
@@ -148,7 +158,7 @@ const BoundSpec<OptimizeSettings>& binding() {
                     "sensitivities.json and .csv, from the KKT system at the solution (SuiteSparse UMFPACK).");
     // Rules across settings, each placed at its own key.
     for (const char* key : {"intervals", "degree", "loops_per_period", "period_max", "period_initial", "wake_elements",
-                            "window_intervals", "window_neighbours", "duplicates"})
+                            "window_intervals", "window_neighbours", "window_edge", "duplicates"})
       b.rule({key}, [key = std::string(key)](const S& s) -> std::optional<std::string> {
         for (const auto& problem : settings_problems(s.ocp))
           if (problem.key == key) return problem.message;

@@ -19,6 +19,9 @@ namespace kitewake {
 
 namespace {
 
+// Samples of induced_velocity.csv per collocation interval, beside its nodes.
+constexpr int kProfileSamples = 16;
+
 // Where a step's wall time went: the NLP's evaluations (timed by BlockNlp),
 // the solver's linear algebra (as the backend reports it) and the rest
 // (the solver's own work: line search, updates, scaling, callbacks).
@@ -202,6 +205,16 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
       }
     write_csv(out / "orbit.csv", oc, orows);
   }
+  // induced_velocity.csv: what the element wake's rows sum, at the nodes and
+  // between them (paper B Fig. 12's quantity; the window's jumps show there).
+  std::vector<std::vector<double>> w_rows;
+  if (const auto profile = ocp.induced_velocity_profile(x, kProfileSamples); !profile.time.empty()) {
+    w_rows = induced_velocity_rows(L, ocp.settings(), t.period, profile);
+    std::vector<std::string> wc{"t", "node"};
+    for (const auto& w : L.wings)
+      for (const char* c : {"x", "y", "z"}) wc.push_back(fmt::format("w_{}.{}", w.name, c));
+    write_csv(out / "induced_velocity.csv", wc, w_rows);
+  }
   // Plots: the orbit seen from downwind (Fig. 10), in 3-D with the element
   // wake, and the induced velocity at the wings over the period (Fig. 12).
   try {
@@ -214,8 +227,8 @@ void write_orbit_files(const fs::path& out, const PeriodicOcp& ocp, const std::v
     std::vector<PlotJob> figures{{out / "orbit.png", orbit_figure(L, s, t, title)}};
     if (std::all_of(pos.begin(), pos.end(), [](int p) { return p >= 0; }))
       figures.push_back({out / "orbit_3d.png", orbit_and_wake_figure(L, s, t)});
-    if (simulate_format && !t.w.empty() && !t.w.front().empty())
-      figures.push_back({out / "induced_velocity.png", induced_velocity_figure(L, s, t)});
+    if (simulate_format && !w_rows.empty())
+      figures.push_back({out / "induced_velocity.png", induced_velocity_figure(L, s, w_rows)});
     if (L.reel_speed_index >= 0 && nw == 1) {
       figures.push_back({out / "cycle.png", pumping_cycle_figure(L, t)});
       figures.push_back({out / "reeling.png", reeling_figure(L, t)});
