@@ -1,8 +1,10 @@
 // The NLP of paper B's periodic OCP: one evaluation of the constraints, the
 // constraint Jacobian and the Lagrangian Hessian, for the no-induction (NI)
 // case, the reference hybrid wake (Table 3: M 24, N_d 3, 2 N_f + 1 = 9) and
-// case A (M 8, N_d 2, 2 N_f + 1 = 3); and whole Ipopt iterations (10 from the
-// circular guess; linear solves included), the paper's t_CPU per iteration.
+// case A (M 8, N_d 2, 2 N_f + 1 = 3), the last two also with the continuous
+// window of influence (optimize.window: continuous); and whole Ipopt
+// iterations (10 from the circular guess; linear solves included), the
+// paper's t_CPU per iteration.
 // Figures in docs/performance.md.
 
 #include <benchmark/benchmark.h>
@@ -24,7 +26,7 @@ struct Case {
   std::vector<double> y, lambda;
 };
 
-Case make_case(bool induction, int M, int Nd, int Nf) {
+Case make_case(bool induction, int M, int Nd, int Nf, bool continuous = false) {
   static kitewake::testing::YamlComponents c(
       "wake: {type: hybrid, near_wake_time: 1, own_loop_time: 1, other_loop_time: 2}\n"
       "convection: far\ndynamics: {type: dual_kite, fictitious_forces: true}\n"
@@ -33,6 +35,7 @@ Case make_case(bool induction, int M, int Nd, int Nf) {
   os.phase_fix = "dq0.y";
   os.induction = induction;
   os.wake_elements = M, os.duplicates = Nd, os.window_neighbours = Nf;
+  os.continuous_window = continuous;
   auto model = c.make<KiteDynamics>("dynamics", ComponentKind::dynamics);
   std::shared_ptr<const ElementWakeModel> wake;
   std::shared_ptr<const ConvectionLaw> conv;
@@ -53,10 +56,11 @@ Case make_case(bool induction, int M, int Nd, int Nf) {
 }
 
 Case& get(int which) {
-  static Case cases[3] = {make_case(false, 8, 0, 0), make_case(true, 24, 3, 4), make_case(true, 8, 2, 1)};
+  static Case cases[5] = {make_case(false, 8, 0, 0), make_case(true, 24, 3, 4), make_case(true, 8, 2, 1),
+                          make_case(true, 24, 3, 4, true), make_case(true, 8, 2, 1, true)};
   return cases[which];
 }
-const char* kNames[3] = {"NI", "reference", "case_A"};
+const char* kNames[5] = {"NI", "reference", "case_A", "reference_continuous", "case_A_continuous"};
 
 void BM_Constraints(benchmark::State& st) {
   Case& c = get(static_cast<int>(st.range(0)));
@@ -89,9 +93,9 @@ void BM_IpoptIteration(benchmark::State& st) {
   st.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
 }
 
-BENCHMARK(BM_Constraints)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Jacobian)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Hessian)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_IpoptIteration)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_Constraints)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Jacobian)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Hessian)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IpoptIteration)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace

@@ -184,7 +184,8 @@ TEST(PeriodicOcp, HybridWakeJacobianAndHessianMatchFiniteDifferences) {
 
 // The continuous window (optimize.window: continuous): weights between 0 and
 // 1 on the blocks of the elements at its edge, on an OCP whose window has
-// an edge (a loop of 4 window intervals, 2 N_f + 1 = 3 of them, e = 1) and
+// an edge (a loop of 4 window intervals, 2 N_f + 1 = 3 of them, e one
+// element spacing, a third of a window interval) and
 // the dual kite's role reversal.
 TEST(PeriodicOcp, ContinuousWindowHybridWakeJacobianAndHessianMatchFiniteDifferences) {
   Components c;
@@ -325,9 +326,9 @@ TEST(PeriodicOcp, InvalidWakeDiscretizationIsAnInputError) {
   OcpSettings s;
   s.induction = true, s.wake_elements = 0;
   EXPECT_THROW(PeriodicOcp(model, wake, conv, s), InputError);
-  s.wake_elements = 24, s.continuous_window = true, s.window_neighbours = 7;  // 15 + e = 1 fits the 16 of a loop
+  s.wake_elements = 24, s.continuous_window = true, s.window_neighbours = 7;  // 15 + e = 1/3 fits the 16 of a loop
   EXPECT_NO_THROW(PeriodicOcp(model, wake, conv, s));
-  s.window_edge = 1.5;  // 15 + 1.5 does not
+  s.window_edge = 4;  // 15 + 4 element spacings (4/3 window intervals) does not
   EXPECT_THROW(PeriodicOcp(model, wake, conv, s), InputError);
   s.continuous_window = false, s.window_edge = 1.0;
   s.window_neighbours = 8;  // 17 > 16 loop intervals

@@ -65,14 +65,16 @@ std::vector<OcpSettingsProblem> settings_problems(const OcpSettings& s) {
     out.push_back({"window_neighbours", fmt::format("N_f = {}: the window 2 N_f + 1 = {} is wider than the {} "
                                                     "window intervals of one loop",
                                                     s.window_neighbours, 2 * s.window_neighbours + 1, loop)});
-  if (s.continuous_window && 2 * s.window_neighbours + 1 < loop) {
+  if (s.continuous_window && s.wake_elements >= 1 && 2 * s.window_neighbours + 1 < loop) {
     // The blend must fit between the window's centre and the far side of the
     // loop, where the distance round it turns back (a kink in the weight).
     const int width = 2 * s.window_neighbours + 1;
-    if (!(s.window_edge > 0) || s.window_edge > width || width + s.window_edge > loop)
-      out.push_back({"window_edge", fmt::format("e = {}: the continuous window's edge must lie in (0, 2 N_f + 1 = {}] "
-                                                "and 2 N_f + 1 + e within the {} window intervals of one loop",
-                                                s.window_edge, width, loop)});
+    const double e = s.window_edge * s.window_intervals / s.wake_elements;  // in window intervals
+    if (!(e > 0) || e > width || width + e > loop)
+      out.push_back({"window_edge", fmt::format("e = {} element spacings ({:.4g} window intervals): the continuous "
+                                                "window's edge must lie in (0, 2 N_f + 1 = {}] window intervals "
+                                                "and 2 N_f + 1 + e within the {} of one loop",
+                                                s.window_edge, e, width, loop)});
   }
   if (s.duplicates < 0) out.push_back({"duplicates", "must be at least 0"});
   return out;

@@ -168,7 +168,7 @@ WindowOfInfluence PeriodicOcp::window() const {
   w.continuous = s_.continuous_window;
   w.loop = (s_.role_reversal ? 2 : 1) * s_.window_intervals / s_.loops_per_period;
   w.neighbours = s_.window_neighbours;
-  w.edge = s_.window_edge;
+  w.edge = s_.window_edge * s_.window_intervals / s_.wake_elements;  // element spacings T / M to window intervals
   return w;
 }
 

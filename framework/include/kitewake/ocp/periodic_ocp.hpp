@@ -64,8 +64,8 @@ struct OcpSettings {
   int window_intervals = 8;   // N_w
   int window_neighbours = 4;  // N_f
   // The window centred on each node's own time with a blended edge `window_edge`
-  // window intervals wide (ocp/window_of_influence.hpp), instead of Eq. 56-57's
-  // window that updates from one window interval to the next.
+  // element spacings T / M wide (ocp/window_of_influence.hpp), instead of
+  // Eq. 56-57's window that updates from one window interval to the next.
   bool continuous_window = false;
   double window_edge = 1.0;
   // A bound on each component of the induced velocity at the wings, m/s

@@ -59,9 +59,6 @@ struct WindowOfInfluence {
     const double inner = neighbours + 0.5 - 0.5 * edge;
     return 1.0 - smooth_step((d - inner) / edge);
   }
-
-  // The farthest distance the continuous window sees, window intervals.
-  double reach() const { return neighbours + 0.5 + 0.5 * edge; }
 };
 
 }  // namespace kitewake

@@ -87,8 +87,10 @@ const BoundSpec<OptimizeSettings>& binding() {
              "time, 2 N_f + 1 window intervals wide on average, whose elements enter and leave it smoothly over "
              "window_edge (paper B's remedy for the oscillating induced velocity of few elements, Sect. 6.2).");
     b.real("window_edge", ocp(&OcpSettings::window_edge), "1",
-           "The continuous window's blended edge, in window intervals: weight 1 up to N_f + 1/2 - e/2 from the "
-           "node, 0 from N_f + 1/2 + e/2, a quintic smooth step between.")
+           "The continuous window's blended edge e, in element spacings T / M: weight 1 up to N_f + 1/2 window "
+           "intervals less e/2 from the node, 0 from N_f + 1/2 plus e/2, a quintic smooth step between. One "
+           "spacing: as an element fades in at one edge the one at the other fades out, and a node sees one "
+           "element more than the discrete window's.")
         .above(0)
         .only_when("window", {"continuous"});
     b.boolean("induction_in_shedding", ocp(&OcpSettings::induction_in_shedding),
