@@ -264,6 +264,10 @@ cli_test(check_refuses_an_even_loop_count_with_role_reversal 2 "optimize_loops_e
 # at the same place, without solving.
 cli_test(check_catches_what_optimize_rejects 2 "optimize_bad_window.yaml:8:22: optimize.window_neighbours: N_f = 8: the window 2 N_f . 1 = 17 is wider than the 16"
   ${_kw} check ${_cfg}/optimize_bad_window.yaml)
+cli_test(check_refuses_a_window_edge_that_does_not_fit_the_loop 2 "optimize_bad_window_edge.yaml:11:16: optimize.window_edge: e = 9 element spacings .3 window intervals.: the continuous window's edge must lie in"
+  ${_kw} check ${_cfg}/optimize_bad_window_edge.yaml)
+cli_test(check_refuses_a_window_edge_of_the_discrete_window 2 "optimize_window_edge_discrete.yaml:9:16: optimize.window_edge: applies only when window is continuous, not discrete"
+  ${_kw} check ${_cfg}/optimize_window_edge_discrete.yaml)
 cli_test(check_rejects_a_key_of_another_mode 2 "simulate_wrong_mode.yaml:7:12: simulate.samples: applies only when mode is periodic_orbit or wake_buildup, not time_marching.*time_marching with a wake needs both"
   ${_kw} check ${_cfg}/simulate_wrong_mode.yaml)
 cli_test(check_catches_what_simulate_rejects 2 "simulate_bad.yaml.*convection: required"

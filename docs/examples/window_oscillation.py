@@ -33,7 +33,7 @@ import sys
 import numpy as np
 
 # (discrete case's label, M, N_f, N_d); the continuous case is "cont. " + label
-# ("cont. ref" for the base). The figure draws the first three.
+# ("cont. ref" for the base). The figure draws the first three and N_f 0.
 CASES = [("M 8", 8, 4, 3), ("M 12", 12, 4, 3), ("base", 24, 4, 3), ("A", 8, 1, 2), ("N_f 1", 24, 1, 3),
          ("N_f 0", 24, 0, 3)]
 HARMONICS = 4
@@ -132,8 +132,8 @@ def main():
                 if label == "base" and window == "discrete":
                     curves["exact"] = (ex[0] / half, ex[1], None)
             print(line)
-            if Nf == 4:
-                curves[(M, window)] = (t / half, wx, node)
+            if Nf in (4, 0):
+                curves[(M, Nf, window)] = (t / half, wx, node)
     if not figure:
         return
     import matplotlib
@@ -141,21 +141,30 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True, sharey=True)
+    fig, axes = plt.subplots(3, 1, figsize=(8, 9.5), sharex=True, sharey=True)
     for ax, window in zip(axes, ("discrete", "continuous")):
         if "exact" in curves:
             x, ux, _ = curves["exact"]
             ax.plot(x, ux, "k:", lw=1.2, label="continuous wake on the M = 24 orbit (simulate periodic_orbit)")
         for i, (_, M, _, _) in enumerate(CASES[:3]):
-            if (M, window) not in curves:
+            if (M, 4, window) not in curves:
                 continue
-            x, wx, node = curves[(M, window)]
+            x, wx, node = curves[(M, 4, window)]
             ax.plot(x, wx, "-", color=f"C{i}", lw=1.2, label=f"M = {M}")
             ax.plot(x[node], wx[node], "o", color=f"C{i}", ms=2.5)
-        ax.set_title(f"{window} window (lines: between the nodes; points: collocation nodes)", fontsize=10)
+        ax.set_title(f"{window} window, N_f = 4 (lines: between the nodes; points: collocation nodes)", fontsize=10)
+    # Where the window's edge is nearest the wing, N_f = 0: its steps.
+    ax = axes[2]
+    for i, window in enumerate(("discrete", "continuous")):
+        if (24, 0, window) in curves:
+            x, wx, node = curves[(24, 0, window)]
+            ax.plot(x, wx, "-", color=f"C{i + 3}", lw=1.2, label=f"{window} window")
+            ax.plot(x[node], wx[node], "o", color=f"C{i + 3}", ms=2.5)
+    ax.set_title("M = 24, N_f = 0: the window's edge next to the wing (each on its own optimum)", fontsize=10)
+    for ax in axes:
         ax.set_ylabel("w_x at wing 1 [m/s]")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, loc="lower right")
+        ax.legend(fontsize=7, loc="lower right")
     axes[-1].set_xlabel("t / T (T: the half period; the loop is 2 T)")
     fig.tight_layout()
     fig.savefig(figure, dpi=120)
