@@ -39,9 +39,10 @@
 #include "kitewake/interfaces/wake_model.hpp"
 #include "kitewake/ocp/block_nlp.hpp"
 #include "kitewake/ocp/radau.hpp"
-#include "kitewake/ocp/window_of_influence.hpp"
 
 namespace kitewake {
+
+struct WindowOfInfluence;  // ocp/window_of_influence.hpp
 
 struct OcpSettings {
   int intervals = 8;  // N over the period T
