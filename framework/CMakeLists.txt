@@ -45,6 +45,7 @@ add_library(kitewake_framework SHARED
   src/commands/optimize/outputs.cpp
   src/commands/optimize/replay.cpp
   src/commands/optimize/sensitivities.cpp
+  src/commands/optimize/flat_directions.cpp
   src/commands/optimize/warm_start.cpp
   src/commands/probe/probe.cpp
   src/commands/run_summary.cpp

@@ -448,6 +448,14 @@ add_test(NAME cli.optimize_sensitivities_of_case_a_agree_with_re_solved_optima
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_sensitivities.py ${_kw}
           ${_cfg}/optimize_sensitivities_case_a.yaml ${CMAKE_CURRENT_BINARY_DIR}/sensitivities_case_a 1e-3
           dynamics.wind_speed=0.1,0.025 dynamics.wing_mass=40,10 wake.core_radius=0.4,0.1)
+# What the optimum determines (optimize.flat_directions): the second-order
+# change of case A's force with T held off its optimum against re-solves
+# with T held (warm started): we measured deviations of 9.2 %, 4.6 % and
+# 2.2 % at -2 %, -1 % and +0.5 % (falling with the step: the cubic term).
+add_test(NAME cli.optimize_flat_directions_of_case_a_agree_with_re_solved_optima
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_flat_directions.py ${_kw}
+          ${_cfg}/optimize_flat_directions_case_a.yaml ${CMAKE_CURRENT_BINARY_DIR}/flat_directions_case_a 0.15
+          -0.02 -0.01 0.005)
 cli_test(optimize_sensitivity_to_an_unknown_setting 2 "optimize.sensitivities: 'dynamics.wind_sped' is not a setting the components carry as a parameter .they carry: dynamics.wind_speed, dynamics.wing_mass, dynamics.tether_density, dynamics.cd0."
   ${_kw} check ${_cfg}/optimize_sensitivity_unknown.yaml)
 # A wake's setting needs the wake in the NLP (the file has induction off).

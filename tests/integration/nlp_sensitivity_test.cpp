@@ -202,3 +202,48 @@ TEST(NlpSensitivity, WeaklyActiveInequalityAgainstResolvesOnBothSides) {
     EXPECT_EQ(d.limit_down, "sum (multiplier)");
   }
 }
+
+namespace {
+// min (x1 - p)^2 + (x2 - 2p)^2 + (p - 1)^2  s.t.  x1 + x2 <= 1, p free.
+class DistanceAndPull final : public NlpBlockT<DistanceAndPull> {
+ public:
+  int num_inputs() const override { return 3; }
+  int num_outputs() const override { return 1; }
+  template <class S>
+  void eval(std::span<const S> in, std::span<S> out) const {
+    out[0] = (in[0] - in[2]) * (in[0] - in[2]) + (in[1] - 2.0 * in[2]) * (in[1] - 2.0 * in[2]) +
+             (in[2] - 1.0) * (in[2] - 1.0);
+  }
+};
+}  // namespace
+
+// The optimal value's curvature in closed form. Held at p (and x1), the
+// constraint stays active, x2 = 1 - x1, and f*(p, x1) = (x1 - p)^2 +
+// (1 - x1 - 2p)^2 + (p - 1)^2 has the Hessian [[12, 2], [2, 4]]; holding p
+// alone (x1 re-optimized) f*(p) = (1 - 3p)^2 / 2 + (p - 1)^2, curvature 11 =
+// 44 / 4 (the Schur complement); x1 alone 44 / 12. The free optimum is
+// p = 5/11, where the constraint's multiplier 3p - 1 is 4/11.
+TEST(ValueCurvature, HeldQuantitiesOfAQuadraticInClosedForm) {
+  BlockNlp nlp;
+  const int x1 = nlp.add_variable({"x1", -1e20, 1e20, 1, 0.3});
+  const int x2 = nlp.add_variable({"x2", -1e20, 1e20, 2, 0.2});  // scaled, to check the units
+  const int p = nlp.add_variable({"p", -1e20, 1e20, 1.5, 1});
+  const int row = nlp.add_constraint({"sum", -1e20, 1, 1});
+  nlp.add_block(std::make_shared<DistanceAndPull>(), {x1, x2, p}, {BlockNlp::kObjective});
+  nlp.add_block(std::make_shared<Sum>(), {x1, x2}, {row});
+  nlp.finalize();
+  const Solved s = solve(nlp);
+  EXPECT_NEAR(s.x[p], 5.0 / 11.0, 1e-8);
+  const auto c = value_curvature(nlp, s.x, s.r, std::vector<int>{p, x1});
+  ASSERT_EQ(c.free.size(), 2u);
+  EXPECT_TRUE(c.free[0] && c.free[1]);
+  EXPECT_NEAR(c.hessian[0][0], 12.0, 1e-7);
+  EXPECT_NEAR(c.hessian[0][1], 2.0, 1e-7);
+  EXPECT_NEAR(c.hessian[1][0], 2.0, 1e-7);
+  EXPECT_NEAR(c.hessian[1][1], 4.0, 1e-7);
+  EXPECT_NEAR(c.alone[0], 11.0, 1e-7);
+  EXPECT_NEAR(c.alone[1], 44.0 / 12.0, 1e-7);
+  // f* = (1 - 15/11)^2 / 2 + (6/11)^2 = 8/121 + 36/121.
+  EXPECT_NEAR(c.objective, 44.0 / 121.0, 1e-7);  // an interior point: 3.6e-9 off
+  EXPECT_LT(c.residual, 1e-12);
+}

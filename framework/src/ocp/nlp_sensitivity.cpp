@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <umfpack.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -305,6 +307,77 @@ NlpSensitivity nlp_sensitivity(BlockNlp& nlp, std::span<const double> x, const N
     active_set_range(nlp, r, params, a, s, st, ps);
     out.parameters.push_back(std::move(ps));
   }
+  return out;
+}
+
+ValueCurvature value_curvature(BlockNlp& nlp, std::span<const double> x, const NlpResult& r,
+                               std::span<const int> variables, const SensitivityOptions& opt) {
+  const AtSolution a = evaluate_at_solution(nlp, x, r);
+  const auto& V = nlp.variables();
+  for (int q : variables)
+    if (q < 0 || q >= a.n || a.yl[q] == a.yu[q])
+      throw InputError(fmt::format("flat directions: variable {} is fixed, not a free quantity",
+                                   q >= 0 && q < a.n ? V[q].name : std::to_string(q)));
+  NlpSensitivity counts;
+  const ActiveSet s = classify(a, r, {}, opt, counts);
+  const Csc K = kkt_matrix(a, s, opt);
+  const Lu lu(K);
+  ValueCurvature out;
+  out.variables.assign(variables.begin(), variables.end());
+  const int k = static_cast<int>(variables.size()), dim = s.free + s.active;
+  std::vector<int> free_q;  // positions in `variables` of the free ones
+  for (int i = 0; i < k; ++i) {
+    out.free.push_back(s.column[variables[i]] >= 0);
+    if (out.free.back()) free_q.push_back(i);
+  }
+  // S = the free quantities' block of K^{-1}, in the solver's scaled variables.
+  const int kf = static_cast<int>(free_q.size());
+  Eigen::MatrixXd S(kf, kf);
+  out.valid_up.assign(k, 0.0), out.valid_down.assign(k, 0.0), out.limit_up.assign(k, ""), out.limit_down.assign(k, "");
+  for (int j = 0; j < kf; ++j) {
+    std::vector<double> b(dim, 0.0);
+    b[s.column[variables[free_q[j]]]] = 1.0;
+    const auto u = lu.solve(b);
+    std::vector<double> res(dim, 0.0);
+    for (int c = 0; c < dim; ++c)
+      for (int e = K.start[c]; e < K.start[c + 1]; ++e) res[K.row[e]] += K.value[e] * u[c];
+    for (int i = 0; i < dim; ++i) out.residual = std::max(out.residual, std::abs(res[i] - b[i]));
+    for (int i = 0; i < kf; ++i) S(i, j) = u[s.column[variables[free_q[i]]]];
+    // Held alone at q* + dq: K (dy, dlambda) = (mu e_q, 0) with mu such that
+    // dy_q is one SI unit of q, the step's first-order path, whose range
+    // the parameters' rule gives (no parameter columns: the hold's own row
+    // acts on q alone, which is free).
+    const int qj = variables[free_q[j]];
+    Step st;
+    st.columns.jacobian.assign(a.m, 0.0), st.columns.hessian.assign(a.n, 0.0);
+    const double mu = 1.0 / (V[qj].scale * u[s.column[qj]]);
+    st.kkt_solution.resize(dim);
+    for (int i = 0; i < dim; ++i) st.kkt_solution[i] = mu * u[i];
+    st.dy.assign(a.n, 0.0);
+    for (int i = 0; i < a.n; ++i)
+      if (s.column[i] >= 0) st.dy[i] = st.kkt_solution[s.column[i]];
+    ParameterSensitivity range;
+    active_set_range(nlp, r, {}, a, s, st, range);
+    out.valid_up[free_q[j]] = range.valid_up, out.valid_down[free_q[j]] = range.valid_down;
+    out.limit_up[free_q[j]] = range.limit_up, out.limit_down[free_q[j]] = range.limit_down;
+  }
+  // C = S^{-1} (symmetric; S is the inverse reduced Hessian's block), per SI
+  // unit: y = x / scale, so d^2/dx_i dx_j = d^2/dy_i dy_j / (scale_i scale_j).
+  const Eigen::MatrixXd C = kf > 0 ? Eigen::MatrixXd(S.inverse()) : Eigen::MatrixXd();
+  out.hessian.assign(k, std::vector<double>(k, 0.0));
+  out.alone.assign(k, 0.0);
+  for (int i = 0; i < kf; ++i) {
+    const int qi = free_q[i];
+    const double si = V[variables[qi]].scale;
+    out.alone[qi] = 1.0 / S(i, i) / (si * si);
+    for (int j = 0; j < kf; ++j) {
+      const int qj = free_q[j];
+      out.hessian[qi][qj] = 0.5 * (C(i, j) + C(j, i)) / (si * V[variables[qj]].scale);
+    }
+  }
+  double f = 0;
+  if (!nlp.objective(a.y, f)) throw RunError("flat directions: the objective cannot be evaluated at the solution");
+  out.objective = f;
   return out;
 }
 

@@ -48,6 +48,10 @@ struct OptimizeSettings {
   // element wake's, e.g. "dynamics.wind_speed", "wake.core_radius"): the
   // optimum's sensitivities to them.
   std::vector<std::string> sensitivities;
+  // What the optimum determines: the objective's change with T and each free
+  // design parameter held off the optimum, and the flattest combinations
+  // (flat_directions.json).
+  bool flat_directions = false;
 };
 
 // Its spec, each key bound to its field (defaults from OptimizeSettings).

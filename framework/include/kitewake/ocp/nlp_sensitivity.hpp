@@ -59,4 +59,33 @@ struct NlpSensitivity {
 KITEWAKE_API NlpSensitivity nlp_sensitivity(BlockNlp& nlp, std::span<const double> x, const NlpResult& r,
                                             std::span<const int> parameters, const SensitivityOptions& options = {});
 
+// How flat the optimum is in chosen free variables q (design quantities):
+// the optimal objective of the problem re-solved with q held at q* + dq is
+// f* + 1/2 dq^T C dq to second order (its gradient in q is zero at the free
+// optimum), with the active set held. C is the inverse of the q block of the
+// KKT matrix's inverse (the Schur complement of the problem with q free:
+// that block is Z (Z^T H Z)^{-1} Z^T restricted to q, Z the null space of
+// the active rows), so one factorization and a solve per quantity give it.
+// Holding q_i alone, with the others re-optimized, gives 1 / (C^{-1})_ii.
+struct ValueCurvature {
+  std::vector<int> variables;  // the quantities asked for, in order
+  // Free at the solution; a quantity at an active bound has no curvature (it
+  // is determined by its bound) and its row and column of C are zero.
+  std::vector<char> free;
+  std::vector<std::vector<double>> hessian;  // C: d^2 f* / dq_i dq_j, the NLP's objective per SI unit squared
+  std::vector<double> alone;                 // 1 / (C^{-1})_ii: the curvature holding q_i alone (0 if not free)
+  // Held alone, how far q_i can move (SI) before the active set changes, up
+  // and down, and the bound or row that changes it first (as
+  // ParameterSensitivity's): past it the quadratic model does not hold.
+  std::vector<double> valid_up, valid_down;
+  std::vector<std::string> limit_up, limit_down;
+  double objective = 0;                      // f* (the NLP's objective at the solution)
+  double residual = 0;                       // largest residual of the KKT solves (scaled)
+};
+
+// `x`, `r`: as nlp_sensitivity; `variables`: free NLP variables (not
+// parameters). Throws RunError if the KKT matrix is singular.
+KITEWAKE_API ValueCurvature value_curvature(BlockNlp& nlp, std::span<const double> x, const NlpResult& r,
+                                            std::span<const int> variables, const SensitivityOptions& options = {});
+
 }  // namespace kitewake

@@ -20,6 +20,7 @@
 #include "replay.hpp"
 #include "homotopy_schedule.hpp"
 #include "outputs.hpp"
+#include "flat_directions.hpp"
 #include "sensitivities.hpp"
 #include "warm_start.hpp"
 #include "../scenario_components.hpp"
@@ -158,6 +159,11 @@ const BoundSpec<OptimizeSettings>& binding() {
                     "wake.core_radius]: those the dynamics and the element wake carry as parameters, see their "
                     "pages): "
                     "sensitivities.json and .csv, from the KKT system at the solution (SuiteSparse UMFPACK).");
+    b.boolean("flat_directions", &S::flat_directions,
+              "Report what the optimum determines (flat_directions.json): the objective's change, to second order, "
+              "when the problem is re-solved with T or a design parameter held 5 % off its optimum (the others "
+              "re-optimized), and the combinations held together along which it changes least; from the KKT "
+              "system at the solution (SuiteSparse UMFPACK).");
     // Rules across settings, each placed at its own key.
     for (const char* key : {"intervals", "degree", "loops_per_period", "period_max", "period_initial", "wake_elements",
                             "window_intervals", "window_neighbours", "window_edge", "duplicates"})
@@ -297,6 +303,7 @@ class HomotopyRun {
     write(pr_.final_ocp(), x_, "solved");
     if (!pr_.sensitivities.empty())
       write_sensitivities(out_, pr_.final_ocp(), x_, steps_.back().result, pr_.sensitivities);
+    if (pr_.settings.flat_directions) write_flat_directions(out_, pr_.final_ocp(), x_, steps_.back().result);
     if (!write_replay(out_, sc_, pr_.final_ocp(), pr_.final_ocp().trajectory(x_), pr_.settings.ocp.induction))
       fmt::print("no replay.yaml: role reversal on a model without a control symmetry\n");
   }

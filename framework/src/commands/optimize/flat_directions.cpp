@@ -1,0 +1,121 @@
+#include "flat_directions.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "kitewake/core/error.hpp"
+#include "kitewake/core/atomic_file.hpp"
+#include "kitewake/ocp/nlp_sensitivity.hpp"
+
+namespace kitewake {
+
+namespace {
+
+struct Quantity {
+  std::string name, unit;
+  int variable;
+};
+
+// T and the design parameters theta the optimizer chooses (not the
+// components' carried settings, which are fixed).
+std::vector<Quantity> design_quantities(const PeriodicOcp& ocp) {
+  const DaeLayout& L = ocp.model().layout();
+  std::vector<Quantity> q{{"T", "s", ocp.period_index()}};
+  for (std::size_t k = 0; k < L.parameters.size(); ++k)
+    if (L.parameters[k].setting.empty()) q.push_back({L.parameters[k].name, L.parameters[k].unit, ocp.theta_indices()[k]});
+  const auto& V = ocp.nlp().variables();
+  std::erase_if(q, [&](const Quantity& e) { return V[e.variable].lower == V[e.variable].upper; });
+  return q;
+}
+
+}  // namespace
+
+void write_flat_directions(const std::filesystem::path& out, PeriodicOcp& ocp, const std::vector<double>& x,
+                           const NlpResult& r) {
+  const auto q = design_quantities(ocp);
+  std::vector<int> vars;
+  for (const auto& e : q) vars.push_back(e.variable);
+  ValueCurvature c;
+  try {
+    c = value_curvature(ocp.nlp(), x, r, vars);
+  } catch (const RunError& e) {
+    fmt::print("flat directions not computed: {}\n", e.what());
+    write_file_atomically(out / "flat_directions.json", nlohmann::json{{"error", e.what()}}.dump(2) + "\n");
+    return;
+  }
+  // Relative terms: a step s_i = dq_i / q_i changes the NLP's objective f
+  // (the objective's negative average over its reference, plus the small
+  // regularization) by 1/2 s^T R s with R_ij = q_i q_j C_ij, and the
+  // objective itself by that over f.
+  const double step = kFlatDirectionStep, f = c.objective;
+  nlohmann::json j;
+  j["step"] = step;
+  j["kkt_residual"] = c.residual;
+  j["note"] = "change of the objective, to second order, for the problem re-solved with the quantity held "
+              "(its optimum changes by relative_change for a step of `step` times its value)";
+  std::vector<int> free;
+  fmt::print("what the optimum determines: the objective's change with a quantity held {:g} % off its optimum, "
+             "the others re-optimized (second order, active set held)\n",
+             100 * step);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const double value = x[q[i].variable];
+    nlohmann::json e{{"name", q[i].name}, {"unit", q[i].unit}, {"value", value}, {"free", bool(c.free[i])}};
+    if (!c.free[i]) {
+      e["determined_by"] = "an active bound";
+      fmt::print("  {:<8} {:>12.6g} {:<3} at its bound\n", q[i].name, value, q[i].unit);
+      j["quantities"].push_back(e);
+      continue;
+    }
+    const double change = 0.5 * c.alone[i] * (step * value) * (step * value) / f;
+    e["relative_change"] = change;
+    e["curvature"] = c.alone[i];
+    // Where the active set changes, relative to the value: past it the
+    // change is not this quadratic (a limit that leaves the active set on
+    // one side makes the quantity's optimum a kink, set by that limit).
+    const double up = c.valid_up[i] / std::abs(value), down = c.valid_down[i] / std::abs(value);
+    e["valid_from"] = std::isfinite(down) ? nlohmann::json(-down) : nlohmann::json(nullptr);
+    e["valid_to"] = std::isfinite(up) ? nlohmann::json(up) : nlohmann::json(nullptr);
+    e["limited_below_by"] = c.limit_down[i];
+    e["limited_above_by"] = c.limit_up[i];
+    free.push_back(static_cast<int>(i));
+    std::string range;
+    if (up < step || down < step)
+      range = fmt::format(" (the active set holds from {} to {}{})", std::isfinite(down) ? fmt::format("-{:.3g} %", 100 * down) : "-inf",
+                          std::isfinite(up) ? fmt::format("+{:.3g} %", 100 * up) : "+inf",
+                          up < step ? ": above, " + c.limit_up[i] + " changes it" : ": below, " + c.limit_down[i] + " changes it");
+    fmt::print("  {:<8} {:>12.6g} {:<3} {:+.3g} %{}\n", q[i].name, value, q[i].unit, 100 * change, range);
+    j["quantities"].push_back(e);
+  }
+  // The combinations: eigenvectors of R over the free quantities, flattest first.
+  const int n = static_cast<int>(free.size());
+  Eigen::MatrixXd R(n, n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      R(a, b) = c.hessian[free[a]][free[b]] * x[q[free[a]].variable] * x[q[free[b]].variable];
+  if (n > 0) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(R);
+    for (int k = 0; k < n; ++k) {
+      Eigen::VectorXd v = eig.eigenvectors().col(k);
+      const Eigen::Index big = [&] { Eigen::Index m; v.cwiseAbs().maxCoeff(&m); return m; }();
+      v *= step / v(big);  // the largest component +5 %
+      nlohmann::json d;
+      d["relative_change"] = 0.5 * v.dot(R * v) / f;
+      for (int a = 0; a < n; ++a) d["step"][q[free[a]].name] = v(a);
+      j["directions"].push_back(d);
+      if (k == 0) {
+        std::string s;
+        for (int a = 0; a < n; ++a)
+          if (std::abs(v(a)) >= 0.1 * step) s += fmt::format(" {} {:+.1f} %,", q[free[a]].name, 100 * v(a));
+        if (!s.empty()) s.pop_back();
+        fmt::print("  flattest combination, held together:{}: {:+.3g} %\n", s, 100 * double(d["relative_change"]));
+      }
+    }
+  }
+  write_file_atomically(out / "flat_directions.json", j.dump(2) + "\n");
+}
+
+}  // namespace kitewake
