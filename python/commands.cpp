@@ -82,6 +82,8 @@ py::dict result_dict(const OptimizeResult& r, const fs::path& out) {
   traj["x0"] = vector(t.x0);
   traj["interval_controls"] = matrix(t.interval_controls);
   d["trajectory"] = traj;
+  // optimize.flat_directions: flat_directions.json as a dict, else None.
+  d["flat_directions"] = r.flat_directions_json.empty() ? py::object(py::none()) : json_loads(r.flat_directions_json);
   if (!t.elements.empty()) {
     py::dict wake;
     wake["columns"] = std::vector<std::string>(kElementColumns.begin(), kElementColumns.end());
@@ -230,7 +232,8 @@ void register_commands(py::module_& m) {
         "Run the scenario's `optimize:` section. Returns a dict: status, summary (summary.json), trajectory "
         "(NumPy arrays: time, x, u, z, w, outputs by node), wake (the lifted elements: elements (wings, shedding "
         "points, 13), columns, shed_time, width; None without an element wake), names, solution (solution.json: "
-        "every NLP variable and the multipliers), out (the directory with the CLI's files; default a new temporary "
+        "every NLP variable and the multipliers), flat_directions (flat_directions.json with optimize.flat_directions, "
+        "else None), out (the directory with the CLI's files; default a new temporary "
         "one), error (the reason of a failed solve, else None) and interrupted. progress(step, iteration, objective, "
         "infeasibility) is called at every solver iteration (return False to stop); Ctrl-C stops the solve and "
         "returns its last iterate. warm_start: an earlier result (or its solution) to start from instead of the "

@@ -422,3 +422,26 @@ def test_independent_runs_in_threads_equal_the_same_runs_one_after_the_other(tmp
         np.testing.assert_array_equal(results[i]["solution"]["values"], serial["solution"]["values"])
     for i in (1, 3):
         np.testing.assert_array_equal(results[i], serial_probe)
+
+
+def test_flat_directions_come_back_as_the_file_says(tmp_path):
+    # optimize.flat_directions on the NI optimum (Table 4): T sits at its lower
+    # bound (1 s), so the bound determines it; every free design parameter held
+    # off a maximum lowers the force (a local maximum's reduced Hessian is
+    # negative semidefinite), and so does every combination.
+    import yaml  # noqa: E402 (Debian's python3-yaml)
+    with open(os.path.join(SOURCE, "models", "dual_kite_paper_ni.yaml")) as f:
+        d = yaml.safe_load(f)
+    d["optimize"]["flat_directions"] = True
+    r = kitewake.optimize(kitewake.from_dict(d, base_dir=os.path.join(SOURCE, "models")), out=tmp_path)
+    assert r["status"] == "solved"
+    flat = r["flat_directions"]
+    with open(tmp_path / "flat_directions.json") as f:
+        assert json.load(f) == flat
+    q = {e["name"]: e for e in flat["quantities"]}
+    assert not q["T"]["free"] and q["T"]["value"] == pytest.approx(1.0, abs=1e-6)
+    free = [e for e in flat["quantities"] if e["free"]]
+    assert free
+    assert all(e["relative_change"] <= 0 for e in free)
+    assert all(c["relative_change"] <= 0 for c in flat["directions"])
+    assert flat["kkt_residual"] < 1e-8

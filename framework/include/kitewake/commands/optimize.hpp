@@ -72,6 +72,7 @@ struct OptimizeResult {
   std::vector<std::string> variable_names;  // solution.json's: every NLP variable
   std::vector<double> solution;             // SI, in that order
   std::string solution_json;                // solution.json's text, with the multipliers (a warm start)
+  std::string flat_directions_json;         // flat_directions.json's text (optimize.flat_directions), else empty
 };
 
 // What a caller in code hands a run: where to put what it computed (also

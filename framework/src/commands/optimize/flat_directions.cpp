@@ -34,8 +34,8 @@ std::vector<Quantity> design_quantities(const PeriodicOcp& ocp) {
 
 }  // namespace
 
-void write_flat_directions(const std::filesystem::path& out, PeriodicOcp& ocp, const std::vector<double>& x,
-                           const NlpResult& r) {
+std::string write_flat_directions(const std::filesystem::path& out, PeriodicOcp& ocp, const std::vector<double>& x,
+                                  const NlpResult& r) {
   const auto q = design_quantities(ocp);
   std::vector<int> vars;
   for (const auto& e : q) vars.push_back(e.variable);
@@ -44,8 +44,9 @@ void write_flat_directions(const std::filesystem::path& out, PeriodicOcp& ocp, c
     c = value_curvature(ocp.nlp(), x, r, vars);
   } catch (const RunError& e) {
     fmt::print("flat directions not computed: {}\n", e.what());
-    write_file_atomically(out / "flat_directions.json", nlohmann::json{{"error", e.what()}}.dump(2) + "\n");
-    return;
+    const std::string text = nlohmann::json{{"error", e.what()}}.dump(2) + "\n";
+    write_file_atomically(out / "flat_directions.json", text);
+    return text;
   }
   // Relative terms: a step s_i = dq_i / q_i changes the NLP's objective f
   // (the objective's negative average over its reference, plus the small
@@ -115,7 +116,9 @@ void write_flat_directions(const std::filesystem::path& out, PeriodicOcp& ocp, c
       }
     }
   }
-  write_file_atomically(out / "flat_directions.json", j.dump(2) + "\n");
+  const std::string text = j.dump(2) + "\n";
+  write_file_atomically(out / "flat_directions.json", text);
+  return text;
 }
 
 }  // namespace kitewake

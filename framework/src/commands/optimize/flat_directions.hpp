@@ -11,6 +11,7 @@
 // failed run. Private to the commands.
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "kitewake/interfaces/nlp_backend.hpp"
@@ -21,7 +22,8 @@ namespace kitewake {
 // The relative step of the report (5 %).
 inline constexpr double kFlatDirectionStep = 0.05;
 
-void write_flat_directions(const std::filesystem::path& out, PeriodicOcp& ocp, const std::vector<double>& x,
-                           const NlpResult& r);
+// Returns the file's text.
+std::string write_flat_directions(const std::filesystem::path& out, PeriodicOcp& ocp, const std::vector<double>& x,
+                                  const NlpResult& r);
 
 }  // namespace kitewake

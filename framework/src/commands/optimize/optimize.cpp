@@ -303,7 +303,10 @@ class HomotopyRun {
     write(pr_.final_ocp(), x_, "solved");
     if (!pr_.sensitivities.empty())
       write_sensitivities(out_, pr_.final_ocp(), x_, steps_.back().result, pr_.sensitivities);
-    if (pr_.settings.flat_directions) write_flat_directions(out_, pr_.final_ocp(), x_, steps_.back().result);
+    if (pr_.settings.flat_directions) {
+      std::string text = write_flat_directions(out_, pr_.final_ocp(), x_, steps_.back().result);
+      if (hooks_.result) hooks_.result->flat_directions_json = std::move(text);
+    }
     if (!write_replay(out_, sc_, pr_.final_ocp(), pr_.final_ocp().trajectory(x_), pr_.settings.ocp.induction))
       fmt::print("no replay.yaml: role reversal on a model without a control symmetry\n");
   }

@@ -48,6 +48,12 @@ nlohmann::json metrics(const fs::path& d) {
     r["cpu_per_iter_s"] = s.cpu_per_final_iteration();
     r["wall_per_iter_s"] = s.wall_per_final_iteration();
   }
+  // With optimize.flat_directions: each quantity's relative change of the
+  // objective held 5 % off (null where a bound determines it).
+  const nlohmann::json f = read_json(d / "out" / "flat_directions.json");
+  if (f.is_object() && f.contains("quantities"))
+    for (const auto& q : f["quantities"])
+      r["flat"][q.value("name", "")] = q.value("free", false) ? q["relative_change"] : nlohmann::json(nullptr);
   return r;
 }
 
@@ -214,14 +220,18 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
                                          "cpu_per_iter_s", "wall_per_iter_s", "objective", "objective_unit", "avg_objective",
                                          "avg_tether_force_N", "avg_airspeed_mps",
                                          "half_period_s", "period_s"};
-  std::set<std::string> params;
-  for (const auto& r : res)
+  std::set<std::string> params, flat;
+  for (const auto& r : res) {
     if (r.contains("parameters"))
       for (const auto& [k, v] : r["parameters"].items()) params.insert(k);
+    if (r.contains("flat"))
+      for (const auto& [k, v] : r["flat"].items()) flat.insert(k);
+  }
   std::string csv = "case,label";
   for (const auto& k : keys) csv.append(",").append(k);
   for (const auto& m : metrics) csv.append(",").append(m);
   for (const auto& p : params) csv.append(",").append(p);
+  for (const auto& q : flat) csv.append(",flat_").append(q);
   if (has_base) csv += ",E,E_force_period";
   csv += "\n";
   nlohmann::json table = nlohmann::json::array();
@@ -240,6 +250,9 @@ void write_tables(const fs::path& out, const SweepFile& s, const std::vector<Cas
     for (const auto& p : params)
       csv.append(",").append(csv_field(row.contains("parameters") && row["parameters"].contains(p) ? row["parameters"][p]
                                                                                        : nlohmann::json(nullptr)));
+    for (const auto& q : flat)
+      csv.append(",").append(csv_field(row.contains("flat") && row["flat"].contains(q) ? row["flat"][q]
+                                                                                     : nlohmann::json(nullptr)));
     if (has_base) csv.append(",").append(csv_field(row["E"])).append(",").append(csv_field(row["E_force_period"]));
     csv += "\n";
     table.push_back(row);
