@@ -456,6 +456,13 @@ add_test(NAME cli.optimize_flat_directions_of_case_a_agree_with_re_solved_optima
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_flat_directions.py ${_kw}
           ${_cfg}/optimize_flat_directions_case_a.yaml ${CMAKE_CURRENT_BINARY_DIR}/flat_directions_case_a 0.15
           -0.02 -0.01 0.005)
+# optimize.hold: T and l_s held off the small NI optimum come back exactly,
+# with a force no higher than the free optimum's (a restriction of it).
+add_test(NAME cli.optimize_hold_fixes_the_held_quantities
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_hold.py ${_kw}
+          ${_cfg}/optimize_small_ipopt.yaml ${CMAKE_CURRENT_BINARY_DIR}/optimize_hold T=2.8 l_s=340)
+cli_test(check_refuses_a_held_quantity_the_model_does_not_have 2 "optimize_bad_hold.yaml:5:9: optimize.hold: 'l_x' is not a design parameter of the model .its design parameters: l_t, l_s, d_t, d_s. T holds the period."
+  ${_kw} check ${_cfg}/optimize_bad_hold.yaml)
 cli_test(optimize_sensitivity_to_an_unknown_setting 2 "optimize.sensitivities: 'dynamics.wind_sped' is not a setting the components carry as a parameter .they carry: dynamics.wind_speed, dynamics.wing_mass, dynamics.tether_density, dynamics.cd0."
   ${_kw} check ${_cfg}/optimize_sensitivity_unknown.yaml)
 # A wake's setting needs the wake in the NLP (the file has induction off).

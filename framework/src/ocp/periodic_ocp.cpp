@@ -356,6 +356,14 @@ void PeriodicOcp::apply_bound_and_phase_options() {
     for (int k = 0; k < s_.intervals; ++k)
       for (int j = 1; j < s_.degree; ++j) relax(v_.state[k][j]), relax(v_.algebraic[k][j - 1]);
   }
+  for (const auto& [k, value] : s_.held_parameters) {
+    if (k < 0 || k >= nth_) throw InputError(fmt::format("optimize.hold: no design parameter {}", k));
+    auto& v = V[v_.theta[k]];
+    if (value < v.lower || value > v.upper)
+      throw InputError(fmt::format("optimize.hold.{}: {} is outside its bounds [{}, {}]", model_->layout().parameters[k].name,
+                                   value, v.lower, v.upper));
+    v.lower = v.upper = v.initial = value;
+  }
   if (s_.phase_fix.empty()) return;
   const auto& states = model_->layout().states;
   int c = -1;

@@ -52,6 +52,9 @@ struct OptimizeSettings {
   // design parameter held off the optimum, and the flattest combinations
   // (flat_directions.json).
   bool flat_directions = false;
+  // optimize.hold: {NAME: value}: T or design parameters held (resolved
+  // against the model into OcpSettings' period bounds and held_parameters).
+  OptionMap hold;
 };
 
 // Its spec, each key bound to its field (defaults from OptimizeSettings).

@@ -94,6 +94,10 @@ struct OcpSettings {
   // as NLP parameters named "wake.NAME", which `optimize.sensitivities` can
   // differentiate by; off, the wake uses its own values (the same numbers).
   bool carry_wake_settings = false;
+  // Design parameters held at given values (theta index, SI value): a design
+  // study's fixed choices (a tether already bought), or a point to compare
+  // against (optimize.hold).
+  std::vector<std::pair<int, double>> held_parameters;
 };
 
 // The settings' own consistency, which needs no model: each problem with the

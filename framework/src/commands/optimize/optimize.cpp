@@ -159,6 +159,10 @@ const BoundSpec<OptimizeSettings>& binding() {
                     "wake.core_radius]: those the dynamics and the element wake carry as parameters, see their "
                     "pages): "
                     "sensitivities.json and .csv, from the KKT system at the solution (SuiteSparse UMFPACK).");
+    b.options("hold", &S::hold,
+              "T or design parameters held at given values, by name, e.g. {T: 4.4, l_s: 439.3}: a design "
+              "study's fixed choices, or another optimum's point to compare against (T held is period_min = "
+              "period_max = the value).");
     b.boolean("flat_directions", &S::flat_directions,
               "Report what the optimum determines (flat_directions.json): the objective's change, to second order, "
               "when the problem is re-solved with T or a design parameter held 5 % off its optimum (the others "
@@ -229,6 +233,35 @@ struct OptimizeProblem {
   PeriodicOcp& final_ocp() const { return full ? *full : *ni; }
 };
 
+// optimize.hold against the model: T into the period bounds, the design
+// parameters (not the components' carried settings) into held_parameters.
+void resolve_held(const Scenario& sc, const ComponentConfig& section, const KiteDynamics& model, OptimizeSettings& st) {
+  const auto& P = model.layout().parameters;
+  for (const auto& [name, value] : st.hold) {
+    const double* d = std::get_if<double>(&value);
+    const std::int64_t* i = std::get_if<std::int64_t>(&value);
+    if (!d && !i) throw InputError(located(sc, section, "optimize.hold." + name + ": expected a number"));
+    const double v = d ? *d : static_cast<double>(*i);
+    if (name == "T") {
+      if (!(v > 0)) throw InputError(located(sc, section, fmt::format("optimize.hold.T: {} s is not a positive period", v)));
+      st.ocp.period_min = st.ocp.period_max = st.ocp.period_initial = v;
+      continue;
+    }
+    std::string names;
+    int found = -1;
+    for (std::size_t k = 0; k < P.size(); ++k) {
+      if (!P[k].setting.empty()) continue;
+      names += (names.empty() ? "" : ", ") + P[k].name;
+      if (P[k].name == name) found = static_cast<int>(k);
+    }
+    if (found < 0)
+      throw InputError(located(sc, section, fmt::format("optimize.hold: '{}' is not a design parameter of the model "
+                                                        "(its design parameters: {}; T holds the period)",
+                                                        name, names)));
+    st.ocp.held_parameters.push_back({found, v});
+  }
+}
+
 OptimizeProblem plan_problem(const Scenario& sc, const ComponentConfig& section, Stage stage) {
   OptimizeProblem pr;
   if (!sc.has("dynamics")) throw InputError(located(sc, section, "optimize needs a `dynamics:` component"));
@@ -237,6 +270,7 @@ OptimizeProblem plan_problem(const Scenario& sc, const ComponentConfig& section,
                                                   "kite dynamics");
   pr.solver = sc.registry->create_as<NlpBackend>(sc.root.get_component("solver"), ComponentKind::solver, "NLP backend");
   pr.settings = read_optimize_settings(*section.parameters);
+  resolve_held(sc, section, *pr.model, pr.settings);
   const OcpSettings& s = pr.settings.ocp;
   std::shared_ptr<const WakeModel> wake;
   std::shared_ptr<const ConvectionLaw> conv;
