@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -40,6 +41,7 @@ std::string write_flat_directions(const std::filesystem::path& out, PeriodicOcp&
   std::vector<int> vars;
   for (const auto& e : q) vars.push_back(e.variable);
   ValueCurvature c;
+  const auto t0 = std::chrono::steady_clock::now();
   try {
     c = value_curvature(ocp.nlp(), x, r, vars);
   } catch (const RunError& e) {
@@ -56,12 +58,13 @@ std::string write_flat_directions(const std::filesystem::path& out, PeriodicOcp&
   nlohmann::json j;
   j["step"] = step;
   j["kkt_residual"] = c.residual;
+  j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   j["note"] = "change of the objective, to second order, for the problem re-solved with the quantity held "
               "(its optimum changes by relative_change for a step of `step` times its value)";
   std::vector<int> free;
   fmt::print("what the optimum determines: the objective's change with a quantity held {:g} % off its optimum, "
-             "the others re-optimized (second order, active set held)\n",
-             100 * step);
+             "the others re-optimized (second order, active set held; {:.2f} s)\n",
+             100 * step, double(j["seconds"]));
   for (std::size_t i = 0; i < q.size(); ++i) {
     const double value = x[q[i].variable];
     nlohmann::json e{{"name", q[i].name}, {"unit", q[i].unit}, {"value", value}, {"free", bool(c.free[i])}};
