@@ -356,6 +356,12 @@ set_tests_properties(cli.sweep_mpi_survives_a_killed_case_and_a_lost_rank PROPER
 add_test(NAME cli.sweep_warm_start_chain
   COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3\" --workers 2 && python3 \"$4\" --expect-warm 1:0:0.4,2:1:0.75 \"$3/results.csv\"" _
     ${_kw} ${_cfg}/sweep_chain.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_chain ${CMAKE_CURRENT_SOURCE_DIR}/integration/compare_sweeps.py)
+# With optimize.flat_directions a sweep's results.csv has a column flat_NAME
+# per quantity: the single kite's tether length and diameter non-positive at
+# these maxima, T empty (at its lower bound).
+add_test(NAME cli.sweep_carries_the_flat_directions
+  COMMAND sh -c "rm -rf \"$3\" && \"$1\" sweep \"$2\" --out \"$3\" --workers 2 > /dev/null && python3 -c \"import csv, sys; rows = list(csv.DictReader(open(sys.argv[1]))); print([(r['flat_T'], r['flat_l'], r['flat_d']) for r in rows]); ok = len(rows) == 2 and all(r['flat_T'] == '' and float(r['flat_l']) < 0 and float(r['flat_d']) < 0 for r in rows); sys.exit(0 if ok else 1)\" \"$3/results.csv\"" _
+    ${_kw} ${_cfg}/sweep_flat.yaml ${CMAKE_CURRENT_BINARY_DIR}/sweep_flat)
 # A sweep killed with SIGKILL takes its running cases with it.
 add_test(NAME cli.sweep_killed_takes_its_cases_along
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_killed.sh ${_kw} ${_cfg}/sweep_long.yaml

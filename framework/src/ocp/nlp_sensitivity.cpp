@@ -365,6 +365,7 @@ ValueCurvature value_curvature(BlockNlp& nlp, std::span<const double> x, const N
   // unit: y = x / scale, so d^2/dx_i dx_j = d^2/dy_i dy_j / (scale_i scale_j).
   const Eigen::MatrixXd C = kf > 0 ? Eigen::MatrixXd(S.inverse()) : Eigen::MatrixXd();
   out.hessian.assign(k, std::vector<double>(k, 0.0));
+  out.inverse.assign(k, std::vector<double>(k, 0.0));
   out.alone.assign(k, 0.0);
   for (int i = 0; i < kf; ++i) {
     const int qi = free_q[i];
@@ -373,6 +374,7 @@ ValueCurvature value_curvature(BlockNlp& nlp, std::span<const double> x, const N
     for (int j = 0; j < kf; ++j) {
       const int qj = free_q[j];
       out.hessian[qi][qj] = 0.5 * (C(i, j) + C(j, i)) / (si * V[variables[qj]].scale);
+      out.inverse[qi][qj] = 0.5 * (S(i, j) + S(j, i)) * si * V[variables[qj]].scale;
     }
   }
   double f = 0;

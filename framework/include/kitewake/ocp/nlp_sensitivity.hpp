@@ -73,6 +73,10 @@ struct ValueCurvature {
   // is determined by its bound) and its row and column of C are zero.
   std::vector<char> free;
   std::vector<std::vector<double>> hessian;  // C: d^2 f* / dq_i dq_j, the NLP's objective per SI unit squared
+  // S = C^{-1} (SI; zero rows and columns for the quantities that are not
+  // free): a subset held, the others re-optimized, has the Hessian
+  // inverse(S restricted to it).
+  std::vector<std::vector<double>> inverse;
   std::vector<double> alone;                 // 1 / (C^{-1})_ii: the curvature holding q_i alone (0 if not free)
   // Held alone, how far q_i can move (SI) before the active set changes, up
   // and down, and the bound or row that changes it first (as

@@ -16,6 +16,12 @@ namespace kitewake {
 
 namespace {
 
+// A quantity whose active set changes within this relative step, on either
+// side, changes it at once: a weakly active limit, whose multiplier is zero
+// to round-off (1e-16 .. 1e-9 in the small NI problems; the smallest range
+// with a multiplier that is not, d_t's at the reference, is 4e-6).
+constexpr double kAtOnce = 1e-7;
+
 struct Quantity {
   std::string name, unit;
   int variable;
@@ -74,13 +80,25 @@ std::string write_flat_directions(const std::filesystem::path& out, PeriodicOcp&
       j["quantities"].push_back(e);
       continue;
     }
-    const double change = 0.5 * c.alone[i] * (step * value) * (step * value) / f;
-    e["relative_change"] = change;
-    e["curvature"] = c.alone[i];
     // Where the active set changes, relative to the value: past it the
     // change is not this quadratic (a limit that leaves the active set on
     // one side makes the quantity's optimum a kink, set by that limit).
     const double up = c.valid_up[i] / std::abs(value), down = c.valid_down[i] / std::abs(value);
+    if (std::min(up, down) < kAtOnce) {
+      // A limit at its bound with a vanishing multiplier (weakly active)
+      // leaves the active set as soon as the quantity moves: the quadratic
+      // with it held describes no step, on that side or the other.
+      const std::string& by = up < down ? c.limit_up[i] : c.limit_down[i];
+      e["free"] = false;
+      e["no_figure"] = "the active set changes at once: " + by;
+      fmt::print("  {:<8} {:>12.6g} {:<3} no figure: the active set changes at once ({})\n", q[i].name, value,
+                 q[i].unit, by);
+      j["quantities"].push_back(e);
+      continue;
+    }
+    const double change = 0.5 * c.alone[i] * (step * value) * (step * value) / f;
+    e["relative_change"] = change;
+    e["curvature"] = c.alone[i];
     e["valid_from"] = std::isfinite(down) ? nlohmann::json(-down) : nlohmann::json(nullptr);
     e["valid_to"] = std::isfinite(up) ? nlohmann::json(up) : nlohmann::json(nullptr);
     e["limited_below_by"] = c.limit_down[i];
@@ -94,12 +112,17 @@ std::string write_flat_directions(const std::filesystem::path& out, PeriodicOcp&
     fmt::print("  {:<8} {:>12.6g} {:<3} {:+.3g} %{}\n", q[i].name, value, q[i].unit, 100 * change, range);
     j["quantities"].push_back(e);
   }
-  // The combinations: eigenvectors of R over the free quantities, flattest first.
+  // The combinations: eigenvectors of R over the quantities with a figure,
+  // flattest first; their joint Hessian is the inverse of S restricted to
+  // them (the others, a weakly active limit's, re-optimized).
   const int n = static_cast<int>(free.size());
+  Eigen::MatrixXd Ssub(n, n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) Ssub(a, b) = c.inverse[free[a]][free[b]];
+  const Eigen::MatrixXd Csub = n > 0 ? Eigen::MatrixXd(Ssub.inverse()) : Eigen::MatrixXd();
   Eigen::MatrixXd R(n, n);
   for (int a = 0; a < n; ++a)
-    for (int b = 0; b < n; ++b)
-      R(a, b) = c.hessian[free[a]][free[b]] * x[q[free[a]].variable] * x[q[free[b]].variable];
+    for (int b = 0; b < n; ++b) R(a, b) = Csub(a, b) * x[q[free[a]].variable] * x[q[free[b]].variable];
   if (n > 0) {
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(R);
     for (int k = 0; k < n; ++k) {
