@@ -12,16 +12,9 @@ TOLERANCE: the largest relative deviation of the estimate from the re-solved
 change (a step inside the range over which the active set holds)."""
 import json
 import os
-import subprocess
 import sys
 
-
-def run(kitewake, scenario, out):
-    r = subprocess.run([kitewake, "optimize", scenario, "--out", out], capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(f"{scenario}: exit {r.returncode}: {r.stderr.strip().splitlines()[-1] if r.stderr else ''}")
-    with open(os.path.join(out, "summary.json")) as f:
-        return json.load(f)
+from optimize_runs import run  # noqa: E402 (beside this script)
 
 
 def held_period(text, period, warm):

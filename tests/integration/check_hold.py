@@ -9,16 +9,9 @@ usage: check_hold.py KITEWAKE SCENARIO OUT NAME=VALUE [NAME=VALUE ...]
 (NAME: T or a design parameter of the model)"""
 import json
 import os
-import subprocess
 import sys
 
-
-def run(kitewake, scenario, out):
-    r = subprocess.run([kitewake, "optimize", scenario, "--out", out], capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(f"{scenario}: exit {r.returncode}: {r.stderr.strip().splitlines()[-1] if r.stderr else ''}")
-    with open(os.path.join(out, "summary.json")) as f:
-        return json.load(f)
+from optimize_runs import run  # noqa: E402 (beside this script)
 
 
 def main():

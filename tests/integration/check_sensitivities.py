@@ -12,16 +12,9 @@ usage: check_sensitivities.py KITEWAKE SCENARIO OUT TOLERANCE SETTING=STEP[,STEP
 The scenario's optimize section lists the settings under `sensitivities`."""
 import json
 import os
-import subprocess
 import sys
 
-
-def run(kitewake, scenario, out):
-    r = subprocess.run([kitewake, "optimize", scenario, "--out", out], capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(f"{scenario}: exit {r.returncode}: {r.stderr.strip().splitlines()[-1] if r.stderr else ''}")
-    with open(os.path.join(out, "summary.json")) as f:
-        return json.load(f)
+from optimize_runs import run  # noqa: E402 (beside this script)
 
 
 def with_setting(text, setting, value, warm):
