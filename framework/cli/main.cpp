@@ -1,8 +1,11 @@
 // The `kitewake` command line. Exit codes: 0 ok, 1 the run failed, 2 bad input
 // (config, data file, plugin library or command line).
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 
 #include "commands.hpp"
@@ -10,6 +13,16 @@
 #include "kitewake/version.hpp"
 
 int main(int argc, char** argv) {
+  // OpenMP's threads wait for the next parallel region by spinning
+  // (libgomp's default), which on a loaded machine takes the cores the other
+  // work needs: beside a second solve the NI run took 3.8 s on 2 threads and
+  // 2.7 s on one; waiting passively, 2.7 s on 2 threads, and alone 5 % less
+  // than spinning (docs/performance.md). libgomp reads OMP_WAIT_POLICY when it
+  // is loaded, before main, so the program sets it and runs itself again,
+  // once; a caller's own setting is kept.
+  if (!std::getenv("OMP_WAIT_POLICY") && setenv("OMP_WAIT_POLICY", "passive", 1) == 0) {
+    execv("/proc/self/exe", argv);  // returns only if it failed: then go on as we are
+  }
   using kitewake::ExitCode;
   CLI::App app{"kitewake: wake-aware simulation and optimal control of crosswind kites", "kitewake"};
   app.set_version_flag("--version", std::string("kitewake ") + KITEWAKE_VERSION_STRING);
