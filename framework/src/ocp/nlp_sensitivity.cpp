@@ -71,6 +71,16 @@ class Lu {
   void* numeric_ = nullptr;
 };
 
+// The largest |K x - b| of a solve.
+double solve_residual(const Csc& K, const std::vector<double>& x, const std::vector<double>& b) {
+  std::vector<double> res(K.n, 0.0);
+  for (int c = 0; c < K.n; ++c)
+    for (int e = K.start[c]; e < K.start[c + 1]; ++e) res[K.row[e]] += K.value[e] * x[c];
+  double worst = 0;
+  for (int k = 0; k < K.n; ++k) worst = std::max(worst, std::abs(res[k] - b[k]));
+  return worst;
+}
+
 // The NLP evaluated at the solution, in the solver's scaled variables.
 struct AtSolution {
   int n = 0, m = 0;
@@ -210,10 +220,7 @@ Step step_for(BlockNlp& nlp, std::span<const double> x, const NlpResult& r, int 
   for (int k = 0; k < a.m; ++k)
     if (s.row[k] >= 0) b[s.row[k]] -= st.columns.jacobian[k] * st.dyp;
   st.kkt_solution = lu.solve(b);
-  std::vector<double> res(dim, 0.0);  // K sol - b
-  for (int c = 0; c < dim; ++c)
-    for (int e = K.start[c]; e < K.start[c + 1]; ++e) res[K.row[e]] += K.value[e] * st.kkt_solution[c];
-  for (int k = 0; k < dim; ++k) residual = std::max(residual, std::abs(res[k] - b[k]));
+  residual = std::max(residual, solve_residual(K, st.kkt_solution, b));
   st.dy.assign(a.n, 0.0);
   for (int i = 0; i < a.n; ++i)
     if (s.column[i] >= 0) st.dy[i] = st.kkt_solution[s.column[i]];
@@ -338,10 +345,7 @@ ValueCurvature value_curvature(BlockNlp& nlp, std::span<const double> x, const N
     std::vector<double> b(dim, 0.0);
     b[s.column[variables[free_q[j]]]] = 1.0;
     const auto u = lu.solve(b);
-    std::vector<double> res(dim, 0.0);
-    for (int c = 0; c < dim; ++c)
-      for (int e = K.start[c]; e < K.start[c + 1]; ++e) res[K.row[e]] += K.value[e] * u[c];
-    for (int i = 0; i < dim; ++i) out.residual = std::max(out.residual, std::abs(res[i] - b[i]));
+    out.residual = std::max(out.residual, solve_residual(K, u, b));
     for (int i = 0; i < kf; ++i) S(i, j) = u[s.column[variables[free_q[i]]]];
     // Held alone at q* + dq: K (dy, dlambda) = (mu e_q, 0) with mu such that
     // dy_q is one SI unit of q, the step's first-order path, whose range

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -35,6 +36,13 @@ struct ComponentConfig {
 
 using OptionValue = std::variant<bool, std::int64_t, double, std::string>;
 using OptionMap = std::vector<std::pair<std::string, OptionValue>>;  // in file order
+
+// An option's value as a number (an integer or a real), or nothing.
+inline std::optional<double> option_number(const OptionValue& v) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
+  return std::nullopt;
+}
 
 // Named lists of values (a sweep's `vary`): each name with its values as YAML
 // scalar texts, in file order; ranges are expanded by the loader.

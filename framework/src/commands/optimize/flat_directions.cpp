@@ -84,19 +84,24 @@ std::string write_flat_directions(const std::filesystem::path& out, PeriodicOcp&
     // change is not this quadratic (a limit that leaves the active set on
     // one side makes the quantity's optimum a kink, set by that limit).
     const double up = c.valid_up[i] / std::abs(value), down = c.valid_down[i] / std::abs(value);
-    if (std::min(up, down) < kAtOnce) {
+    const double change = 0.5 * c.alone[i] * (step * value) * (step * value) / f;
+    std::string no_figure;
+    if (std::min(up, down) < kAtOnce)
       // A limit at its bound with a vanishing multiplier (weakly active)
       // leaves the active set as soon as the quantity moves: the quadratic
       // with it held describes no step, on that side or the other.
-      const std::string& by = up < down ? c.limit_up[i] : c.limit_down[i];
+      no_figure = "the active set changes at once: " + (up < down ? c.limit_up[i] : c.limit_down[i]);
+    else if (!(c.alone[i] > 0) || !std::isfinite(change))
+      // Not a strict optimum along it (a saddle of the reduced Hessian, or
+      // a singular one): no quadratic to report.
+      no_figure = fmt::format("the optimum is not strictly curved along it (curvature {:.3g})", c.alone[i]);
+    if (!no_figure.empty()) {
       e["free"] = false;
-      e["no_figure"] = "the active set changes at once: " + by;
-      fmt::print("  {:<8} {:>12.6g} {:<3} no figure: the active set changes at once ({})\n", q[i].name, value,
-                 q[i].unit, by);
+      e["no_figure"] = no_figure;
+      fmt::print("  {:<8} {:>12.6g} {:<3} no figure: {}\n", q[i].name, value, q[i].unit, no_figure);
       j["quantities"].push_back(e);
       continue;
     }
-    const double change = 0.5 * c.alone[i] * (step * value) * (step * value) / f;
     e["relative_change"] = change;
     e["curvature"] = c.alone[i];
     e["valid_from"] = std::isfinite(down) ? nlohmann::json(-down) : nlohmann::json(nullptr);
@@ -123,7 +128,8 @@ std::string write_flat_directions(const std::filesystem::path& out, PeriodicOcp&
   Eigen::MatrixXd R(n, n);
   for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b) R(a, b) = Csub(a, b) * x[q[free[a]].variable] * x[q[free[b]].variable];
-  if (n > 0) {
+  if (n > 0 && !R.allFinite()) fmt::print("  no combinations: their joint curvature is singular\n");
+  if (n > 0 && R.allFinite()) {
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(R);
     for (int k = 0; k < n; ++k) {
       Eigen::VectorXd v = eig.eigenvectors().col(k);

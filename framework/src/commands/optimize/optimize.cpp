@@ -238,10 +238,9 @@ struct OptimizeProblem {
 void resolve_held(const Scenario& sc, const ComponentConfig& section, const KiteDynamics& model, OptimizeSettings& st) {
   const auto& P = model.layout().parameters;
   for (const auto& [name, value] : st.hold) {
-    const double* d = std::get_if<double>(&value);
-    const std::int64_t* i = std::get_if<std::int64_t>(&value);
-    if (!d && !i) throw InputError(located(sc, section, "optimize.hold." + name + ": expected a number"));
-    const double v = d ? *d : static_cast<double>(*i);
+    const std::optional<double> number = option_number(value);
+    if (!number) throw InputError(located(sc, section, "optimize.hold." + name + ": expected a number"));
+    const double v = *number;
     if (name == "T") {
       if (!(v > 0)) throw InputError(located(sc, section, fmt::format("optimize.hold.T: {} s is not a positive period", v)));
       st.ocp.period_min = st.ocp.period_max = st.ocp.period_initial = v;

@@ -80,10 +80,9 @@ void initial_values(const SimulateSettings& p, const DaeLayout& L, const std::st
   for (const auto& v : L.states) x.push_back(v.nominal);
   for (const auto& v : L.parameters) theta.push_back(v.nominal);
   for (const auto& [name, value] : p.initial_state) {
-    const double* d = std::get_if<double>(&value);
-    const std::int64_t* i = std::get_if<std::int64_t>(&value);
-    if (!d && !i) throw InputError(key("initial_state") + "." + name + ": expected a number");
-    const double v = d ? *d : static_cast<double>(*i);
+    const std::optional<double> number = option_number(value);
+    if (!number) throw InputError(key("initial_state") + "." + name + ": expected a number");
+    const double v = *number;
     bool found = false;
     for (std::size_t k = 0; k < L.states.size(); ++k)
       if (L.states[k].name == name) x[k] = v, found = true;
