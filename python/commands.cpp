@@ -26,7 +26,7 @@ fs::path output_directory(const py::object& given, const std::string& command) {
 // solution.json's contents, its vectors as arrays.
 py::dict solution_dict(const std::string& solution_json) {
   py::dict sol = json_loads(solution_json);
-  for (const char* k : {"values", "lambda", "z_lower", "z_upper"})
+  for (const char* k : {"values", "lambda", "z_lower", "z_upper", "constraint_values"})
     if (sol.contains(k)) sol[k] = py::array_t<double>(sol[k]);
   return sol;
 }
@@ -57,6 +57,10 @@ OcpSolution solution_of(const py::object& warm) {
     if (d.contains("z_lower") && d.contains("z_upper")) {
       s.z_lower = d["z_lower"].cast<std::vector<double>>();
       s.z_upper = d["z_upper"].cast<std::vector<double>>();
+    }
+    if (d.contains("problem_digest") && d.contains("constraint_values")) {
+      s.problem_digest = d["problem_digest"].cast<std::string>();
+      s.constraint_values = d["constraint_values"].cast<std::vector<double>>();
     }
   } catch (const py::cast_error&) {
     throw InputError(expected);

@@ -22,6 +22,7 @@ kitewake_test(unit_tests unit/dual_test.cpp unit/parameter_spec_test.cpp unit/ya
   unit/vortex_kernels_test.cpp unit/numerics_test.cpp unit/trevisi_test.cpp unit/radau_iia_tableau_test.cpp)
 # The commands' private pieces, tested beside the public ones.
 kitewake_test(command_unit_tests unit/run_summary_test.cpp unit/sweep_plan_test.cpp unit/homotopy_schedule_test.cpp
+  unit/warm_start_test.cpp
   unit/plot_test.cpp)
 target_include_directories(command_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/framework/src)
 target_link_libraries(command_unit_tests PRIVATE nlohmann_json::nlohmann_json)

@@ -237,9 +237,11 @@ NlpResult IpoptBackend::solve(NlpProblem& problem, const NlpWarmStart* warm) con
   if (warm && warm->barrier > 0) {
     auto& o = *app->Options();
     o.SetNumericValue("mu_init", warm->barrier);
-    o.SetNumericValue("warm_start_bound_push", 1e-9);
-    o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
-    o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+    if (warm->bound_push > 0) {
+      o.SetNumericValue("warm_start_bound_push", warm->bound_push);
+      o.SetNumericValue("warm_start_slack_bound_push", warm->bound_push);
+      o.SetNumericValue("warm_start_mult_bound_push", warm->bound_push);
+    }
   }
   // Debian's sequential MUMPS keeps state per process (its load balancing):
   // two solves at once in one process corrupt each other (seen from two

@@ -93,6 +93,11 @@ struct OcpSolution {
   std::optional<double> objective_reference;
   std::vector<std::string> constraint_names;
   std::vector<double> lambda, z_lower, z_upper;
+  // What the solution was a solution of, to tell a restart of the same
+  // problem from a neighbour's start: a digest of the NLP's names and bounds,
+  // and its rows' values at the solution (SI, in constraint_names' order).
+  std::string problem_digest;
+  std::vector<double> constraint_values;
 };
 // solution.json's text as an OcpSolution; an InputError naming `origin`
 // (optimize.warm_start's file, say) for text that is not one.

@@ -86,6 +86,13 @@ struct NlpWarmStart {
   // backend's own initial value). A homotopy step near the last solution
   // restarts with a small barrier so it is not pushed away from it.
   double barrier = 0;
+  // How far such a restart is moved inside its bounds (Ipopt's
+  // warm_start_*bound_push), relative; 0: the backend's own distance. A
+  // solution of this very problem stays where it is at a tiny distance; a
+  // neighbour's solution (another wind speed, say) is not a solution here,
+  // and pinned that close to its bounds it crawls along them (the power
+  // curve's 12 m/s case: 311 iterations at 1e-9 against 14 at Ipopt's own).
+  double bound_push = 1e-9;
 };
 
 class KITEWAKE_API NlpBackend : public Component {

@@ -510,6 +510,10 @@ bool HomotopyRun::warm_start(const WarmStartSource& source) {
   const std::string& wf = source.origin;
   warm_report_ = RunWarmStart{wf, std::nullopt, ""};
   PeriodicOcp& o = pr_.final_ocp();
+  // The final problem (its bounds are what tells a restart from a neighbour).
+  o.set_homotopy_controls_free(false);
+  o.fix_period(false, 0);
+  o.weights() = weights(1, 0, 0, 1);
   if (pr_.full) o.nlp().autoscale_rows(read_warm_start(source, o.nlp()).x);  // the wake rows, as in the homotopy
   auto w = read_warm_start(source, o.nlp());
   if (fallback && (w.missing > 0 || !w.has_multipliers)) {
@@ -517,13 +521,11 @@ bool HomotopyRun::warm_start(const WarmStartSource& source) {
     warm_report_->note = w.missing > 0 ? fmt::format("{} variables of this problem are not in it", w.missing)
                                        : std::string("its rows differ from this problem's (no multipliers for them)");
     fmt::print("warm start from {} not used ({}); running the homotopy\n", wf, warm_report_->note);
+    hold_period_if_asked();  // undone by the final problem's bounds above
     return false;
   }
   const std::vector<double> guess = x_;
   x_ = std::move(w.x);
-  o.set_homotopy_controls_free(false);
-  o.fix_period(false, 0);
-  o.weights() = weights(1, 0, 0, 1);
   if (!w.has_multipliers) o.lift_wake(x_);
   if (w.objective_reference > 0) o.set_objective_reference_value(w.objective_reference);
   else o.set_objective_reference(x_);
@@ -531,9 +533,13 @@ bool HomotopyRun::warm_start(const WarmStartSource& source) {
     warm_ = std::move(w.warm);
     have_warm_ = true;
   }
+  const std::string kind = w.same_problem ? "a restart at this problem's own solution"
+                                          : "another problem's solution, started off its bounds";
+  fmt::print("warm start from {}: {}\n", wf, kind);
   try {
     solve(o, "warm_start");
     warm_report_->used = true;
+    warm_report_->note = kind;
     return true;
   } catch (const RunError& e) {
     if (!fallback) throw;
@@ -541,6 +547,7 @@ bool HomotopyRun::warm_start(const WarmStartSource& source) {
     warm_report_->note = "its solve failed; the homotopy ran instead";
     fmt::print("warm start failed ({}); running the homotopy\n", e.what());
     x_ = guess;
+    warm_ = NlpWarmStart{};
     have_warm_ = false;
     hold_period_if_asked();
     return false;

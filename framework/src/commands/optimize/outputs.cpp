@@ -12,6 +12,7 @@
 #include "kitewake/io/csv.hpp"
 #include "kitewake/io/plot.hpp"
 #include "figures.hpp"
+#include "warm_start.hpp"
 
 namespace fs = std::filesystem;
 
@@ -82,6 +83,11 @@ std::string write_solution_json(const fs::path& out, const PeriodicOcp& ocp, con
       sol["constraint_names"].push_back(C[k].name), sol["lambda"].push_back(r.lambda[k] / C[k].scale);
     for (std::size_t i = 0; i < V.size(); ++i)
       sol["z_lower"].push_back(r.z_lower[i] / V[i].scale), sol["z_upper"].push_back(r.z_upper[i] / V[i].scale);
+    // What it solved, so that a restart from it is told from a neighbour's.
+    std::vector<double> g;
+    ocp.nlp().evaluate_si(x, g);
+    sol["problem_digest"] = problem_digest(ocp.nlp());
+    sol["constraint_values"] = g;
   }
   std::string text = sol.dump() + "\n";
   write_file_atomically(out / "solution.json", text);

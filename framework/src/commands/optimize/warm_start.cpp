@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
+#include <cmath>
+#include <cstdint>
 #include <unordered_map>
 
 #include "kitewake/core/error.hpp"
@@ -36,6 +38,36 @@ std::vector<std::string> names_of(const BlockNlp& nlp) {
   return n;
 }
 
+std::string problem_digest(const BlockNlp& nlp) {
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
+  const auto bytes = [&](const void* p, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) h = (h ^ static_cast<const unsigned char*>(p)[k]) * 1099511628211ull;
+  };
+  const auto text = [&](const std::string& s) { bytes(s.data(), s.size() + 1); };  // with its end
+  const auto number = [&](double v) { bytes(&v, sizeof v); };
+  for (const auto& v : nlp.variables()) text(v.name), number(v.lower), number(v.upper);
+  for (const auto& c : nlp.constraints_info()) text(c.name), number(c.lower), number(c.upper);
+  return fmt::format("{:016x}", h);
+}
+
+namespace {
+// Whether `sol` is a solution of `nlp` itself: see WarmStartPoint::same_problem.
+bool is_own_solution(const OcpSolution& sol, const BlockNlp& nlp, const std::vector<double>& x) {
+  const auto& C = nlp.constraints_info();
+  if (sol.problem_digest.empty() || sol.problem_digest != problem_digest(nlp) ||
+      sol.constraint_values.size() != C.size() || sol.constraint_names.size() != C.size())
+    return false;
+  std::vector<double> g;
+  nlp.evaluate_si(x, g);
+  for (std::size_t k = 0; k < C.size(); ++k) {
+    if (sol.constraint_names[k] != C[k].name) return false;
+    const double then = sol.constraint_values[k] / C[k].scale, now = g[k] / C[k].scale;
+    if (!(std::abs(now - then) <= 1e-9 * (1 + std::abs(then)))) return false;
+  }
+  return true;
+}
+}  // namespace
+
 OcpSolution parse_ocp_solution(const std::string& text, const std::string& origin) {
   nlohmann::json j;
   try {
@@ -66,6 +98,10 @@ OcpSolution parse_ocp_solution(const std::string& text, const std::string& origi
   if (is_array_of("z_lower", numbers) && is_array_of("z_upper", numbers)) {
     s.z_lower = j["z_lower"].get<std::vector<double>>();
     s.z_upper = j["z_upper"].get<std::vector<double>>();
+  }
+  if (j.contains("problem_digest") && j["problem_digest"].is_string() && is_array_of("constraint_values", numbers)) {
+    s.problem_digest = j["problem_digest"].get<std::string>();
+    s.constraint_values = j["constraint_values"].get<std::vector<double>>();
   }
   return s;
 }
@@ -121,6 +157,8 @@ WarmStartPoint read_warm_start(const WarmStartSource& source, const BlockNlp& nl
       }
       w.has_multipliers = true;
       w.warm.barrier = 1e-6;
+      w.same_problem = is_own_solution(sol, nlp, w.x);
+      if (!w.same_problem) w.warm.bound_push = 0;  // the backend's own distance
     }
   }
   return w;

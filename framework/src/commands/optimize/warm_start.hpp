@@ -27,16 +27,25 @@ struct WarmStartSource {
 };
 WarmStartSource warm_start_file(const std::filesystem::path& file);
 
+// The names and bounds of an NLP's variables and rows, as a hex digest (FNV-1a
+// over names and the bounds' bit patterns): equal digests, equal problems up
+// to what their functions compute.
+KITEWAKE_API std::string problem_digest(const BlockNlp& nlp);
+
 struct WarmStartPoint {
   std::vector<double> x;
   double objective_reference = 0;
   int missing = 0;  // variables of this problem not in the solution
   bool has_multipliers = false;
+  // The solution is this problem's own (a restart): the same digest, and
+  // every row computes at x what it did there (to 1e-9 in the row's scale).
+  // Else it is a neighbour's, and its start is given room off its bounds.
+  bool same_problem = false;
   NlpWarmStart warm;  // scaled for `nlp`
 };
 
 // InputError (naming optimize.warm_start) for a text that is not a solution
 // or shares no variable with `nlp`.
-WarmStartPoint read_warm_start(const WarmStartSource& source, const BlockNlp& nlp);
+KITEWAKE_API WarmStartPoint read_warm_start(const WarmStartSource& source, const BlockNlp& nlp);
 
 }  // namespace kitewake
