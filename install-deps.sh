@@ -13,6 +13,9 @@ packages=(
   # libblas.so.3 through Debian's alternatives; the wake-aware OCP's KKT
   # systems are nearly dense and factorize several times faster with it
   libopenblas0-pthread
+  # LAPACK and MUMPS' headers for the KKT benchmark (dense and banded
+  # factorizations of the matrix MUMPS factorizes)
+  liblapack-dev libmumps-seq-dev
   # Boost headers: Boost.DLL (plugins) and Boost.Math (elliptic integrals)
   libboost-dev
   # config, CLI, formatting, JSON
