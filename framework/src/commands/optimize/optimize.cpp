@@ -148,7 +148,9 @@ const BoundSpec<OptimizeSettings>& binding() {
               "power-curve case 150-170 in its halved steps.")
         .at_least(1);
     b.string("warm_start", &S::warm_start,
-             "A solution.json of the same problem to start from (skips the homotopy); relative to this file.")
+             "A solution.json to start from (skips the homotopy); relative to this file. Its own problem's solution "
+             "restarts at 1e-9 from the bounds (1-2 iterations); a neighbour's (another setting) starts at Ipopt's own "
+             "distance from them.")
         .relative_to_file();
     b.boolean("warm_start_fallback", &S::warm_start_fallback,
               "If the warm start does not cover every variable with its multipliers (a different discretization), "
