@@ -457,12 +457,15 @@ add_test(NAME cli.optimize_sensitivities_of_case_a_agree_with_re_solved_optima
           dynamics.wind_speed=0.1,0.025 dynamics.wing_mass=40,10 wake.core_radius=0.4,0.1)
 # What the optimum determines (optimize.flat_directions): the second-order
 # change of case A's force with T held off its optimum against re-solves
-# with T held (warm started): we measured deviations of 9.2 %, 4.6 % and
-# 2.2 % at -2 %, -1 % and +0.5 % (falling with the step: the cubic term).
+# with T held (warm started): we measured deviations of 6.9 %, 4.6 % and
+# 2.2 % at -1.5 %, -1 % and +0.5 % (falling with the step: the cubic term),
+# steps inside the range over which the active set holds (-1.9 % to +0.6 %: its lower end is a bound multiplier
+# near zero, which moves with the solver's path: -2.1 % by another
+# homotopy to the same optimum).
 add_test(NAME cli.optimize_flat_directions_of_case_a_agree_with_re_solved_optima
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/check_flat_directions.py ${_kw}
           ${_cfg}/optimize_flat_directions_case_a.yaml ${CMAKE_CURRENT_BINARY_DIR}/flat_directions_case_a 0.15
-          -0.02 -0.01 0.005)
+          -0.015 -0.01 0.005)
 # optimize.hold: T and l_s held off the small NI optimum come back exactly,
 # with a force no higher than the free optimum's (a restriction of it).
 add_test(NAME cli.optimize_hold_fixes_the_held_quantities

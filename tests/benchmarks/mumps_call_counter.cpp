@@ -3,7 +3,10 @@
 // stands in for MUMPS' C entry point and forwards to the real one. How many
 // factorizations an iteration takes (Ipopt's inertia corrections) and what
 // each costs are the figures the linear-solver settings are judged by
-// (docs/performance.md). Written at exit to $MUMPS_CALLS_OUT (default stderr).
+// (docs/performance.md). Written at exit to $MUMPS_CALLS_OUT (default stderr);
+// with $MUMPS_CALLS_TRACE, one line per factorization there as it happens
+// (order, seconds, flops, factor entries, delayed pivots, negative pivots,
+// the pivot threshold Ipopt asked for).
 #include <dlfcn.h>
 #include <dmumps_c.h>
 #include <link.h>
@@ -84,5 +87,13 @@ extern "C" __attribute__((visibility("default"))) void dmumps_c(DMUMPS_STRUC_C* 
     tally.factor_entries = id->infog[28];
     tally.flops = id->rinfog[2];
     tally.flops_sum += id->rinfog[2];
+    static std::FILE* trace = std::getenv("MUMPS_CALLS_TRACE") ? std::fopen(std::getenv("MUMPS_CALLS_TRACE"), "w") : nullptr;
+    if (trace) {
+      std::fprintf(trace, "%d %.6f %.4g %ld %d %d %.3g\n", static_cast<int>(id->n),
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), id->rinfog[2],
+                   static_cast<long>(id->infog[28]), static_cast<int>(id->infog[12]), static_cast<int>(id->infog[11]),
+                   id->cntl[0]);
+      std::fflush(trace);
+    }
   }
 }

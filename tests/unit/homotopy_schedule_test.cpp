@@ -27,6 +27,7 @@ TEST(HomotopySchedule, NoInductionWithFictitiousForces) {
   EXPECT_EQ(*steps[0].weights, (HomotopyWeights{0, 1, 1e-3, 0}));
   EXPECT_EQ(steps[1].period_fixed, std::optional<bool>(false));  // no wake: T is free for the power step
   EXPECT_TRUE(steps[1].new_objective_reference);
+  EXPECT_FALSE(steps[1].rescale_rows);  // T free: the model's row scales
   EXPECT_EQ(*steps[1].weights, (HomotopyWeights{1, 0, 1000, 0}));
   EXPECT_EQ(steps[2].homotopy_controls_free, std::optional<bool>(false));
   EXPECT_EQ(*steps[2].weights, (HomotopyWeights{1, 0, 0, 0}));
@@ -41,6 +42,7 @@ TEST(HomotopySchedule, WakeWithThePeriodHeldAndTwoInductionSteps) {
   EXPECT_EQ(names(steps), (std::vector<std::string>{"tracking", "power (fictitious forces penalized)", "power",
                                                     "induction 0.5", "induction 1", "period released"}));
   EXPECT_EQ(steps[1].period_fixed, std::optional<bool>(true));  // held at the guess's period for the wake
+  EXPECT_TRUE(steps[1].rescale_rows);                          // at the held period: rows rescaled there
   // Onto the wake NLP once, at the first induction step, with a new reference.
   EXPECT_TRUE(steps[3].enter_wake_nlp && steps[3].new_objective_reference && steps[3].lift_wake);
   EXPECT_FALSE(steps[4].enter_wake_nlp || steps[4].new_objective_reference);

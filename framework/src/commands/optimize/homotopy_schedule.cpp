@@ -30,6 +30,12 @@ std::vector<HomotopyStep> homotopy_schedule(const OptimizeSettings& settings, bo
       HomotopyStep first = named(has_fictitious ? "power (fictitious forces penalized)" : "power");
       first.period_fixed = hold_period;
       first.new_objective_reference = true;
+      // At the held period the step walks from the guess to an orbit of 17x
+      // its force; with the rows as the model scales them (forces up to 1e7
+      // N beside angles) it takes 146 iterations, rescaled at its start 78,
+      // to the same optimum (docs/performance.md). With T free it is short
+      // already and rescaling moves it to a neighbouring optimum: left alone.
+      first.rescale_rows = hold_period;
       first.weights = HomotopyWeights{1, 0, has_fictitious ? settings.fictitious_penalty : 0.0, 0};
       steps.push_back(first);
       if (has_fictitious) {

@@ -2,7 +2,8 @@
 // optimize's homotopy as data: the steps the settings ask for, each with the
 // changes made to the NLP before it is solved, in the order they are made
 // (carry over to the wake NLP, free or fix the homotopy controls, fix or
-// free the period, a new objective reference, the weights, lift the wake).
+// free the period, a new objective reference, the rows rescaled, the
+// weights, lift the wake).
 // HomotopyRun (optimize.cpp) executes the list; a test reads it. Private to the commands;
 // exported for its unit test.
 
@@ -27,6 +28,7 @@ struct HomotopyStep {
   std::optional<bool> homotopy_controls_free;  // free (true) or fix at zero (false) the fictitious forces
   std::optional<bool> period_fixed;            // fix T where it is (true) or free it (false)
   bool new_objective_reference = false;        // the objective's scale from the current iterate
+  bool rescale_rows = false;                   // every row's largest Jacobian entry 1 at the current iterate
   std::optional<HomotopyWeights> weights;      // unset: as they were
   bool lift_wake = false;                      // the wake variables from the iterate (Eq. 22, 30)
   bool solve = true;                           // false: only the changes (the final NLP set up)

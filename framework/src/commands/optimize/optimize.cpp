@@ -388,6 +388,7 @@ class HomotopyRun {
   // the step when it does not converge (optimize.induction_halvings).
   void raise_induction(PeriodicOcp& ocp, double from, double to, const std::string& name, int halvings);
   void enter_wake_nlp();
+  void rescale_rows(PeriodicOcp& ocp);
   void run_steps();
 
   const Scenario& sc_;
@@ -475,6 +476,17 @@ void HomotopyRun::raise_induction(PeriodicOcp& ocp, double from, double to, cons
 // Onto the wake NLP by name: variables, bound multipliers, row scales and
 // constraint multipliers of the rows both have; the wake's own rows are
 // scaled at the carried-over point and start with zero multipliers.
+// Rows rescaled at the iterate (BlockNlp::autoscale_rows); the carried
+// multipliers follow (lambda_scaled = lambda_SI * scale).
+void HomotopyRun::rescale_rows(PeriodicOcp& ocp) {
+  std::vector<double> before;
+  for (const auto& c : ocp.nlp().constraints_info()) before.push_back(c.scale);
+  ocp.nlp().autoscale_rows(x_);
+  const auto& C = ocp.nlp().constraints_info();
+  if (have_warm_ && warm_.lambda.size() == C.size())
+    for (std::size_t r = 0; r < C.size(); ++r) warm_.lambda[r] *= C[r].scale / before[r];
+}
+
 void HomotopyRun::enter_wake_nlp() {
   PeriodicOcp& ni = *pr_.ni;
   PeriodicOcp& full = *pr_.full;
@@ -580,6 +592,7 @@ void HomotopyRun::run_steps() {
       else ocp.fix_period(false, 0);
     }
     if (step.new_objective_reference) ocp.set_objective_reference(x_);
+    if (step.rescale_rows) rescale_rows(ocp);
     if (step.weights) {
       const HomotopyWeights& w = *step.weights;
       ocp.weights() = weights(w.power, w.tracking, w.fictitious, w.induction);
