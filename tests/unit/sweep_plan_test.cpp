@@ -59,6 +59,19 @@ TEST(SweepPlan, CartesianCasesChainAlongTheFirstKey) {
   EXPECT_EQ(parents(cases), (std::vector<int>{-1, 0, 1, 0, 1, 2}));
 }
 
+TEST(SweepPlan, NoNeighbourAcrossTheInduction) {
+  // The power curve's grid: wind in {14, 12}, induction in {false, true}.
+  // (14, true) would step back to (14, false), whose no-induction solution
+  // lacks the wake's variables: it starts from the homotopy at once.
+  const auto s = kitewake::read_sweep(write("curve.yaml", "base: b.yaml\nmode: cartesian\nvary:\n"
+                                                          "  dynamics.wind_speed: [14, 12]\n  optimize.induction: [false, true]\n"));
+  auto cases = kitewake::make_cases(s);
+  ASSERT_EQ(cases.size(), 4u);
+  EXPECT_EQ(cases[1].label, "dynamics.wind_speed=14, optimize.induction=true");
+  kitewake::assign_neighbours(cases, s);
+  EXPECT_EQ(parents(cases), (std::vector<int>{-1, -1, 0, 1}));
+}
+
 TEST(SweepPlan, OneAtATimeFansOutFromTheBaseValue) {
   // The base's wind speed is the dual kite's default, 11.979 m/s: 11 and 13
   // start from the base, 10 from 11 and 14 from 13 (the nearest value between

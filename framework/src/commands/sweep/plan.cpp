@@ -168,6 +168,16 @@ std::vector<Case> make_cases(const SweepFile& s) {
 // the cases form chains along the first key, the abscissa of results.png,
 // at fixed values of the others: a power curve's wake cases start from the
 // wake case of the neighbouring wind speed, which has the same variables.
+// No neighbour across optimize.induction (warm_start_across).
+namespace {
+// A neighbour across optimize.induction never serves: the no-induction NLP
+// has none of the wake's variables and the wake NLP's rows are not its rows,
+// so the warm start falls back to the homotopy, after waiting for the
+// neighbour to finish (the power curve's first wake case: 2 s of the
+// sweep's critical path). Such a case runs the homotopy at once.
+bool warm_start_across(const std::string& key) { return key != "optimize.induction"; }
+}  // namespace
+
 void assign_neighbours(std::vector<Case>& cases, const SweepFile& s) {
   if (!s.warm_starts()) return;
   if (s.mode == "cartesian") {
@@ -179,7 +189,7 @@ void assign_neighbours(std::vector<Case>& cases, const SweepFile& s) {
       for (std::size_t j = radix.size(); j-- > 0;) digit[j] = r % radix[j], r /= radix[j];
       std::size_t j = 0;
       while (j < radix.size() && digit[j] == 0) ++j;
-      if (j == radix.size()) continue;
+      if (j == radix.size() || !warm_start_across(s.vary[j].first)) continue;
       --digit[j];
       std::size_t p = 0;
       for (std::size_t k = 0; k < radix.size(); ++k) p = p * radix[k] + digit[k];
@@ -194,7 +204,7 @@ void assign_neighbours(std::vector<Case>& cases, const SweepFile& s) {
   }
   const Scenario base = load_scenario(s.base);
   for (auto& c : cases) {
-    if (c.changes.empty()) continue;
+    if (c.changes.empty() || !warm_start_across(c.changes[0].key)) continue;
     const Change& ch = c.changes[0];
     std::vector<const Case*> same;  // earlier cases of the same key, in list order
     for (const auto& o : cases)
