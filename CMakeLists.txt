@@ -20,6 +20,16 @@ if(KITEWAKE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Coverage-guided fuzz targets (tests/fuzz, libFuzzer): clang only; every
+# library and plugin is instrumented, so a fuzzed input's path through a
+# plugin counts too. Build in a tree of its own (docs/fuzzing.md).
+option(KITEWAKE_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(KITEWAKE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "KITEWAKE_FUZZ needs clang (libFuzzer): CC=clang CXX=clang++ cmake ... -DKITEWAKE_FUZZ=ON")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 # Build tree mirrors the install tree: bin/, lib/, lib/kitewake/plugins/. The
@@ -86,4 +96,7 @@ endif()
 if(KITEWAKE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(KITEWAKE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,0 +1,14 @@
+# libFuzzer targets (KITEWAKE_FUZZ=ON, clang): one executable per input the
+# program reads. tests/fuzz/run.sh builds the seed corpora from the shipped
+# models and test configurations and runs each target for a bounded time.
+function(kitewake_fuzz_target name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE kitewake::framework)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name} PRIVATE KITEWAKE_FUZZ_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  # The plugins it loads at run time.
+  add_dependencies(${name} dual_kite single_kite vortex_wake steady_wake convection ipopt nlopt)
+endfunction()
+
+kitewake_fuzz_target(fuzz_scenario fuzz_scenario.cpp)

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# run.sh FUZZ_BUILD_DIR [SECONDS] [TARGET ...]: each fuzz target for SECONDS
+# (default 60) from its seed corpus: the shipped inputs of its kind plus the
+# committed regression inputs (tests/fuzz/regressions/TARGET/, one file per
+# finding that was fixed). New corpus entries go to FUZZ_BUILD_DIR/corpus;
+# a finding is written to FUZZ_BUILD_DIR/findings and fails the run.
+# Build the tree first (docs/fuzzing.md).
+set -euo pipefail
+build=${1:?usage: run.sh FUZZ_BUILD_DIR [SECONDS] [TARGET ...]}
+seconds=${2:-60}
+shift $(( $# >= 2 ? 2 : 1 ))
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario)
+src=$(cd "$(dirname "$0")/../.." && pwd)
+status=0
+for t in "${targets[@]}"; do
+  exe=$build/tests/fuzz/$t
+  [ -x "$exe" ] || { echo "run.sh: $exe not built" >&2; exit 2; }
+  corpus=$build/corpus/$t
+  findings=$build/findings/$t
+  mkdir -p "$corpus" "$findings"
+  case $t in
+    fuzz_scenario) seeds=("$src"/models/*.yaml "$src"/models/examples/*.yaml "$src"/tests/integration/configs/*.yaml) ;;
+    *) echo "run.sh: unknown target $t" >&2; exit 2 ;;
+  esac
+  for f in "${seeds[@]}" "$src"/tests/fuzz/regressions/"$t"/*; do
+    [ -f "$f" ] && cp "$f" "$corpus/seed_$(basename "$f")"
+  done
+  echo "== $t: ${seconds} s from $(ls "$corpus" | wc -l) inputs"
+  # One job: a finding stops it. Inputs over 16 kB are not scenario files.
+  if ! "$exe" "$corpus" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=16384 \
+       -artifact_prefix="$findings/" -print_final_stats=1 2>&1 | tail -n 25; then
+    status=1
+  fi
+  if ls "$findings"/* > /dev/null 2>&1; then
+    echo "run.sh: $t: findings in $findings" >&2
+    status=1
+  fi
+done
+exit $status
