@@ -66,7 +66,7 @@ cli_test(check_reports_every_error 2
 cli_test(check_wrong_kind 2 "wrong_kind.yaml:1:7: wake: 'free' is a convection plugin \\(.*kitewake_convection.so\\), but this slot needs a wake plugin"
   ${_kw} check ${_cfg}/wrong_kind.yaml)
 cli_test(check_missing_file 2 "nowhere.yaml: cannot open file" ${_kw} check nowhere.yaml)
-cli_test(check_library_not_found 2 "plugin library 'kitewake_nothing.so' not found. tried: .*/kitewake_nothing.so"
+cli_test(check_library_not_found 2 "missing_library.yaml:1:20: plugin_libraries: plugin library 'kitewake_nothing.so' not found. tried: .*/kitewake_nothing.so"
   ${_kw} check ${_cfg}/missing_library.yaml)
 cli_test(check_throwing_constructor 2
   "throwing.yaml:1:13: convection: plugin 'throwing' \\(.*kitewake_bad_throwing_constructor.so\\) failed to construct: deliberate failure in the constructor"

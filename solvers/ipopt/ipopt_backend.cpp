@@ -207,7 +207,10 @@ IpoptBackend::IpoptBackend(const Parameters& p)
   } else {
     require_loadable_solver(solver);
   }
-  for (const auto& [name, value] : p.get_options("options")) {
+  for (const auto& option : p.get_options("options")) {
+    // Not a structured binding: clang before 16 lets no lambda capture one.
+    const std::string& name = option.first;
+    const auto& value = option.second;
     const bool named = std::any_of(options_.begin(), options_.end(), [&](auto& o) { return o.first == name; });
     if (named && name != "sb")
       throw InputError(fmt::format("options.{}: set it as the parameter '{}' instead", name, name));

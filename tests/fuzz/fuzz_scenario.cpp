@@ -2,22 +2,42 @@
 // each section's keys) and `kitewake check`'s path (every component
 // constructed from its plugin, each command's own checks: data files, the
 // NLPs optimize would build). What the program promises for any text: it
-// succeeds, or it throws an InputError whose message is one non-empty line;
+// succeeds, or it throws an InputError whose every line names the file;
 // anything else (a crash, a sanitizer report, another exception, a hang) is
 // a finding. The text is read as a file in models/, so that a seed's
 // relative data files (trajectories, points) resolve as they do there.
+#include <dlfcn.h>
+
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include "kitewake/commands/command_table.hpp"
 #include "kitewake/core/error.hpp"
+#include "kitewake/plugin/registry.hpp"
 
 #ifndef KITEWAKE_FUZZ_MODELS_DIR
 #error "KITEWAKE_FUZZ_MODELS_DIR: the models directory (tests/fuzz/CMakeLists.txt)"
 #endif
+
+// Every plugin library held loaded for the whole run: libFuzzer keeps the
+// coverage counters of each instrumented library it has seen, and a plugin
+// unloaded after an input (its components gone) would leave them dangling.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  for (const auto& dir : kitewake::plugin_search_path()) {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("kitewake_", 0) == 0 && entry.path().extension() == ".so")
+        dlopen(entry.path().c_str(), RTLD_NOW | RTLD_NODELETE);
+    }
+  }
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -26,8 +46,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const kitewake::Scenario scenario = kitewake::load_scenario_from_text(text, file);
     kitewake::check_scenario(scenario);
   } catch (const kitewake::InputError& e) {
+    // One line per error (the loader reports every one), each naming the
+    // file it is in (and there the line and key, or the data file).
     const std::string message = e.what();
-    if (message.empty() || message.find('\n') != std::string::npos) std::abort();  // not one line
+    std::size_t start = 0;
+    do {
+      const std::size_t end = std::min(message.find('\n', start), message.size());
+      if (message.compare(start, file.string().size(), file.string()) != 0) {
+        std::fprintf(stderr, "An error line that does not name the file:\n%s\n", message.substr(start, end - start).c_str());
+        std::abort();
+      }
+      start = end + 1;
+    } while (start < message.size());
   }
   return 0;  // any other exception leaves this function: libFuzzer reports it
 }

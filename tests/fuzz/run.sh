@@ -14,7 +14,7 @@ targets=("$@")
 src=$(cd "$(dirname "$0")/../.." && pwd)
 status=0
 for t in "${targets[@]}"; do
-  exe=$build/tests/fuzz/$t
+  exe=$build/bin/$t
   [ -x "$exe" ] || { echo "run.sh: $exe not built" >&2; exit 2; }
   corpus=$build/corpus/$t
   findings=$build/findings/$t

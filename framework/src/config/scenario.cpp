@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "kitewake/core/error.hpp"
 #include "kitewake/io/input_file.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -50,10 +51,18 @@ Scenario load_scenario_text(const std::string& text, const fs::path& file, const
   sc.file = file;
   sc.registry = std::make_shared<PluginRegistry>();
   const auto search = plugin_search_path(config_dirs);
-  for (const auto& lib : raw_list(root, "plugin_libraries")) {
-    const fs::path p(lib);
-    sc.registry->load_library(p.has_parent_path() && !p.is_absolute() ? base / p : p, search);
-  }
+  const YAML::Node libraries = root.IsMap() ? root["plugin_libraries"] : YAML::Node();
+  if (libraries && libraries.IsSequence())
+    for (const auto& entry : libraries) {
+      if (!entry.IsScalar()) continue;  // the schema reports it
+      const fs::path p(entry.Scalar());
+      try {
+        sc.registry->load_library(p.has_parent_path() && !p.is_absolute() ? base / p : p, search);
+      } catch (const PluginError& e) {  // where in the file the library was asked for
+        throw PluginError(fmt::format("{}:{}:{}: plugin_libraries: {}", file.string(), entry.Mark().line + 1,
+                                      entry.Mark().column + 1, e.what()));
+      }
+    }
   sc.registry->discover(search);
   for (const auto& w : sc.registry->warnings()) fmt::print(stderr, "kitewake: warning: {}\n", w);
   // An empty file (or one of comments only) configures nothing: every command
