@@ -68,6 +68,8 @@ cli_test(check_wrong_kind 2 "wrong_kind.yaml:1:7: wake: 'free' is a convection p
 cli_test(check_missing_file 2 "nowhere.yaml: cannot open file" ${_kw} check nowhere.yaml)
 cli_test(check_library_not_found 2 "missing_library.yaml:1:20: plugin_libraries: plugin library 'kitewake_nothing.so' not found. tried: .*/kitewake_nothing.so"
   ${_kw} check ${_cfg}/missing_library.yaml)
+cli_test(check_locates_a_missing_warm_start 2 "optimize_missing_warm_start.yaml:7:15: optimize.warm_start: .*no_such_solution.json: cannot open file"
+  ${_kw} check ${_cfg}/optimize_missing_warm_start.yaml)
 cli_test(check_throwing_constructor 2
   "throwing.yaml:1:13: convection: plugin 'throwing' \\(.*kitewake_bad_throwing_constructor.so\\) failed to construct: deliberate failure in the constructor"
   ${_kw} --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/throwing_constructor check ${_cfg}/throwing.yaml)

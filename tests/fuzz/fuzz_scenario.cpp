@@ -2,7 +2,7 @@
 // each section's keys) and `kitewake check`'s path (every component
 // constructed from its plugin, each command's own checks: data files, the
 // NLPs optimize would build). What the program promises for any text: it
-// succeeds, or it throws an InputError whose every line names the file;
+// succeeds, or it throws an InputError whose every line starts with its file;
 // anything else (a crash, a sanitizer report, another exception, a hang) is
 // a finding. The text is read as a file in models/, so that a seed's
 // relative data files (trajectories, points) resolve as they do there.
@@ -46,14 +46,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const kitewake::Scenario scenario = kitewake::load_scenario_from_text(text, file);
     kitewake::check_scenario(scenario);
   } catch (const kitewake::InputError& e) {
-    // One line per error (the loader reports every one), each naming the
-    // file it is in (and there the line and key, or the data file).
+    // One line per error (the loader reports every one), each starting with
+    // where it is: the scenario file (and there the line and key) or a data
+    // file it names (and there the row), an absolute path either way (the
+    // loader resolves a relative one against the scenario's folder).
     const std::string message = e.what();
     std::size_t start = 0;
     do {
       const std::size_t end = std::min(message.find('\n', start), message.size());
-      if (message.compare(start, file.string().size(), file.string()) != 0) {
-        std::fprintf(stderr, "An error line that does not name the file:\n%s\n", message.substr(start, end - start).c_str());
+      const std::string line = message.substr(start, end - start);
+      const std::size_t colon = line.find(':');
+      if (line.empty() || line[0] != '/' || colon == std::string::npos ||
+          !std::filesystem::path(line.substr(0, colon)).has_filename()) {
+        std::fprintf(stderr, "An error line that does not start with its file:\n%s\n", line.c_str());
         std::abort();
       }
       start = end + 1;

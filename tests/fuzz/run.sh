@@ -3,7 +3,8 @@
 # (default 60) from its seed corpus: the shipped inputs of its kind plus the
 # committed regression inputs (tests/fuzz/regressions/TARGET/, one file per
 # finding that was fixed). New corpus entries go to FUZZ_BUILD_DIR/corpus;
-# a finding is written to FUZZ_BUILD_DIR/findings and fails the run.
+# a finding is written to FUZZ_BUILD_DIR/findings; a crash, hang, memory
+# blow-up or leak fails the run.
 # Build the tree first (docs/fuzzing.md).
 set -euo pipefail
 build=${1:?usage: run.sh FUZZ_BUILD_DIR [SECONDS] [TARGET ...]}
@@ -32,7 +33,8 @@ for t in "${targets[@]}"; do
        -artifact_prefix="$findings/" -print_final_stats=1 2>&1 | tail -n 25; then
     status=1
   fi
-  if ls "$findings"/* > /dev/null 2>&1; then
+  # Crashes, hangs, memory blow-ups and leaks fail; slow units are reported.
+  if ls "$findings"/crash-* "$findings"/timeout-* "$findings"/oom-* "$findings"/leak-* > /dev/null 2>&1; then
     echo "run.sh: $t: findings in $findings" >&2
     status=1
   fi

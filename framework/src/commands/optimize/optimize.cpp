@@ -621,12 +621,14 @@ void run_optimize(const Scenario& sc, const fs::path& out, Stage stage, const Op
   // The caller's solution, else optimize.warm_start's file (absolute: the
   // loader resolves it against the scenario file), else none.
   std::optional<WarmStartSource> warm;
-  if (hooks.warm_start_solution) warm = WarmStartSource{"the given solution", *hooks.warm_start_solution};
-  else if (!pr.settings.warm_start.empty()) warm = warm_start_file(pr.settings.warm_start);
-  if (stage == Stage::check) {
+  try {  // "optimize.warm_start: ..." with the key's place in front
+    if (hooks.warm_start_solution) warm = WarmStartSource{"the given solution", *hooks.warm_start_solution};
+    else if (!pr.settings.warm_start.empty()) warm = warm_start_file(pr.settings.warm_start);
     if (warm) read_warm_start(*warm, pr.final_ocp().nlp());
-    return;
+  } catch (const InputError& e) {
+    throw InputError(located(sc, section, e.what()));
   }
+  if (stage == Stage::check) return;
   fs::create_directories(out);
   HomotopyRun run(sc, pr, out, hooks);
   run.hold_period_if_asked();
