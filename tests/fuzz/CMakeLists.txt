@@ -6,9 +6,14 @@ function(kitewake_fuzz_target name)
   target_link_libraries(${name} PRIVATE kitewake::framework)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-  target_compile_definitions(${name} PRIVATE KITEWAKE_FUZZ_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  target_compile_definitions(${name} PRIVATE KITEWAKE_FUZZ_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    KITEWAKE_FUZZ_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/tests/integration/configs")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/framework/src)
   # The plugins it loads at run time.
   add_dependencies(${name} dual_kite single_kite vortex_wake steady_wake convection ipopt nlopt)
 endfunction()
 
 kitewake_fuzz_target(fuzz_scenario fuzz_scenario.cpp)
+kitewake_fuzz_target(fuzz_sweep fuzz_sweep.cpp)
+kitewake_fuzz_target(fuzz_csv fuzz_csv.cpp)
+kitewake_fuzz_target(fuzz_solution fuzz_solution.cpp)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run.sh FUZZ_BUILD_DIR [SECONDS] [TARGET ...]: each fuzz target for SECONDS
 # (default 60) from its seed corpus: the shipped inputs of its kind plus the
-# committed regression inputs (tests/fuzz/regressions/TARGET/, one file per
+# committed seeds and regression inputs (tests/fuzz/seeds/TARGET/, one file per
 # finding that was fixed). New corpus entries go to FUZZ_BUILD_DIR/corpus;
 # a finding is written to FUZZ_BUILD_DIR/findings; a crash, hang, memory
 # blow-up or leak fails the run.
@@ -11,7 +11,7 @@ build=${1:?usage: run.sh FUZZ_BUILD_DIR [SECONDS] [TARGET ...]}
 seconds=${2:-60}
 shift $(( $# >= 2 ? 2 : 1 ))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario fuzz_sweep fuzz_csv fuzz_solution)
 src=$(cd "$(dirname "$0")/../.." && pwd)
 status=0
 for t in "${targets[@]}"; do
@@ -22,9 +22,15 @@ for t in "${targets[@]}"; do
   mkdir -p "$corpus" "$findings"
   case $t in
     fuzz_scenario) seeds=("$src"/models/*.yaml "$src"/models/examples/*.yaml "$src"/tests/integration/configs/*.yaml) ;;
+    # The shipped sweeps vary paper-size problems: checking one under the
+    # sanitizers takes minutes (a case's NLP each), so the test suite's
+    # small sweeps seed it.
+    fuzz_sweep) seeds=($(grep -l '^vary:' "$src"/tests/integration/configs/*.yaml)) ;;
+    fuzz_csv) seeds=("$src"/models/examples/*.csv $(find "$src"/tests -name "*.csv")) ;;
+    fuzz_solution) seeds=() ;;  # only its committed seeds
     *) echo "run.sh: unknown target $t" >&2; exit 2 ;;
   esac
-  for f in "${seeds[@]}" "$src"/tests/fuzz/regressions/"$t"/*; do
+  for f in "${seeds[@]}" "$src"/tests/fuzz/seeds/"$t"/*; do
     [ -f "$f" ] && cp "$f" "$corpus/seed_$(basename "$f")"
   done
   echo "== $t: ${seconds} s from $(ls "$corpus" | wc -l) inputs"

@@ -25,7 +25,7 @@ struct WarmStartSource {
   std::string origin;  // the file, or a description
   OcpSolution solution;
 };
-WarmStartSource warm_start_file(const std::filesystem::path& file);
+KITEWAKE_API WarmStartSource warm_start_file(const std::filesystem::path& file);
 
 // The names and bounds of an NLP's variables and rows, as a hex digest (FNV-1a
 // over names and the bounds' bit patterns): equal digests, equal problems up

@@ -35,6 +35,7 @@ void validate_cases(const fs::path& file, const SweepFile& s, const std::vector<
   fs::create_directories(out / "cases");
   const Scenario base = load_scenario(s.base);
   std::vector<std::string> errors;
+  int invalid = 0;
   for (const auto& c : cases) {
     const fs::path d = case_dir(out, c);
     fs::create_directories(d);
@@ -42,11 +43,19 @@ void validate_cases(const fs::path& file, const SweepFile& s, const std::vector<
     try {
       check_scenario(load_scenario(d / "scenario.yaml"));
     } catch (const InputError& e) {
-      errors.push_back(fmt::format("case {} ({}): {}", c.index, c.label, e.what()));
+      // Each line of the case's errors under the sweep file's name.
+      ++invalid;
+      const std::string what = e.what();
+      for (std::size_t start = 0; start < what.size();) {
+        const std::size_t end = std::min(what.find('\n', start), what.size());
+        errors.push_back(fmt::format("{}: case {} ({}): {}", file.string(), c.index, c.label,
+                                     what.substr(start, end - start)));
+        start = end + 1;
+      }
     }
   }
   if (!errors.empty()) {
-    std::string m = file.string() + ": " + std::to_string(errors.size()) + " case(s) are not valid scenarios";
+    std::string m = file.string() + ": " + std::to_string(invalid) + " case(s) are not valid scenarios";
     for (const auto& e : errors) m += "\n" + e;
     throw InputError(m);
   }
