@@ -16,6 +16,8 @@ packages=(
   # LAPACK and MUMPS' headers for the KKT benchmark (dense and banded
   # factorizations of the matrix MUMPS factorizes)
   liblapack-dev libmumps-seq-dev
+  # the fuzz targets (tests/fuzz): clang with libFuzzer and the sanitizers
+  clang libclang-rt-14-dev
   # Boost headers: Boost.DLL (plugins) and Boost.Math (elliptic integrals)
   libboost-dev
   # config, CLI, formatting, JSON
