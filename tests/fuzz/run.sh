@@ -35,8 +35,9 @@ for t in "${targets[@]}"; do
   done
   echo "== $t: ${seconds} s from $(ls "$corpus" | wc -l) inputs"
   # One job: a finding stops it. Inputs over 16 kB are not scenario files.
+  # What the code prints goes away; libFuzzer reports on standard error.
   if ! "$exe" "$corpus" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=16384 \
-       -artifact_prefix="$findings/" -print_final_stats=1 2>&1 | tail -n 25; then
+       -artifact_prefix="$findings/" -print_final_stats=1 2>&1 > /dev/null | tail -n 25; then
     status=1
   fi
   # Crashes, hangs, memory blow-ups and leaks fail; slow units are reported.
