@@ -473,9 +473,6 @@ void HomotopyRun::raise_induction(PeriodicOcp& ocp, double from, double to, cons
   raise_induction(ocp, mid, to, name, halvings - 1);
 }
 
-// Onto the wake NLP by name: variables, bound multipliers, row scales and
-// constraint multipliers of the rows both have; the wake's own rows are
-// scaled at the carried-over point and start with zero multipliers.
 // Rows rescaled at the iterate (BlockNlp::autoscale_rows); the carried
 // multipliers follow (lambda_scaled = lambda_SI * scale).
 void HomotopyRun::rescale_rows(PeriodicOcp& ocp) {
@@ -487,6 +484,9 @@ void HomotopyRun::rescale_rows(PeriodicOcp& ocp) {
     for (std::size_t r = 0; r < C.size(); ++r) warm_.lambda[r] *= C[r].scale / before[r];
 }
 
+// Onto the wake NLP by name: variables, bound multipliers, row scales and
+// constraint multipliers of the rows both have; the wake's own rows are
+// scaled at the carried-over point and start with zero multipliers.
 void HomotopyRun::enter_wake_nlp() {
   PeriodicOcp& ni = *pr_.ni;
   PeriodicOcp& full = *pr_.full;
