@@ -80,6 +80,7 @@ add_library(kitewake_framework SHARED
   src/ocp/periodic_ocp_wake.cpp
   src/ocp/radau.cpp
   src/plugin/describe.cpp
+  src/plugin/elf_image_check.cpp
   src/plugin/registry.cpp
   src/sim/dae_integrator.cpp
   src/sim/periodic_wake.cpp

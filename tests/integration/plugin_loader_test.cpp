@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <fstream>
+
 #include "kitewake/commands/command_table.hpp"
 #include "kitewake/interfaces/convection_law.hpp"
 #include "kitewake/config/yaml_config.hpp"
@@ -51,6 +53,27 @@ TEST(PluginLoader, NotASharedObjectAtAll) {
   const std::string e = discover_error({bad("not_elf")});
   EXPECT_THAT(e, HasSubstr("plugin library " + (bad("not_elf") / "kitewake_not_elf.so").string() + ": "));
   EXPECT_THAT(e, ::testing::AnyOf(HasSubstr("invalid ELF header"), HasSubstr("file too short")));
+}
+
+// A real plugin cut short (an interrupted copy): dlopen would map segments
+// past the end of the file and fault (SIGBUS, the whole process) on touching
+// them; the loader measures the segments against the file first.
+TEST(PluginLoader, ACutShortCopyOfARealPluginIsRefusedWithItsSize) {
+  const fs::path dir = fs::temp_directory_path() / ("kitewake_cut_short_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path copy = dir / "kitewake_cut_short.so";
+  {
+    std::ifstream in(builtin_dir() / "kitewake_convection.so", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(bytes.size(), 4096u);
+    bytes.resize(bytes.size() / 2);
+    std::ofstream(copy, std::ios::binary) << bytes;
+  }
+  const std::string e = discover_error({dir});
+  fs::remove_all(dir);
+  EXPECT_THAT(e, MatchesRegex("plugin library " + copy.string() +
+                              ": damaged or cut short: its loaded segment [0-9]+ ends at byte [0-9]+, the file has "
+                              "[0-9]+ bytes \\(copy or build it again\\)"));
 }
 
 TEST(PluginLoader, AbiMismatchNamesBothVersions) {

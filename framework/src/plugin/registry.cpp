@@ -11,6 +11,7 @@
 #include <set>
 
 #include "kitewake/core/text.hpp"
+#include "elf_image_check.hpp"
 #include "kitewake/version.hpp"
 
 namespace fs = std::filesystem;
@@ -158,6 +159,8 @@ void PluginRegistry::add_library(const fs::path& file_in) {
   const fs::path file = fs::weakly_canonical(file_in);
   if (std::find(loaded_files_.begin(), loaded_files_.end(), file) != loaded_files_.end()) return;
 
+  if (const auto refusal = elf_image_refusal(file))
+    throw PluginError(fmt::format("plugin library {}: {}", file.string(), *refusal));
   auto lib = std::make_shared<boost::dll::shared_library>();
   boost::dll::fs::error_code ec;
   lib->load(file, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local, ec);
