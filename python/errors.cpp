@@ -23,7 +23,7 @@ void raise_input_error(const InputError& e) {
   err.attr("column") = py::none();
   err.attr("key") = py::none();
   static const std::regex located(R"(^(.*?):(\d+):(\d+): (?:([A-Za-z_][\w.\[\]]*): )?)");
-  static const std::regex file_only(R"(^([^:\s][^:]*\.ya?ml): )");
+  static const std::regex file_only(R"(^([^:\s][^:]*\.ya?ml): (?:([A-Za-z_][\w.\[\]]*): )?)");
   std::smatch m;
   if (std::regex_search(first, m, located)) {
     err.attr("file") = m[1].str();
@@ -32,6 +32,7 @@ void raise_input_error(const InputError& e) {
     if (m[4].matched) err.attr("key") = m[4].str();
   } else if (std::regex_search(first, m, file_only)) {
     err.attr("file") = m[1].str();
+    if (m[2].matched) err.attr("key") = m[2].str();
   }
   PyErr_SetObject(input_error_type.ptr(), err.ptr());
 }

@@ -32,6 +32,11 @@ struct PyScenario {
 PyScenario from_dict(const py::dict& d, const fs::path& base_dir, const std::string& name,
                      const std::vector<fs::path>& plugin_path);
 
+// A scenario dict as the text of the file `file` it stands for (JSON); a
+// value JSON cannot hold is an InputError naming `file` and the key path
+// (dict_as_json.cpp).
+std::string scenario_text(const py::dict& d, const fs::path& file);
+
 // One component alone, made from its settings as a scenario's `key:`
 // section would be (the same validation and errors); the scenario keeps
 // the plugin library loaded while Python holds the component.

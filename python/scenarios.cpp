@@ -20,9 +20,8 @@ PyScenario load(const fs::path& file, const std::vector<fs::path>& plugin_path) 
 // which is YAML, and validated as a file standing at base_dir/<name>.
 PyScenario from_dict(const py::dict& d, const fs::path& base_dir, const std::string& name,
                      const std::vector<fs::path>& plugin_path) {
-  const std::string text = py::module_::import("json").attr("dumps")(d, py::arg("indent") = 1).cast<std::string>();
   const fs::path file = (fs::absolute(base_dir.empty() ? fs::current_path() : base_dir) / name).lexically_normal();
-  return {std::make_shared<Scenario>(load_scenario_from_text(text, file, plugin_path))};
+  return {std::make_shared<Scenario>(load_scenario_from_text(scenario_text(d, file), file, plugin_path))};
 }
 
 namespace {

@@ -60,6 +60,29 @@ def test_a_dict_is_validated_as_a_file(tmp_path):
     assert kitewake.check(d) == kitewake.check(kitewake.load(os.path.join(CONFIGS, "optimize_small_ipopt.yaml")))
 
 
+def test_a_dict_value_a_file_cannot_hold_is_refused_at_its_key(tmp_path):
+    # JSON (the file the dict stands for) holds no bytes, sets or tuple keys,
+    # and no dict that contains itself: each refused with its key path
+    # (json.dumps would raise a TypeError naming no key, or recurse).
+    where = str(tmp_path / "<dict>.yaml")
+    loop = {"type": "far"}
+    loop["again"] = loop
+    for d, key, reason in [
+            ({"probe": {"trajectory": b"circle.csv"}}, "probe.trajectory", "a value of type bytes"),
+            ({"probe": {"wind": [12, {0}, 0]}}, "probe.wind[1]", "a value of type set"),
+            ({"probe": {(1, 2): 3}}, "probe", "a key of type tuple ((1, 2)); a scenario's keys are strings"),
+            ({"convection": loop}, "convection.again", "this dict contains itself")]:
+        with pytest.raises(kitewake.InputError) as e:
+            kitewake.from_dict(d, base_dir=tmp_path)
+        assert str(e.value).startswith(f"{where}: {key}: {reason}")
+        assert e.value.file == where and e.value.key == key and e.value.line is None
+    # NumPy arrays and numbers are their values: the same scenario as plain ones.
+    plain = {"convection": "far", "wake": {"type": "hybrid", "other_loop_time": 10.0}}
+    numpy = {"convection": "far", "wake": {"type": "hybrid", "other_loop_time": np.float64(10.0)}}
+    assert kitewake.check(kitewake.from_dict(numpy, base_dir=tmp_path)) == kitewake.check(
+        kitewake.from_dict(plain, base_dir=tmp_path))
+
+
 def test_plugins_and_their_pages():
     names = {p["name"]: p for p in kitewake.plugins()}
     assert {"hybrid", "dual_kite", "ipopt", "far", "gaunaa"} <= set(names)
