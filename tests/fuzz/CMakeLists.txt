@@ -17,3 +17,18 @@ kitewake_fuzz_target(fuzz_scenario fuzz_scenario.cpp)
 kitewake_fuzz_target(fuzz_sweep fuzz_sweep.cpp)
 kitewake_fuzz_target(fuzz_csv fuzz_csv.cpp)
 kitewake_fuzz_target(fuzz_solution fuzz_solution.cpp)
+
+# The plugin handshake: a real plugin's copy to corrupt (the convection
+# plugin again, without coverage counters: the target loads and unloads it
+# at every input, and libFuzzer keeps the counters of every library it saw)
+# and a plugin whose handshake the target writes.
+kitewake_add_plugin(fuzz_image_convection SOURCES ${PROJECT_SOURCE_DIR}/plugins/convection/register.cpp
+  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugin_image NO_INSTALL)
+target_compile_options(fuzz_image_convection PRIVATE -fno-sanitize=fuzzer-no-link)
+kitewake_add_plugin(fuzz_handshake SOURCES handshake_plugin.cpp
+  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/handshake_plugin NO_INSTALL)
+kitewake_fuzz_target(fuzz_plugin fuzz_plugin.cpp)
+add_dependencies(fuzz_plugin fuzz_image_convection fuzz_handshake)
+target_compile_definitions(fuzz_plugin PRIVATE
+  KITEWAKE_FUZZ_PLUGIN_IMAGE="$<TARGET_FILE:fuzz_image_convection>"
+  KITEWAKE_FUZZ_HANDSHAKE_PLUGIN="$<TARGET_FILE:fuzz_handshake>")

@@ -11,7 +11,7 @@ build=${1:?usage: run.sh FUZZ_BUILD_DIR [SECONDS] [TARGET ...]}
 seconds=${2:-60}
 shift $(( $# >= 2 ? 2 : 1 ))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario fuzz_sweep fuzz_csv fuzz_solution)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario fuzz_sweep fuzz_csv fuzz_solution fuzz_plugin)
 src=$(cd "$(dirname "$0")/../.." && pwd)
 status=0
 for t in "${targets[@]}"; do
@@ -27,7 +27,7 @@ for t in "${targets[@]}"; do
     # small sweeps seed it.
     fuzz_sweep) seeds=($(grep -l '^vary:' "$src"/tests/integration/configs/*.yaml)) ;;
     fuzz_csv) seeds=("$src"/models/examples/*.csv $(find "$src"/tests -name "*.csv")) ;;
-    fuzz_solution) seeds=() ;;  # only its committed seeds
+    fuzz_solution|fuzz_plugin) seeds=() ;;  # only their committed seeds
     *) echo "run.sh: unknown target $t" >&2; exit 2 ;;
   esac
   for f in "${seeds[@]}" "$src"/tests/fuzz/seeds/"$t"/*; do

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <fstream>
+#include <functional>
 
 #include "kitewake/commands/command_table.hpp"
 #include "kitewake/interfaces/convection_law.hpp"
@@ -55,25 +57,48 @@ TEST(PluginLoader, NotASharedObjectAtAll) {
   EXPECT_THAT(e, ::testing::AnyOf(HasSubstr("invalid ELF header"), HasSubstr("file too short")));
 }
 
+namespace {
+// A copy of a real plugin, changed by `edit`, alone in a directory of its own:
+// what the loader says of it.
+std::string copy_refusal(const std::string& name, const std::function<void(std::string&)>& edit,
+                         fs::path* copy_out = nullptr) {
+  const fs::path dir = fs::temp_directory_path() / ("kitewake_" + name + "_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path copy = dir / ("kitewake_" + name + ".so");
+  std::ifstream in(builtin_dir() / "kitewake_convection.so", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  edit(bytes);
+  std::ofstream(copy, std::ios::binary) << bytes;
+  const std::string e = discover_error({dir});
+  fs::remove_all(dir);
+  if (copy_out) *copy_out = copy;
+  return e;
+}
+}  // namespace
+
 // A real plugin cut short (an interrupted copy): dlopen would map segments
 // past the end of the file and fault (SIGBUS, the whole process) on touching
 // them; the loader measures the segments against the file first.
 TEST(PluginLoader, ACutShortCopyOfARealPluginIsRefusedWithItsSize) {
-  const fs::path dir = fs::temp_directory_path() / ("kitewake_cut_short_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path copy = dir / "kitewake_cut_short.so";
-  {
-    std::ifstream in(builtin_dir() / "kitewake_convection.so", std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    ASSERT_GT(bytes.size(), 4096u);
-    bytes.resize(bytes.size() / 2);
-    std::ofstream(copy, std::ios::binary) << bytes;
-  }
-  const std::string e = discover_error({dir});
-  fs::remove_all(dir);
+  fs::path copy;
+  const std::string e = copy_refusal("cut_short", [](std::string& b) { b.resize(b.size() / 2); }, &copy);
   EXPECT_THAT(e, MatchesRegex("plugin library " + copy.string() +
                               ": damaged or cut short: its loaded segment [0-9]+ ends at byte [0-9]+, the file has "
                               "[0-9]+ bytes \\(copy or build it again\\)"));
+}
+
+// The program header table's offset moved by three entries (the fuzzer's
+// finding): the table read there maps the writable segment but not the
+// symbol tables, and dlopen faulted reading them.
+TEST(PluginLoader, ACopyWhoseSymbolTablesAreNotMappedIsRefused) {
+  const std::string e = copy_refusal("moved_headers", [](std::string& b) {
+    std::uint64_t phoff = 0;
+    std::memcpy(&phoff, b.data() + 32, 8);  // Elf64_Ehdr::e_phoff
+    phoff += 3 * 56;                        // sizeof(Elf64_Phdr)
+    std::memcpy(b.data() + 32, &phoff, 8);
+  });
+  EXPECT_THAT(e, HasSubstr(": damaged: its dynamic section points at address "));
+  EXPECT_THAT(e, HasSubstr("which its segments do not map (copy or build it again)"));
 }
 
 TEST(PluginLoader, AbiMismatchNamesBothVersions) {
