@@ -26,6 +26,8 @@ struct PlainWalk {
   }
 
   static std::string type_name(py::handle v) { return py::str(py::type::handle_of(v).attr("__name__")); }
+  // Its repr, cut to 40 characters (characters, not bytes: the message stays UTF-8).
+  static std::string shown(py::handle v) { return py::str(py::repr(v)[py::slice(0, 40, 1)]); }
 
   // `v` as strings, numbers, booleans, None, lists and dicts with string keys.
   py::object plain(py::handle v, const std::string& path) {
@@ -44,7 +46,7 @@ struct PlainWalk {
         for (const auto& [key, value] : py::reinterpret_borrow<py::dict>(v)) {
           if (!py::isinstance<py::str>(key))
             refuse(path, fmt::format("a key of type {} ({}); a scenario's keys are strings", type_name(key),
-                                     std::string(py::repr(key)).substr(0, 40)));
+                                     shown(key)));
           const std::string name = key.cast<std::string>();
           d[key] = plain(value, path.empty() ? name : path + "." + name);
         }

@@ -12,12 +12,18 @@ namespace {
 
 py::object input_error_type, run_error_type;
 
+// A message as Python text: bytes that are not UTF-8 (a Latin-1 file's value
+// quoted in an error) become U+FFFD, not a UnicodeDecodeError in its place.
+py::str message_text(const std::string& what) {
+  return py::reinterpret_steal<py::str>(PyUnicode_DecodeUTF8(what.data(), static_cast<Py_ssize_t>(what.size()), "replace"));
+}
+
 // "file:line:column: key: reason" (the loader's form) into the exception's
 // attributes; the parts a message lacks are None.
 void raise_input_error(const InputError& e) {
   const std::string what = e.what();
   const std::string first = what.substr(0, what.find('\n'));
-  py::object err = input_error_type(what);
+  py::object err = input_error_type(message_text(what));
   err.attr("file") = py::none();
   err.attr("line") = py::none();
   err.attr("column") = py::none();
@@ -55,7 +61,7 @@ void register_errors(py::module_& m) {
     } catch (const InputError& e) {
       raise_input_error(e);
     } catch (const RunError& e) {
-      PyErr_SetString(run_error_type.ptr(), e.what());
+      PyErr_SetObject(run_error_type.ptr(), message_text(e.what()).ptr());
     }
   });
 

@@ -32,3 +32,12 @@ add_dependencies(fuzz_plugin fuzz_image_convection fuzz_handshake)
 target_compile_definitions(fuzz_plugin PRIVATE
   KITEWAKE_FUZZ_PLUGIN_IMAGE="$<TARGET_FILE:fuzz_image_convection>"
   KITEWAKE_FUZZ_HANDSHAKE_PLUGIN="$<TARGET_FILE:fuzz_handshake>")
+
+# The Python module's dict scenario: an embedded interpreter imports the
+# module this tree builds (KITEWAKE_PYTHON=ON).
+if(TARGET kitewake_python)
+  kitewake_fuzz_target(fuzz_python_dict fuzz_python_dict.cpp)
+  target_link_libraries(fuzz_python_dict PRIVATE pybind11::embed)
+  add_dependencies(fuzz_python_dict kitewake_python)
+  target_compile_definitions(fuzz_python_dict PRIVATE KITEWAKE_FUZZ_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
+endif()

@@ -83,6 +83,17 @@ def test_a_dict_value_a_file_cannot_hold_is_refused_at_its_key(tmp_path):
         kitewake.from_dict(plain, base_dir=tmp_path))
 
 
+def test_an_error_quoting_bytes_that_are_not_utf8_is_still_an_input_error(tmp_path):
+    # A Latin-1 file's value quoted in the message: the bytes become U+FFFD
+    # (Python's text is Unicode), the error stays an InputError at its key.
+    bad = tmp_path / "latin1.yaml"
+    bad.write_bytes(b'probe:\n  span: "\xe9t\xe9"\n')
+    with pytest.raises(kitewake.InputError) as e:
+        kitewake.load(str(bad))
+    assert e.value.key == "probe.span" and e.value.line == 2
+    assert "got '\ufffdt\ufffd'" in str(e.value)
+
+
 def test_plugins_and_their_pages():
     names = {p["name"]: p for p in kitewake.plugins()}
     assert {"hybrid", "dual_kite", "ipopt", "far", "gaunaa"} <= set(names)

@@ -83,6 +83,17 @@ TEST(YamlConfig, AllErrorsOfAFileReportedTogetherOneLineEach) {
   EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 6) << e;  // 7 errors, 7 lines
 }
 
+// A quoted value or key holding a newline or another control character (the
+// Python fuzz target's finding: a dict's string value): escaped, so that
+// each problem stays one line that starts with its place.
+TEST(YamlConfig, AQuotedNewlineStaysInsideItsProblemsOneLine) {
+  Loaded l;
+  const std::string e = l.error("tether_length: 1\nspan: \"3\\n\\tm\"\n\"wi\\x01dth\": 3\n");
+  EXPECT_THAT(e, HasSubstr("case.yaml:2:7: span: expected a real number, got '3\\n\\tm'"));
+  EXPECT_THAT(e, HasSubstr("case.yaml:3:1: unknown key 'wi\\x01dth'"));
+  EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 1) << e;  // 2 errors, 2 lines
+}
+
 TEST(YamlConfig, NestedComponentValidatedAgainstThePluginsOwnSpec) {
   Loaded l;
   const Parameters p = l.load("tether_length: 1\nconvection: {type: near, direction: x}\n");

@@ -16,7 +16,8 @@ SourceLocation Validator::where(const YAML::Node& n) const {
 }
 
 void Validator::error(const SourceLocation& at, const std::string& path, const std::string& msg) {
-  errors_.push_back(fmt::format("{}: {}{}", at.to_string(), path.empty() ? "" : path + ": ", msg));
+  // One line per problem, whatever the quoted values hold.
+  errors_.push_back(one_line(fmt::format("{}: {}{}", at.to_string(), path.empty() ? "" : path + ": ", msg)));
 }
 
 Value Validator::absolute_path(Value v) const {

@@ -1,5 +1,7 @@
 #include "kitewake/core/text.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <numeric>
 
@@ -51,6 +53,20 @@ std::string join(const std::vector<std::string>& items, std::string_view sep) {
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (i) out += sep;
     out += items[i];
+  }
+  return out;
+}
+
+std::string one_line(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (u < 0x20 || u == 0x7f) out += fmt::format("\\x{:02x}", u);
+    else out += c;
   }
   return out;
 }

@@ -20,6 +20,11 @@ KITEWAKE_API std::string nearest(std::string_view word, const std::vector<std::s
 // "; did you mean 'X'?" or "" when nothing is close.
 KITEWAKE_API std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
 
+// `text` on one line: newlines, tabs and other control characters as C
+// escapes (\n, \t, \x01), so that a value quoted in an error message
+// cannot split the message's one line per problem.
+KITEWAKE_API std::string one_line(std::string_view text);
+
 // "a, b, c"
 KITEWAKE_API std::string join(const std::vector<std::string>& items, std::string_view sep = ", ");
 
