@@ -8,6 +8,6 @@ src=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$src/build-fuzz}
 seconds=${2:-30}
 CC=clang CXX=clang++ cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKITEWAKE_FUZZ=ON \
-  -DKITEWAKE_SANITIZE=ON -DKITEWAKE_BUILD_TESTS=OFF -DKITEWAKE_PYTHON=OFF -DKITEWAKE_MPI=OFF > /dev/null
-cmake --build "$build" -j"$(nproc)" --target fuzz_scenario fuzz_sweep fuzz_csv fuzz_solution fuzz_plugin > "$build/build.log" || { tail -n 30 "$build/build.log"; exit 1; }
+  -DKITEWAKE_SANITIZE=ON -DKITEWAKE_BUILD_TESTS=OFF -DKITEWAKE_PYTHON=ON -DKITEWAKE_MPI=OFF > /dev/null
+cmake --build "$build" -j"$(nproc)" --target fuzz_scenario fuzz_sweep fuzz_csv fuzz_solution fuzz_plugin fuzz_python_dict > "$build/build.log" || { tail -n 30 "$build/build.log"; exit 1; }
 bash "$src/tests/fuzz/run.sh" "$build" "$seconds"

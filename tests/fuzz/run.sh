@@ -11,7 +11,7 @@ build=${1:?usage: run.sh FUZZ_BUILD_DIR [SECONDS] [TARGET ...]}
 seconds=${2:-60}
 shift $(( $# >= 2 ? 2 : 1 ))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario fuzz_sweep fuzz_csv fuzz_solution fuzz_plugin)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario fuzz_sweep fuzz_csv fuzz_solution fuzz_plugin fuzz_python_dict)
 src=$(cd "$(dirname "$0")/../.." && pwd)
 status=0
 for t in "${targets[@]}"; do
@@ -21,7 +21,7 @@ for t in "${targets[@]}"; do
   findings=$build/findings/$t
   mkdir -p "$corpus" "$findings"
   case $t in
-    fuzz_scenario) seeds=("$src"/models/*.yaml "$src"/models/examples/*.yaml "$src"/tests/integration/configs/*.yaml) ;;
+    fuzz_scenario|fuzz_python_dict) seeds=("$src"/models/*.yaml "$src"/models/examples/*.yaml "$src"/tests/integration/configs/*.yaml) ;;
     # The shipped sweeps vary paper-size problems: checking one under the
     # sanitizers takes minutes (a case's NLP each), so the test suite's
     # small sweeps seed it.
@@ -33,10 +33,14 @@ for t in "${targets[@]}"; do
   for f in "${seeds[@]}" "$src"/tests/fuzz/seeds/"$t"/*; do
     [ -f "$f" ] && cp "$f" "$corpus/seed_$(basename "$f")"
   done
+  # The embedded Python interpreter keeps its caches and interned objects
+  # for the life of the process: leak checks would report them.
+  leaks=1
+  [ "$t" = fuzz_python_dict ] && leaks=0
   echo "== $t: ${seconds} s from $(ls "$corpus" | wc -l) inputs"
   # One job: a finding stops it. Inputs over 16 kB are not scenario files.
   # What the code prints goes away; libFuzzer reports on standard error.
-  if ! "$exe" "$corpus" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=16384 \
+  if ! ASAN_OPTIONS="detect_leaks=$leaks:${ASAN_OPTIONS:-}" "$exe" "$corpus" -detect_leaks=$leaks -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=16384 \
        -artifact_prefix="$findings/" -print_final_stats=1 2>&1 > /dev/null | tail -n 25; then
     status=1
   fi
