@@ -20,6 +20,16 @@ if(KITEWAKE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# ThreadSanitizer (tests/sanitizers/threads.sh: the Python module's solves in
+# threads); not with KITEWAKE_SANITIZE, which it excludes.
+option(KITEWAKE_SANITIZE_THREADS "Build everything with ThreadSanitizer" OFF)
+if(KITEWAKE_SANITIZE_THREADS)
+  if(KITEWAKE_SANITIZE)
+    message(FATAL_ERROR "KITEWAKE_SANITIZE_THREADS and KITEWAKE_SANITIZE exclude each other (one sanitizer runtime per process)")
+  endif()
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
+endif()
 # Coverage-guided fuzz targets (tests/fuzz, libFuzzer): clang only; every
 # library and plugin is instrumented, so a fuzzed input's path through a
 # plugin counts too. Build in a tree of its own (docs/fuzzing.md).

@@ -40,7 +40,8 @@ for t in "${targets[@]}"; do
   echo "== $t: ${seconds} s from $(ls "$corpus" | wc -l) inputs"
   # One job: a finding stops it. Inputs over 16 kB are not scenario files.
   # What the code prints goes away; libFuzzer reports on standard error.
-  if ! ASAN_OPTIONS="detect_leaks=$leaks:${ASAN_OPTIONS:-}" "$exe" "$corpus" -detect_leaks=$leaks -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=16384 \
+  # An undefined-behaviour report is a finding (UBSan would go on by itself).
+  if ! ASAN_OPTIONS="detect_leaks=$leaks:${ASAN_OPTIONS:-}" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:${UBSAN_OPTIONS:-}" "$exe" "$corpus" -detect_leaks=$leaks -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=16384 \
        -artifact_prefix="$findings/" -print_final_stats=1 2>&1 > /dev/null | tail -n 25; then
     status=1
   fi

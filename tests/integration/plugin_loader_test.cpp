@@ -2,8 +2,10 @@
 // tests/bad_plugins, asserted on the message; and the lifetime guarantee.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <elf.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -81,7 +83,19 @@ std::string copy_refusal(const std::string& name, const std::function<void(std::
 // them; the loader measures the segments against the file first.
 TEST(PluginLoader, ACutShortCopyOfARealPluginIsRefusedWithItsSize) {
   fs::path copy;
-  const std::string e = copy_refusal("cut_short", [](std::string& b) { b.resize(b.size() / 2); }, &copy);
+  // Cut inside what the loaded segments map (debug information may make up
+  // the file's second half).
+  const std::string e = copy_refusal("cut_short", [](std::string& b) {
+    Elf64_Ehdr h;
+    std::memcpy(&h, b.data(), sizeof h);
+    std::uint64_t loaded_end = 0;
+    for (int i = 0; i < h.e_phnum; ++i) {
+      Elf64_Phdr p;
+      std::memcpy(&p, b.data() + h.e_phoff + i * sizeof p, sizeof p);
+      if (p.p_type == PT_LOAD) loaded_end = std::max<std::uint64_t>(loaded_end, p.p_offset + p.p_filesz);
+    }
+    b.resize(loaded_end / 2);
+  }, &copy);
   EXPECT_THAT(e, MatchesRegex("plugin library " + copy.string() +
                               ": damaged or cut short: its loaded segment [0-9]+ ends at byte [0-9]+, the file has "
                               "[0-9]+ bytes \\(copy or build it again\\)"));
@@ -92,10 +106,10 @@ TEST(PluginLoader, ACutShortCopyOfARealPluginIsRefusedWithItsSize) {
 // symbol tables, and dlopen faulted reading them.
 TEST(PluginLoader, ACopyWhoseSymbolTablesAreNotMappedIsRefused) {
   const std::string e = copy_refusal("moved_headers", [](std::string& b) {
-    std::uint64_t phoff = 0;
-    std::memcpy(&phoff, b.data() + 32, 8);  // Elf64_Ehdr::e_phoff
-    phoff += 3 * 56;                        // sizeof(Elf64_Phdr)
-    std::memcpy(b.data() + 32, &phoff, 8);
+    Elf64_Ehdr h;
+    std::memcpy(&h, b.data(), sizeof h);
+    h.e_phoff += 3 * sizeof(Elf64_Phdr);
+    std::memcpy(b.data(), &h, sizeof h);
   });
   EXPECT_THAT(e, HasSubstr(": damaged: its dynamic section points at address "));
   EXPECT_THAT(e, HasSubstr("which its segments do not map (copy or build it again)"));
