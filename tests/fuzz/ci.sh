@@ -11,5 +11,7 @@ build=${1:-$src/build-fuzz}
 seconds=${2:-30}
 CC=clang CXX=clang++ cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKITEWAKE_FUZZ=ON \
   -DKITEWAKE_SANITIZE=ON -DKITEWAKE_BUILD_TESTS=ON -DKITEWAKE_PYTHON=ON -DKITEWAKE_MPI=OFF > /dev/null
+start=$SECONDS
 cmake --build "$build" -j"$(nproc)" > "$build/build.log" || { tail -n 30 "$build/build.log"; exit 1; }
+echo "ci.sh: the fuzz tree built in $((SECONDS - start)) s"
 bash "$src/tests/fuzz/run.sh" "$build" "$seconds"

@@ -37,14 +37,25 @@ for t in "${targets[@]}"; do
   # for the life of the process: leak checks would report them.
   leaks=1
   [ "$t" = fuzz_python_dict ] && leaks=0
+  # A hang is an input over the timeout; `check` of a paper-size model (the
+  # pumping cycle's NLP) takes 20-40 s under the sanitizers, longer beside
+  # another job.
+  timeout=30
+  case $t in fuzz_scenario|fuzz_sweep) timeout=120 ;; esac
   echo "== $t: ${seconds} s from $(ls "$corpus" | wc -l) inputs"
   # One job: a finding stops it. Inputs over 16 kB are not scenario files.
-  # What the code prints goes away; libFuzzer reports on standard error.
+  # What the code prints goes away; libFuzzer's report goes to
+  # FUZZ_BUILD_DIR/findings/TARGET.log, its last coverage line and figures
+  # here (the whole end of it on a finding).
   # An undefined-behaviour report is a finding (UBSan would go on by itself).
-  if ! ASAN_OPTIONS="detect_leaks=$leaks:${ASAN_OPTIONS:-}" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:${UBSAN_OPTIONS:-}" "$exe" "$corpus" -detect_leaks=$leaks -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=16384 \
-       -artifact_prefix="$findings/" -print_final_stats=1 2>&1 > /dev/null | tail -n 25; then
+  log=$build/findings/$t.log
+  if ! ASAN_OPTIONS="detect_leaks=$leaks:${ASAN_OPTIONS:-}" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:${UBSAN_OPTIONS:-}" "$exe" "$corpus" -detect_leaks=$leaks -max_total_time="$seconds" -timeout=$timeout -rss_limit_mb=4096 -max_len=16384 \
+       -artifact_prefix="$findings/" -print_final_stats=1 2> "$log" > /dev/null; then
+    tail -n 60 "$log"
     status=1
   fi
+  grep -E '^#[0-9]+.*cov: ' "$log" | tail -n 1 || true
+  grep '^stat::' "$log" || true
   # Crashes, hangs, memory blow-ups and leaks fail; slow units are reported.
   if ls "$findings"/crash-* "$findings"/timeout-* "$findings"/oom-* "$findings"/leak-* > /dev/null 2>&1; then
     echo "run.sh: $t: findings in $findings" >&2

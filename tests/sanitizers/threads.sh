@@ -12,8 +12,10 @@ src=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$src/build-tsan}
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKITEWAKE_SANITIZE_THREADS=ON \
   -DKITEWAKE_BUILD_TESTS=OFF -DKITEWAKE_PYTHON=ON -DKITEWAKE_MPI=OFF > /dev/null
+start=$SECONDS
 cmake --build "$build" -j"$(nproc)" --target kitewake_python dual_kite single_kite vortex_wake steady_wake \
   convection ipopt nlopt > "$build/build.log" || { tail -n 30 "$build/build.log"; exit 1; }
+echo "threads.sh: the ThreadSanitizer tree built in $((SECONDS - start)) s"
 runtime=$(g++ -print-file-name=libtsan.so)
 tsan="halt_on_error=1 exitcode=66 second_deadlock_stack=1"
 
