@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "kitewake/core/error.hpp"
 #include "kitewake/core/text.hpp"
 #include "kitewake/params/parameter_spec.hpp"
 
@@ -57,4 +58,14 @@ TEST(Text, EditDistanceAndSuggestions) {
   EXPECT_EQ(nearest("spna", {"span", "aspect_ratio"}), "span");
   EXPECT_EQ(nearest("zzzzzz", {"span", "aspect_ratio"}), "");
   EXPECT_EQ(nearest("wake_model", {"wake", "solver"}), "wake");
+}
+
+// A NUL byte in a quoted value (the sweep fuzz target's finding: a base file
+// name with one) ended what() there, and with it every later problem of the
+// message; the error keeps it as \x00. one_line escapes every control
+// character but keeps the text's other bytes.
+TEST(Text, ErrorMessagesCarryEveryByteOfWhatTheyQuote) {
+  const InputError e(std::string("a.yaml:1:7: base: 'si\x03\0ngle.yaml' not found\nb.yaml: second", 58));
+  EXPECT_EQ(std::string(e.what()), "a.yaml:1:7: base: 'si\x03\\x00ngle.yaml' not found\nb.yaml: second");
+  EXPECT_EQ(one_line(std::string("x\ny\tz\x01\0\x7f\xc3\xa9", 10)), "x\\ny\\tz\\x01\\x00\\x7f\xc3\xa9");
 }

@@ -8,6 +8,16 @@
 
 namespace kitewake {
 
+namespace {
+std::string without_nul(std::string message) {
+  for (std::size_t at = message.find('\0'); at != std::string::npos; at = message.find('\0', at))
+    message.replace(at, 1, "\\x00");
+  return message;
+}
+}  // namespace
+
+InputError::InputError(const std::string& message) : std::runtime_error(without_nul(message)) {}
+InputError::InputError(const char* message) : std::runtime_error(message) {}
 InputError::~InputError() = default;
 PluginError::~PluginError() = default;
 RunError::~RunError() = default;

@@ -22,7 +22,11 @@ enum class ExitCode : int {
 // naming the file (and line) and the reason.
 class KITEWAKE_API InputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  // what() is a C string: a NUL byte in the message (a quoted value's) would
+  // end the message there, every later problem with it, so it is written
+  // as \x00.
+  explicit InputError(const std::string& message);
+  explicit InputError(const char* message);
   ~InputError() override;
 };
 
