@@ -111,4 +111,7 @@ TEST(Csv, ErrorsNameFileLineAndColumn) {
   const auto n = write_temp("nan.csv", "x,y,z\n1,nan,3\n");
   EXPECT_THAT(csv_error(n, {"x", "y", "z"}), HasSubstr(":2:3: column 'y': 'nan' is not a finite number"));
   EXPECT_THAT(csv_error("/nonexistent.csv", {"x"}), HasSubstr("/nonexistent.csv: cannot open file"));
+  // A path holding a newline (the sweep fuzz target's base file name): the
+  // error stays one line.
+  EXPECT_EQ(csv_error("/no\nsuch.csv", {"x"}), "/no\\nsuch.csv: cannot open file: no such file");
 }

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "kitewake/core/error.hpp"
+#include "kitewake/core/text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -27,7 +28,9 @@ const char* type_name(fs::file_type t) {
 }  // namespace
 
 std::string read_input_file(const fs::path& file, const std::string& role, InputLimits limits) {
-  const std::string who = role.empty() ? file.string() : role + ": " + file.string();
+  // A path may hold a newline (a quoted value's): escaped, so that the error
+  // stays one line that starts with its place.
+  const std::string who = one_line(role.empty() ? file.string() : role + ": " + file.string());
   std::error_code ec;
   const fs::file_status st = fs::status(file, ec);  // follows symbolic links
   if (ec || !fs::exists(st)) throw InputError(who + ": cannot open file: no such file");
