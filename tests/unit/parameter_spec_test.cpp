@@ -60,10 +60,9 @@ TEST(Text, EditDistanceAndSuggestions) {
   EXPECT_EQ(nearest("wake_model", {"wake", "solver"}), "wake");
 }
 
-// A NUL byte in a quoted value (the sweep fuzz target's finding: a base file
-// name with one) ended what() there, and with it every later problem of the
-// message; the error keeps it as \x00. one_line escapes every control
-// character but keeps the text's other bytes.
+// A NUL byte in a quoted value (a CSV cell's, say) ended what() there, and
+// with it every later problem of the message; the error keeps it as \x00.
+// one_line escapes every control character but keeps the text's other bytes.
 TEST(Text, ErrorMessagesCarryEveryByteOfWhatTheyQuote) {
   const InputError e(std::string("a.yaml:1:7: base: 'si\x03\0ngle.yaml' not found\nb.yaml: second", 58));
   EXPECT_EQ(std::string(e.what()), "a.yaml:1:7: base: 'si\x03\\x00ngle.yaml' not found\nb.yaml: second");
