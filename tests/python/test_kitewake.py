@@ -71,7 +71,10 @@ def test_a_dict_value_a_file_cannot_hold_is_refused_at_its_key(tmp_path):
             ({"probe": {"trajectory": b"circle.csv"}}, "probe.trajectory", "a value of type bytes"),
             ({"probe": {"wind": [12, {0}, 0]}}, "probe.wind[1]", "a value of type set"),
             ({"probe": {(1, 2): 3}}, "probe", "a key of type tuple ((1, 2)); a scenario's keys are strings"),
-            ({"convection": loop}, "convection.again", "this dict contains itself")]:
+            ({"convection": loop}, "convection.again", "this dict contains itself"),
+            # The key's repr is cut at 40 characters, not bytes (a cut inside
+            # "€" raised UnicodeDecodeError: the Python dict fuzz target's finding).
+            ({"probe": {("€" * 50, 1): 3}}, "probe", "a key of type tuple (('" + "€" * 38 + ")")]:
         with pytest.raises(kitewake.InputError) as e:
             kitewake.from_dict(d, base_dir=tmp_path)
         assert str(e.value).startswith(f"{where}: {key}: {reason}")
