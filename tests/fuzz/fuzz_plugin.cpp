@@ -12,6 +12,7 @@
 //   compares is this build's, and a refusal names the file; an independent
 //   statement of what the handshake promises.
 #include <dlfcn.h>
+#include <elf.h>
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cstdint>
@@ -76,7 +77,7 @@ bool loads(const fs::path& file) {
 
 void corrupted_copy(FuzzedDataProvider& in) {
   std::string bytes = image();
-  const std::size_t header_size = 64;  // Elf64_Ehdr
+  const std::size_t header_size = sizeof(Elf64_Ehdr);
   const std::size_t cut = in.ConsumeBool() ? in.ConsumeIntegralInRange<std::size_t>(0, bytes.size()) : bytes.size();
   while (in.remaining_bytes() >= 3) {
     const std::size_t at = in.ConsumeIntegralInRange<std::size_t>(0, header_size - 1);
