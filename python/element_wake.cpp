@@ -25,6 +25,16 @@ AgeUnit age_unit(const std::string& u) {
   throw InputError("unit: '" + u + "' is not s (seconds) or T (periods)");
 }
 
+// The elements' age in seconds (WakeElement::age) for a model that reads
+// it: an age given in periods cannot be converted without T.
+double age_in_seconds(const ElementWakeModel& model, double age, AgeUnit unit) {
+  if (unit == AgeUnit::seconds) return age;
+  if (model.reads_element_age())
+    throw InputError("unit: the model's elements change with their age in seconds (a core that grows); give the "
+                     "age in s, not in periods T");
+  return 0.0;
+}
+
 void check_element_arrays(const py::array& points, const py::array& elements, const std::string& call) {
   if (points.ndim() != 2 || points.shape(1) != 3) throw InputError(call + ": points must be (n, 3)");
   if (elements.ndim() != 2 || elements.shape(1) != 11)
@@ -41,6 +51,7 @@ py::array_t<double> element_velocities(const PyElementWake& w,
   const auto p = points.unchecked<2>();
   const auto e = elements.unchecked<2>();
   const ElementTag tag{age, own_wake, age_unit(unit)};
+  const double seconds = age_in_seconds(*w.model, age, tag.unit);
   const py::ssize_t n = points.shape(0), m = elements.shape(0);
   py::array_t<double> out({n, m, py::ssize_t{3}});
   auto o = out.mutable_unchecked<3>();
@@ -48,7 +59,7 @@ py::array_t<double> element_velocities(const PyElementWake& w,
     py::gil_scoped_release release;
     for (py::ssize_t j = 0; j < m; ++j) {
       const WakeElement<double> el{{e(j, 0), e(j, 1), e(j, 2)},    e(j, 3), {e(j, 4), e(j, 5), e(j, 6)},
-                                   {e(j, 7), e(j, 8), e(j, 9)}, e(j, 10)};
+                                   {e(j, 7), e(j, 8), e(j, 9)}, e(j, 10), seconds};
       for (py::ssize_t i = 0; i < n; ++i) {
         const Vec3<double> u = w.model->element_velocity({p(i, 0), p(i, 1), p(i, 2)}, el, tag);
         for (int c = 0; c < 3; ++c) o(i, j, c) = u[c];
@@ -64,11 +75,13 @@ py::array_t<double> element_velocities(const PyElementWake& w,
 struct ElementVelocityFunction {
   const ElementWakeModel& model;
   ElementTag tag;
+  double age_seconds;
   bool carried;
   template <class S>
   std::vector<S> operator()(std::span<const S> in) const {
     const Vec3<S> at{in[0], in[1], in[2]};
-    const WakeElement<S> el{{in[3], in[4], in[5]}, in[6], {in[7], in[8], in[9]}, {in[10], in[11], in[12]}, in[13]};
+    const WakeElement<S> el{{in[3], in[4], in[5]}, in[6],           {in[7], in[8], in[9]}, {in[10], in[11], in[12]},
+                            in[13],                 S(age_seconds)};
     const Vec3<S> u = carried ? model.element_velocity(at, el, tag, in.subspan(14)) : model.element_velocity(at, el, tag);
     return {u.x, u.y, u.z};
   }
@@ -86,7 +99,8 @@ py::dict element_velocity_jacobians(const PyElementWake& w,
   const auto p = points.unchecked<2>();
   const auto e = elements.unchecked<2>();
   const auto carried = w.model->carried_settings();
-  const ElementVelocityFunction f{*w.model, ElementTag{age, own_wake, age_unit(unit)}, !carried.empty()};
+  const ElementTag tag{age, own_wake, age_unit(unit)};
+  const ElementVelocityFunction f{*w.model, tag, age_in_seconds(*w.model, age, tag.unit), !carried.empty()};
   const py::ssize_t n = points.shape(0), m = elements.shape(0), k = 14 + static_cast<py::ssize_t>(carried.size());
   py::array_t<double> value({n, m, py::ssize_t{3}});
   py::array_t<double> jac({n, m, py::ssize_t{3}, k});

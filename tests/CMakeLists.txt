@@ -127,6 +127,12 @@ cli_test(conformance_kit_fails_an_age_threshold_in_seconds 1
   "FAILED.*wake/age_in_seconds.age_thresholds_are_declared_as_ages"
   $<TARGET_FILE:kitewake-conformance> --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/age_in_seconds
   --only-plugin-path --gtest_brief=1)
+# A core that grows with WakeElement::age in a model that does not declare
+# reads_element_age(): optimize would drop its derivative by T.
+cli_test(conformance_kit_fails_an_undeclared_element_age 1
+  "FAILED.*wake/undeclared_age.element_age_is_read_only_when_declared"
+  $<TARGET_FILE:kitewake-conformance> --plugin-path ${KITEWAKE_BAD_PLUGIN_DIR}/undeclared_age
+  --only-plugin-path --gtest_brief=1)
 # The parameter sets the kit checks: each real at the closed ends of its range
 # (hybrid's separation of one span, the dual kite without wind) and the
 # author's own sets; a set of the author's that the plugin rejects fails the

@@ -87,6 +87,14 @@ std::vector<ParameterVariant> parameter_variants(const PluginRecord& record) {
       if (d.type == ParamType::real && d.unit == "m" && d.min <= 3.0 && d.max >= 3.0)
         lengths.overrides.push_back({d.name, "3.0"});
     if (!lengths.overrides.empty()) v.push_back(std::move(lengths));
+    // Diffusivities (unit m^2/s: a core's growth by an eddy viscosity) at
+    // 1 m^2/s, off (0) by default: the velocity then changes with the
+    // element's age, whose derivative the checks take too.
+    ParameterVariant diffusivities{"diffusivity parameters at 1 m^2/s", {}};
+    for (const auto& d : spec.entries())
+      if (d.type == ParamType::real && d.unit == "m^2/s" && d.min <= 1.0 && d.max >= 1.0)
+        diffusivities.overrides.push_back({d.name, "1.0"});
+    if (!diffusivities.overrides.empty()) v.push_back(std::move(diffusivities));
   }
   for (const auto& set : extra_sets())
     if (set.plugin == record.descriptor.name) v.push_back({set.label, set.values, true});

@@ -26,8 +26,11 @@ Vec3<double> random_unit(std::mt19937_64& g) {
 // its trailing filaments (the lines through the tips at -+w/2 along e_n x
 // e_c, along e_c), at distances from `near` (the plugin's length
 // parameters, e.g. a core radius, and fractions of the width) so that a core
-// or smoothing is sampled inside, at its edge and outside.
-std::vector<double> element_sample(std::mt19937_64& g, int k, const std::vector<double>& near) {
+// or smoothing is sampled inside, at its edge and outside. The element's age
+// in seconds (WakeElement::age) is the tag's, on a 5 s period for an age in
+// periods.
+constexpr double kSamplePeriod = 5.0;
+std::vector<double> element_sample(std::mt19937_64& g, int k, const std::vector<double>& near, const ElementTag& tag) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Vec3<double> pos{50 * u(g), 50 * u(g), 100 + 50 * u(g)};
   const Vec3<double> n = random_unit(g);
@@ -50,7 +53,8 @@ std::vector<double> element_sample(std::mt19937_64& g, int k, const std::vector<
       at = pos + eb * (0.5 * width * (u(g) < 0 ? -1.0 : 1.0)) + c * (0.5 * width * u(g)) + side * dist;
     }
   }
-  return {at.x, at.y, at.z, pos.x, pos.y, pos.z, gamma, n.x, n.y, n.z, c.x, c.y, c.z, width};
+  const double age = tag.unit == AgeUnit::seconds ? tag.age : kSamplePeriod * tag.age;
+  return {at.x, at.y, at.z, pos.x, pos.y, pos.z, gamma, n.x, n.y, n.z, c.x, c.y, c.z, width, age};
 }
 
 // The positive lengths (unit m) among a plugin's parameters at a variant:
@@ -74,16 +78,18 @@ std::string input_text(const std::vector<double>& x) {
   return t + ")";
 }
 
-// x = (at, element) or (at, element, the carried settings' values).
+// x = (at, element, its age in s) or (at, element, age, the carried
+// settings' values).
+constexpr std::size_t kAgeInput = 14, kCarriedInputs = 15;
 struct ElementVelocity {
   const ElementWakeModel* model;
   ElementTag tag;
   template <class S>
   std::vector<S> operator()(std::span<const S> x) const {
     const Vec3<S> at{x[0], x[1], x[2]};
-    const WakeElement<S> e{{x[3], x[4], x[5]}, x[6], {x[7], x[8], x[9]}, {x[10], x[11], x[12]}, x[13]};
-    const Vec3<S> u = x.size() > 14 ? model->element_velocity(at, e, tag, x.subspan(14))
-                                    : model->element_velocity(at, e, tag);
+    const WakeElement<S> e{{x[3], x[4], x[5]}, x[6], {x[7], x[8], x[9]}, {x[10], x[11], x[12]}, x[13], x[kAgeInput]};
+    const Vec3<S> u = x.size() > kCarriedInputs ? model->element_velocity(at, e, tag, x.subspan(kCarriedInputs))
+                                                : model->element_velocity(at, e, tag);
     return {u.x, u.y, u.z};
   }
 };
@@ -252,7 +258,7 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
         if (form == ElementForm::ignored) continue;
         forms.insert(form);
         for (int k = 0; k < 9; ++k) {
-          const auto x = element_sample(g, k, near);
+          const auto x = element_sample(g, k, near, tag);
           expect_ok(check_derivatives(ElementVelocity{m, tag}, x), variant + ", " + tag_text(tag) + " (" +
                                                                       form_name(form) + "), sample " +
                                                                       std::to_string(k) + ", " + input_text(x));
@@ -292,7 +298,7 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
       for (const auto& tag : sample_tags()) {
         if (m->element_form(tag) == ElementForm::ignored) continue;
         for (int k = 0; k < 6; ++k) {
-          auto x = element_sample(g, k, near);
+          auto x = element_sample(g, k, near, tag);
           const auto plain = ElementVelocity{m, tag}.operator()<double>(std::span<const double>(x));
           x.insert(x.end(), own.begin(), own.end());
           const auto with = ElementVelocity{m, tag}.operator()<double>(std::span<const double>(x));
@@ -305,7 +311,7 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
           // differences cannot tell from right).
           for (std::size_t i = 0; i < own.size(); ++i) {
             auto y = x;
-            y[14 + i] = 1.5 * own[i] + 0.1 * x[13];  // x[13]: the element's width
+            y[kCarriedInputs + i] = 1.5 * own[i] + 0.1 * x[13];  // x[13]: the element's width
             if (ElementVelocity{m, tag}.operator()<double>(std::span<const double>(y)) != with) ++moved[i];
           }
         }
@@ -315,6 +321,38 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
                                << settings[i].name << "' (the model uses its own value instead)";
     });
     if (carried == 0) GTEST_SKIP() << "the model carries no settings";
+  });
+
+  // WakeElement::age (seconds, carrying T's derivative in optimize) may be
+  // read only by a model that says so: optimize passes T into the induced
+  // velocity rows only then, so an undeclared reader's derivative by T would
+  // be missing from the NLP (every value and derivative check here passes).
+  // A model that declares it must change with the age somewhere.
+  add_test(suite, "element_age_is_read_only_when_declared", [r, reg] {
+    for_each_variant(*reg, *r, [&](const Component& c, const ParameterVariant& v) {
+      auto* m = dynamic_cast<const ElementWakeModel*>(&c);
+      ASSERT_TRUE(m);
+      auto g = rng_for("element_age");
+      const auto near = length_scales(*r, v);
+      int moved = 0, sampled = 0;
+      for (const auto& tag : sample_tags()) {
+        if (m->element_form(tag) == ElementForm::ignored) continue;
+        for (int k = 0; k < 6; ++k) {
+          auto x = element_sample(g, k, near, tag);
+          const auto u = ElementVelocity{m, tag}.operator()<double>(std::span<const double>(x));
+          x[kAgeInput] = 3.0 * x[kAgeInput] + 7.0;
+          const auto older = ElementVelocity{m, tag}.operator()<double>(std::span<const double>(x));
+          ++sampled;
+          if (older != u) ++moved;
+        }
+      }
+      if (!m->reads_element_age())
+        EXPECT_EQ(moved, 0) << v.label << ": the element velocity changes with WakeElement::age in " << moved
+                            << " of " << sampled
+                            << " samples, but reads_element_age() is false: optimize would drop its derivative by T";
+      else
+        EXPECT_GT(moved, 0) << v.label << ": reads_element_age() is true but no sampled velocity changes with the age";
+    });
   });
 
   // An element's form may depend on its age only through thresholds
@@ -373,7 +411,7 @@ void register_wake_checks(const PluginRegistry& registry, const PluginRecord& re
       for (const auto& tag : sample_tags()) {
         if (m->element_form(tag) != ElementForm::ignored) continue;
         for (int k = 0; k < 3; ++k) {
-          const auto x = element_sample(g, k, near);
+          const auto x = element_sample(g, k, near, tag);
           const auto u = ElementVelocity{m, tag}.operator()<double>(std::span<const double>(x));
           EXPECT_EQ(u, (std::vector<double>{0, 0, 0})) << variant << ", " << tag_text(tag);
           // ... and in the AD types: an ignored element has no derivatives either.

@@ -43,13 +43,16 @@ class HybridWake final : public ElementWakeModelT<HybridWake> {
     return t.age < other_loop_time_ ? ElementForm::loop : ElementForm::dipole;
   }
   std::vector<CarriedSetting> carried_settings() const override { return p_.carried(); }
+  bool reads_element_age() const override { return p_.reads_age(); }
   template <class S>
   Vec3<S> velocity(const Vec3<S>& at, const WakeElement<S>& e, ElementForm form) const {
-    return velocity_with_core(at, e, form, p_.core_radius);
+    return p_.reads_age() ? velocity_with_core(at, e, form, p_.core_at(p_.core_radius, e.age))
+                           : velocity_with_core(at, e, form, p_.core_radius);
   }
   template <class S>
   Vec3<S> velocity(const Vec3<S>& at, const WakeElement<S>& e, ElementForm form, std::span<const S> carried) const {
-    return velocity_with_core(at, e, form, carried[VortexWakeParameters::kCoreRadius]);
+    const S& r0 = carried[VortexWakeParameters::kCoreRadius];
+    return velocity_with_core(at, e, form, p_.reads_age() ? p_.core_at(r0, e.age) : r0);
   }
   template <class S>
   WakeElement<S> shed_element(const SheddingInput<S>& in) const {

@@ -5,7 +5,7 @@ set(_dir ${PROJECT_BINARY_DIR}/tests/bad_plugins)
 
 foreach(bad abi_mismatch bad_magic eigen_align_mismatch duplicate_name throwing_constructor wrong_derivative
     dropped_core_derivative string_abi_mismatch layout_mismatch ignores_carried_setting ignores_speed_ratio
-    age_in_seconds)
+    age_in_seconds undeclared_age)
   kitewake_add_plugin(bad_${bad} SOURCES ${bad}.cpp OUTPUT_DIRECTORY ${_dir}/${bad} NO_INSTALL)
   list(APPEND KITEWAKE_BAD_PLUGINS bad_${bad})
 endforeach()

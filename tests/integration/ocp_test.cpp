@@ -1,6 +1,7 @@
 // The periodic OCP transcription: Radau IIA tables against their published
 // values, and the NLP's exact sparse Jacobian and Lagrangian Hessian against
 // central finite differences at random points, with and without the wake.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -105,6 +106,10 @@ void check_derivatives(PeriodicOcp& ocp, double& jac_err, double& hes_err) {
     if (!nlp.variables()[i].parameter) variables.push_back(i);
   const int stride = std::getenv("KITEWAKE_FD_ALL_COLUMNS") ? 1 : std::max(1, static_cast<int>(variables.size()) / 150);
   for (std::size_t k = 0; k < variables.size(); k += stride) columns.push_back(variables[k]);
+  // ... and T's always: the wake rows depend on it (the displacement per
+  // period; the cores' age in seconds).
+  if (std::find(columns.begin(), columns.end(), ocp.period_index()) == columns.end())
+    columns.push_back(ocp.period_index());
   for (int i = 0; i < n; ++i)
     if (nlp.variables()[i].parameter) columns.push_back(i);
   for (int col : columns) {
@@ -242,6 +247,35 @@ TEST(PeriodicOcp, WakeCoreRadiusAsAParameterMatchesFiniteDifferences) {
   std::printf("hybrid wake, core radius carried: Jacobian %.2e, Hessian %.2e against central differences\n", je, he);
   EXPECT_LT(je, 2e-7);
   EXPECT_LT(he, 2.5e-4);
+}
+
+// Cores that grow with age (wake.core_growth_viscosity): an element's age in
+// seconds is its age in periods times T, so every induced-velocity row
+// depends on T through the core radius; its Jacobian and Hessian columns
+// (T's among them, which a row without T as input would get wrong) against
+// central differences, with the core radius carried as a parameter too.
+TEST(PeriodicOcp, WakeCoresGrowingWithAgeMatchFiniteDifferences) {
+  for (const bool carried : {false, true}) {
+    kitewake::testing::YamlComponents c(
+        "wake: {type: hybrid, near_wake_time: 0.25, own_loop_time: 0.25, other_loop_time: 0.5, core_radius: 2, "
+        "core_growth_viscosity: 4}\n"
+        "convection: far\ndynamics: {type: dual_kite, fictitious_forces: true}\n");
+    OcpSettings s;
+    s.loops_per_period = 2, s.role_reversal = false;
+    s.intervals = 4, s.degree = 2, s.phase_fix = "dq0.y", s.induction = true;
+    s.period_min = 1, s.period_max = 40;
+    s.wake_elements = 8, s.duplicates = 1, s.window_intervals = 4, s.window_neighbours = 0;
+    s.carry_wake_settings = carried;
+    PeriodicOcp ocp(c.make<KiteDynamics>("dynamics", ComponentKind::dynamics),
+                    c.make<ElementWakeModel>("wake", ComponentKind::wake),
+                    c.make<ConvectionLaw>("convection", ComponentKind::convection), s);
+    double je = 0, he = 0;
+    check_derivatives(ocp, je, he);
+    std::printf("hybrid wake, cores growing with age%s, K = 2: Jacobian %.2e, Hessian %.2e against central "
+                "differences\n", carried ? ", core radius carried" : "", je, he);
+    EXPECT_LT(je, 2e-7);
+    EXPECT_LT(he, 2.5e-4);
+  }
 }
 
 // Paper B's code (reference facts Sect. 5, 7) as transcription options:

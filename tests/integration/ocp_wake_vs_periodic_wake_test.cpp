@@ -46,13 +46,16 @@ struct Case {
   // The hybrid's ages in units of T (optimize's clock); the periodic wake
   // gets the same times in seconds.
   double near_wake, own_loop, other_loop, core_radius;
+  double core_growth = 0;  // m^2/s: the OCP ages elements by T, the periodic wake in seconds
   OcpSettings settings;  // N, d, periodicity, phase fix of the scenario
 };
 
 std::string hybrid_yaml(const Case& c, double unit) {
   auto age = [&](double a) { return std::isfinite(a) ? fmt::format("{}", a * unit) : std::string(".inf"); };
-  return fmt::format("{{type: hybrid, near_wake_time: {}, own_loop_time: {}, other_loop_time: {}, core_radius: {}}}",
-                     age(c.near_wake), age(c.own_loop), age(c.other_loop), c.core_radius);
+  return fmt::format(
+      "{{type: hybrid, near_wake_time: {}, own_loop_time: {}, other_loop_time: {}, core_radius: {}, "
+      "core_growth_viscosity: {}}}",
+      age(c.near_wake), age(c.own_loop), age(c.other_loop), c.core_radius, c.core_growth);
 }
 
 // The OCP of a case with M elements per wing and period, at the stored
@@ -162,7 +165,8 @@ std::vector<std::vector<double>> periodic_wake_at_nodes(const Case& c, const Ocp
 // M = 64-128, falling slowly) is the collocation's own error: the OCP sheds
 // with the interpolated velocity state, the periodic wake with the
 // derivative of the interpolated position.
-void expect_convergence(const Case& c, const char* what, double bound) {
+// Returns the periodic wake's velocities (the reference).
+std::vector<std::vector<double>> expect_convergence(const Case& c, const char* what, double bound) {
   std::vector<OcpAtOptimum> ocps;
   const int K = c.settings.loops_per_period;  // M per loop as at K = 1
   for (int M : {8, 16, 32}) ocps.push_back(ocp_at_optimum(c, K * M));
@@ -171,7 +175,7 @@ void expect_convergence(const Case& c, const char* what, double bound) {
   double scale = 0;
   for (const auto& r : ref)
     for (std::size_t k = 0; k + 2 < r.size(); k += 3) scale = std::max(scale, std::hypot(r[k], r[k + 1], r[k + 2]));
-  ASSERT_GT(scale, 0.1) << what;  // the wake is felt (m/s)
+  EXPECT_GT(scale, 0.1) << what;  // the wake is felt (m/s)
   std::vector<double> errors;
   for (const OcpAtOptimum& o : ocps) {
     const int M = o.ocp->settings().wake_elements;
@@ -185,6 +189,7 @@ void expect_convergence(const Case& c, const char* what, double bound) {
   }
   for (std::size_t k = 1; k < errors.size(); ++k) EXPECT_LT(errors[k], errors[k - 1] / 3) << what << " M step " << k;
   EXPECT_LT(errors.back(), bound * scale) << what;
+  return ref;
 }
 
 Case single_kite_plain() {
@@ -235,4 +240,27 @@ TEST(OcpWakeAgainstPeriodicWake, RoleReversalDualKiteCaseAConvergesToTheQuadratu
 
 TEST(OcpWakeAgainstPeriodicWake, TwoLoopsPerPeriodSingleKiteHybridConvergesToTheQuadrature) {
   expect_convergence(single_kite_two_loops(), "single kite, two loops per period", 0.01);
+}
+
+// Cores that grow with age (wake.core_growth_viscosity, Lamb-Oseen's law):
+// the OCP gives each copy the age (node time - shedding time + m) T in
+// seconds through the NLP's T, the periodic wake its quadrature age tau; the
+// two orbits' loops pass within a few core radii of the older loop's
+// filaments, so the growth changes what the wing sees. At 2 m^2/s a core of
+// 1.4 m at shedding is 6.5 m a loop (4 s) later.
+TEST(OcpWakeAgainstPeriodicWake, TwoLoopsWithCoresGrowingWithAgeConvergeToTheQuadrature) {
+  Case c = single_kite_two_loops();
+  c.core_growth = 2.0;
+  const auto grown = expect_convergence(c, "single kite, two loops, cores growing", 0.01);
+  const auto fixed = periodic_wake_at_nodes(single_kite_two_loops(), ocp_at_optimum(single_kite_two_loops(), 32));
+  double moved = 0, scale = 0;
+  for (std::size_t n = 0; n < fixed.size(); ++n)
+    for (std::size_t k = 0; k + 2 < fixed[n].size(); k += 3) {
+      moved = std::max(moved, std::hypot(grown[n][k] - fixed[n][k], grown[n][k + 1] - fixed[n][k + 1],
+                                         grown[n][k + 2] - fixed[n][k + 2]));
+      scale = std::max(scale, std::hypot(fixed[n][k], fixed[n][k + 1], fixed[n][k + 2]));
+    }
+  std::printf("the growth moves the periodic wake's velocity at the wing by up to %.4g m/s (%.3g of max |w|)\n",
+              moved, moved / scale);
+  EXPECT_GT(moved, 0.05 * scale);  // more than the 1 % the comparison allows
 }

@@ -201,15 +201,18 @@ class CollocationBlock final : public NlpBlockT<CollocationBlock> {
   double inv_n_;
 };
 
-// One element's columns (kElementColumns, periodic_ocp.hpp) at an age in periods.
+// One element's columns (kElementColumns, periodic_ocp.hpp) at an age in
+// periods; `period` is T, whose product with the age is the element's age in
+// seconds (WakeElement::age).
 template <class S>
-WakeElement<S> element_at(std::span<const S> e, double age_in_periods, double width) {
+WakeElement<S> element_at(std::span<const S> e, double age_in_periods, double width, const S& period) {
   WakeElement<S> w;
   w.position = Vec3<S>{e[0], e[1], e[2]} + Vec3<S>{e[10], e[11], e[12]} * age_in_periods;
   w.circulation = e[3];
   w.normal = Vec3<S>{e[4], e[5], e[6]};
   w.chord = Vec3<S>{e[7], e[8], e[9]};
   w.width = S(width);
+  w.age = period * age_in_periods;
   return w;
 }
 
@@ -279,20 +282,24 @@ class InducedVelocityBlock final : public NlpBlockT<InducedVelocityBlock> {
  public:
   // `window_weight`: how much of the element the window of influence lets
   // the observer see (window_of_influence.hpp; 1 in the discrete window).
+  // Inputs: the observer's position, the element, the carried settings, and
+  // T last when the model reads element ages (ElementWakeModel::
+  // reads_element_age); otherwise the ages in seconds are 0 and unread.
   InducedVelocityBlock(std::shared_ptr<const ElementWakeModel> wake, std::vector<ElementCopy> copies, double width,
                        std::shared_ptr<const OcpWeights> w, int carried_settings = 0, double window_weight = 1.0)
       : wake_(std::move(wake)), copies_(std::move(copies)), width_(width), w_(std::move(w)),
-        carried_(carried_settings), window_weight_(window_weight) {}
-  int num_inputs() const override { return 3 + kElementSize + carried_; }
+        carried_(carried_settings), window_weight_(window_weight), reads_age_(wake_->reads_element_age()) {}
+  int num_inputs() const override { return 3 + kElementSize + carried_ + (reads_age_ ? 1 : 0); }
   int num_outputs() const override { return 3; }
   template <class S>
   void eval(std::span<const S> in, std::span<S> out) const {
     const Vec3<S> q{in[0], in[1], in[2]};
     auto e = in.subspan(3, kElementSize);
-    const auto carried = in.subspan(3 + kElementSize);
+    const auto carried = in.subspan(3 + kElementSize, static_cast<std::size_t>(carried_));
+    const S period = reads_age_ ? in[3 + kElementSize + carried_] : S(0.0);
     Vec3<S> u{};
     for (const auto& c : copies_) {
-      const WakeElement<S> el = element_at(e, c.age, width_);
+      const WakeElement<S> el = element_at(e, c.age, width_, period);
       const ElementTag tag{c.age, c.own, AgeUnit::periods};
       u += carried_ > 0 ? wake_->element_velocity(q, el, tag, carried) : wake_->element_velocity(q, el, tag);
     }
@@ -307,6 +314,7 @@ class InducedVelocityBlock final : public NlpBlockT<InducedVelocityBlock> {
   std::shared_ptr<const OcpWeights> w_;
   int carried_;
   double window_weight_;
+  bool reads_age_;
 };
 
 }  // namespace kitewake::ocp_blocks

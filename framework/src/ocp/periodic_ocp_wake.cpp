@@ -223,6 +223,7 @@ void PeriodicOcp::add_induced_velocity_rows() {
           std::vector<int> in = q;
           in.insert(in.end(), v_.element[e.wing][e.shed].begin(), v_.element[e.wing][e.shed].end());
           in.insert(in.end(), v_.wake_settings.begin(), v_.wake_settings.end());
+          if (wake_->reads_element_age()) in.push_back(v_.period);  // ages in seconds: age in T times T
           wake_copies_ += e.copies.size();
           nlp_.add_block(std::make_shared<InducedVelocityBlock>(wake_, std::move(e.copies), element_width_[e.wing],
                                                                 weights_, carried, e.weight),
@@ -261,6 +262,7 @@ InducedVelocityProfile PeriodicOcp::induced_velocity_profile(std::span<const dou
           for (int c = 0; c < 3; ++c) in[c] += basis[r] * x[v_.state[k][r][L.wings[l].position_index + c]];
         in.resize(3 + kElementSize + carried.size());
         std::copy(carried.begin(), carried.end(), in.begin() + 3 + kElementSize);
+        if (wake_->reads_element_age()) in.push_back(T);
         for (auto& e : elements_seen(k, tau, l)) {
           for (int c = 0; c < kElementSize; ++c) in[3 + c] = x[v_.element[e.wing][e.shed][c]];
           const InducedVelocityBlock block(wake_, std::move(e.copies), element_width_[e.wing], weights_,

@@ -93,6 +93,7 @@ WakeElement<double> PeriodicWake::element(int i, double t, double tau) const {
   WakeElement<double> e = wake_->shed(kernels::shedding_input(w, wings_[i].wing));
   // Rigid convection (Eq. 18, 21).
   e.position += convection_velocity(i, w, ts) * tau;
+  e.age = tau;
   return e;
 }
 

@@ -27,10 +27,13 @@ Vec3<double> MarchedWake::induced_velocity(const Vec3<double>& point, int observ
       const double mid = 0.5 * (cutoff_ + older), fraction = (older - cutoff_) / el.dt;
       WakeElement<double> part = el.e;
       part.position += part.chord * (el.ds / el.dt * (mid - age));
+      part.age = mid;
       u += wake_->element_velocity(point, part, ElementTag{mid, own, AgeUnit::seconds}) * (el.ds * fraction);
       continue;
     }
-    u += wake_->element_velocity(point, el.e, ElementTag{age, own, AgeUnit::seconds}) * el.ds;
+    WakeElement<double> aged = el.e;
+    aged.age = age;
+    u += wake_->element_velocity(point, aged, ElementTag{age, own, AgeUnit::seconds}) * el.ds;
   }
   return u;
 }

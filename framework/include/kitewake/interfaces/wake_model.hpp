@@ -34,6 +34,12 @@ struct WakeElement {
   Vec3<S> normal;    // e_n: unit normal (along the lift at shedding)
   Vec3<S> chord;     // e_c: unit chord-wise direction (along u_a at shedding)
   S width{};         // distance between the two trailing filaments, (pi/4) b by default
+  // Time since shedding in seconds, as a value of the scalar type: in
+  // `optimize` it is the age in periods times T, a decision variable, so a
+  // model whose element changes with age (a vortex core that grows by
+  // diffusion) is differentiated by T through it. Only models that declare
+  // reads_element_age() may read it; the discrete choices use ElementTag.
+  S age{};
 };
 
 // How a model represents an element of a given age and origin.
@@ -105,6 +111,10 @@ class KITEWAKE_API ElementWakeModel : public WakeModel {
   // The settings element_velocity can take as arguments, in the order of its
   // `carried` span; none by default.
   virtual std::vector<CarriedSetting> carried_settings() const { return {}; }
+  // Whether element_velocity reads WakeElement::age (false by default).
+  // Every consumer sets the age; optimize makes its rows depend on T only for
+  // a model that says it reads it, so a model that does not keeps its sparsity.
+  virtual bool reads_element_age() const { return false; }
 #define KITEWAKE_ELEMENT_WAKE_VIRTUALS(S)                                                    \
   /* Induced velocity at `at` per unit wake length of element `e`; zero if ignored. */   \
   virtual Vec3<S> element_velocity(const Vec3<S>& at, const WakeElement<S>& e,            \

@@ -24,7 +24,7 @@
 
 namespace kitewake {
 
-inline constexpr std::uint32_t kAbiVersion = 8;  // 2: KiteDynamics::invariants; 3: periodic_guess, homotopy, position_index; 4: DaeLayout::control_symmetry; 5: NlpResult::linear_solver_seconds, the Adjoint1 scalar; 6: ElementTag::unit, ParamDecl::element_age, call_plugin; 7: VariableInfo::setting, PluginDescriptor::interface_name, SteadyOperatingPoint::wing_speed_ratio, SteadyInduction::near_axial_induction, ElementWakeModel::carried_settings and element_velocity with carried values; 8: DaeLayout::output_units, tether_length_index, reel_speed_index
+inline constexpr std::uint32_t kAbiVersion = 9;  // 2: KiteDynamics::invariants; 3: periodic_guess, homotopy, position_index; 4: DaeLayout::control_symmetry; 5: NlpResult::linear_solver_seconds, the Adjoint1 scalar; 6: ElementTag::unit, ParamDecl::element_age, call_plugin; 7: VariableInfo::setting, PluginDescriptor::interface_name, SteadyOperatingPoint::wing_speed_ratio, SteadyInduction::near_axial_induction, ElementWakeModel::carried_settings and element_velocity with carried values; 8: DaeLayout::output_units, tether_length_index, reel_speed_index; 9: WakeElement::age, ElementWakeModel::reads_element_age
 inline constexpr std::uint32_t kHandshakeMagic = 0x4b57504cu;  // "KWPL"
 // The single exported symbol of a plugin library.
 inline constexpr const char* kEntrySymbol = "kitewake_plugin_entry_v1";
