@@ -1,7 +1,10 @@
 // The wake plugins through the registry, as a user composes them.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
+
+#include <fmt/format.h>
 #include <random>
 
 #include "components.hpp"
@@ -191,4 +194,39 @@ TEST(SmoothedDipole, SmoothingLengthRegularizesTheDipoleAsItsClosedForm) {
   const Vec3<double> q{40, -30, 120};
   const Vec3<double> a = plain->element_velocity(q, e, tag), b = reference->element_velocity(q, e, tag);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], 1e-15 * norm(b));
+}
+
+// Cores that grow with age (core_growth_viscosity nu_t): an element of age
+// tau is the element of a fixed core sqrt(r_0^2 + 4 alpha nu_t tau) (Lamb-
+// Oseen's alpha = 1.25643, written here again), in both forms and at points
+// inside, at and outside the grown core; a wake without growth ignores the
+// age. The independent source is the growth law in closed form.
+TEST(VortexWakes, CoresGrowByLambOseensLawWithTheElementsAge) {
+  Wakes w;
+  const double r0 = 2.0, nu = 3.0, alpha = 1.25643;
+  const Vec3<double> n{0, 0, 1}, c{1, 0, 0};
+  for (const char* type : {"vortex_loop", "vortex_dipole"})
+    for (const double tau : {0.0, 0.4, 3.0, 25.0}) {
+      const double grown = std::sqrt(r0 * r0 + 4 * alpha * nu * tau);
+      auto growing = w.make(fmt::format("wake: {{type: {}, core_radius: {}, core_growth_viscosity: {}}}", type, r0, nu));
+      auto fixed = w.make(fmt::format("wake: {{type: {}, core_radius: {:.17g}}}", type, grown));
+      auto plain = w.make(fmt::format("wake: {{type: {}, core_radius: {}}}", type, r0));
+      EXPECT_TRUE(growing->reads_element_age());
+      EXPECT_FALSE(fixed->reads_element_age());
+      WakeElement<double> e{{0, 0, 100}, 40, n, c, 30};
+      e.age = tau;
+      WakeElement<double> young = e;
+      young.age = 0;
+      const ElementTag tag{tau, false, AgeUnit::seconds};
+      for (const double y : {0.5 * grown, grown, 15.0, 15.0 + grown, 80.0}) {
+        const Vec3<double> q{0, y, 100.3};
+        const Vec3<double> a = growing->element_velocity(q, e, tag), b = fixed->element_velocity(q, e, tag);
+        const double scale = norm(b);
+        EXPECT_NEAR(a.x, b.x, 1e-13 * scale) << type << " at age " << tau << ", y " << y;
+        EXPECT_NEAR(a.y, b.y, 1e-13 * scale) << type << " at age " << tau << ", y " << y;
+        EXPECT_NEAR(a.z, b.z, 1e-13 * scale) << type << " at age " << tau << ", y " << y;
+        // Without growth the age is not read.
+        EXPECT_EQ(plain->element_velocity(q, e, tag).z, plain->element_velocity(q, young, tag).z);
+      }
+    }
 }

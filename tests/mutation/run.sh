@@ -39,6 +39,8 @@ mutations=(
   "dual kite: Baumgarte's damping term halved on the secondary tethers|models/dual_kite/dual_kite.cpp|s{2.0 \* k \* dot\(ri, vi\)}{k * dot(ri, vi)}|^DynamicsRowsByHand\.DualKite"
   "dual kite: anticollision sign flipped|models/dual_kite/dual_kite.cpp|s{h\[3\] = dot\(q2 - q1, q2 - q1\) - dmin \* dmin;}{h[3] = dmin * dmin - dot(q2 - q1, q2 - q1);}|^(DynamicsRowsByHand\.PathConstraints|PathConstraints\.)"
   "sensitivities: activity without the row's norm|framework/src/ocp/nlp_sensitivity.cpp|s{r.lambda\[k\], row_norm2\[k\]\)}{r.lambda[k], 1.0)}|^NlpSensitivity\.WeaklyActive"
+  "growing cores: the age in seconds without its derivative by T|framework/src/ocp/ocp_blocks.hpp|s{const S period = reads_age_ \? in\[3 \+ kElementSize \+ carried_\] : S\(0.0\);}{const S period = reads_age_ ? S(value_of(in[3 + kElementSize + carried_])) : S(0.0);}|^PeriodicOcp\.WakeCoresGrowingWithAge"
+  "growing cores: the age in periods read as seconds|framework/src/ocp/ocp_blocks.hpp|s{w.age = period \* age_in_periods;}{w.age = S(age_in_periods);}|^OcpWakeAgainstPeriodicWake\.TwoLoopsWithCoresGrowing"
   "gaunaa ignores the orbit's wing speed ratio|plugins/steady_wake/gaunaa.hpp|s{value_of\(op.wing_speed_ratio\) > 0}{false}|^wake/gaunaa\.steady_induction_at_the_equilibrium"
 )
 # The tests the fast subset leaves out (slow end-to-end runs).
