@@ -34,7 +34,8 @@ kitewake_test(plugin_physics_tests integration/wake_plugins_test.cpp integration
 kitewake_test(simulation_tests integration/probe_test.cpp integration/simulate_test.cpp integration/steady_vs_element_wake_test.cpp)
 kitewake_test(ocp_tests integration/ocp_test.cpp integration/nlp_sensitivity_test.cpp
   integration/ocp_wake_vs_periodic_wake_test.cpp integration/ocp_steady_wake_vs_steady_orbit_wake_test.cpp
-  integration/ocp_quadrature_test.cpp integration/ocp_loops_test.cpp integration/ocp_window_test.cpp)
+  integration/ocp_quadrature_test.cpp integration/ocp_loops_test.cpp integration/ocp_window_test.cpp
+  integration/ocp_wake_vs_momentum_test.cpp)
 target_link_libraries(ocp_tests PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(conformance_tests conformance/conformance_tests.cpp)

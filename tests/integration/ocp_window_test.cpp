@@ -127,6 +127,35 @@ OcpSettings ring_settings(bool continuous) {
   return s;
 }
 
+// The wing at the origin at every node, its 24 elements on a ring of radius R
+// round it in the plane x = 0 (normals along x, chords along the ring), at
+// rest (D = 0).
+std::vector<double> ring_point(RingCase& rc, double R, double gamma) {
+  const auto& V = rc.ocp.nlp().variables();
+  const DaeLayout& L = rc.ocp.model().layout();
+  const int pos = L.wings[0].position_index;
+  std::vector<double> x = rc.ocp.initial();
+  const std::string wing = L.wings[0].name;
+  int placed = 0, centred = 0;
+  for (std::size_t v = 0; v < V.size(); ++v) {
+    const std::string& n = V[v].name;
+    for (int c = 0; c < 3; ++c)
+      if (n.front() == '[' && n.substr(n.find(' ') + 1) == L.states[pos + c].name) x[v] = 0.0, ++centred;
+    int s = -1;
+    char column[16] = {};
+    if (std::sscanf(n.c_str(), ("element[" + wing + ",%d] %15s").c_str(), &s, column) != 2) continue;
+    const double theta = 2 * std::numbers::pi * (s + 0.5) / 24;  // the element's place on the ring
+    const std::string col = column;
+    const std::map<std::string, double> e{
+        {"p.x", 0.0}, {"p.y", R * std::cos(theta)}, {"p.z", R * std::sin(theta)}, {"strength", gamma},
+        {"n.x", 1.0}, {"n.y", 0.0}, {"n.z", 0.0}, {"c.x", 0.0}, {"c.y", -std::sin(theta)},
+        {"c.z", std::cos(theta)}, {"D.x", 0.0}, {"D.y", 0.0}, {"D.z", 0.0}};
+    x[v] = e.at(col), ++placed;
+  }
+  EXPECT_EQ(placed, 24 * kElementSize);
+  EXPECT_GT(centred, 8 * 3 * 3);
+  return x;
+}
 }  // namespace
 
 TEST(ContinuousWindow, RingOfEqualElementsAroundTheWingGivesTheClosedForm) {
@@ -135,27 +164,8 @@ TEST(ContinuousWindow, RingOfEqualElementsAroundTheWingGivesTheClosedForm) {
     RingCase rc(ring_settings(continuous));
     const auto& V = rc.ocp.nlp().variables();
     const DaeLayout& L = rc.ocp.model().layout();
-    const int pos = L.wings[0].position_index;
-    std::vector<double> x = rc.ocp.initial();
     const std::string wing = L.wings[0].name;
-    int placed = 0, centred = 0;
-    for (std::size_t v = 0; v < V.size(); ++v) {
-      const std::string& n = V[v].name;
-      for (int c = 0; c < 3; ++c)
-        if (n.front() == '[' && n.substr(n.find(' ') + 1) == L.states[pos + c].name) x[v] = 0.0, ++centred;
-      int s = -1;
-      char column[16] = {};
-      if (std::sscanf(n.c_str(), ("element[" + wing + ",%d] %15s").c_str(), &s, column) != 2) continue;
-      const double theta = 2 * std::numbers::pi * (s + 0.5) / 24;  // the element's place on the ring
-      const std::string col = column;
-      const std::map<std::string, double> e{
-          {"p.x", 0.0}, {"p.y", R * std::cos(theta)}, {"p.z", R * std::sin(theta)}, {"strength", gamma},
-          {"n.x", 1.0}, {"n.y", 0.0}, {"n.z", 0.0}, {"c.x", 0.0}, {"c.y", -std::sin(theta)},
-          {"c.z", std::cos(theta)}, {"D.x", 0.0}, {"D.y", 0.0}, {"D.z", 0.0}};
-      x[v] = e.at(col), ++placed;
-    }
-    ASSERT_EQ(placed, 24 * kElementSize);
-    ASSERT_GT(centred, 8 * 3 * 3);
+    std::vector<double> x = ring_point(rc, R, gamma);
     // One element's axial velocity at the centre, from the plugin alone.
     auto wake = rc.c->make<ElementWakeModel>("wake", ComponentKind::wake);
     WakeElement<double> one;
@@ -185,6 +195,22 @@ TEST(ContinuousWindow, RingOfEqualElementsAroundTheWingGivesTheClosedForm) {
       }
     EXPECT_EQ(checked, 8 * 3);
   }
+}
+
+// The closest approach to an element (summary.json's closest_element) on the
+// ring: every element's inner trailing filament R - w/2 from the wing (e_n x
+// e_c points radially), neighbours 2 R sin(pi / 24) apart (the chord of the
+// ring between two of the 24 centres), in closed form.
+TEST(ContinuousWindow, ClosestElementApproachOnTheRingIsItsInnerFilamentOverTheChord) {
+  const double R = 60;
+  RingCase rc(ring_settings(false));
+  const auto x = ring_point(rc, R, 500);
+  const double w = rc.ocp.trajectory(x).element_width[0];
+  const ElementApproach a = rc.ocp.closest_element_approach(x);
+  EXPECT_EQ(a.wing, 0);
+  EXPECT_NEAR(a.distance_m, R - w / 2, 1e-9);
+  EXPECT_NEAR(a.spacing_m, 2 * R * std::sin(std::numbers::pi / 24), 1e-9);
+  EXPECT_NEAR(a.ratio(), (R - w / 2) / (2 * R * std::sin(std::numbers::pi / 24)), 1e-9);
 }
 
 namespace {

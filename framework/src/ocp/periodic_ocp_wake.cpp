@@ -280,4 +280,44 @@ InducedVelocityProfile PeriodicOcp::induced_velocity_profile(std::span<const dou
   return out;
 }
 
+// Element centres where the rows put them (element_at) and the points where
+// its two trailing filaments cross the element (the kernels' singular places,
+// width / 2 either side along e_n x e_c); the spacing from the shedding
+// positions of neighbouring elements of the same wing.
+ElementApproach PeriodicOcp::closest_element_approach(std::span<const double> x) const {
+  ElementApproach best;
+  if (!s_.induction || !wake_) return best;
+  const DaeLayout& L = model_->layout();
+  const int N = s_.intervals, d = s_.degree, S = static_cast<int>(shed_time_.size());
+  const double T = x[v_.period];
+  auto column = [&](int wing, int shed, int c) { return x[v_.element[wing][shed][c]]; };
+  for (int k = 0; k < N; ++k)
+    for (int j = 1; j <= d; ++j)
+      for (int l = 0; l < nwings_; ++l) {
+        const int pos = L.wings[l].position_index;
+        const Vec3<double> q{x[v_.state[k][j][pos]], x[v_.state[k][j][pos + 1]], x[v_.state[k][j][pos + 2]]};
+        for (const auto& e : elements_seen(k, rc_.points[j - 1], l)) {
+          // The neighbour shed after it, or before it for the last one (with
+          // role reversal the period's first element is the other wing's).
+          const int next = e.shed + 1 < S ? e.shed + 1 : e.shed - 1;
+          if (next < 0) continue;
+          const Vec3<double> p0{column(e.wing, e.shed, 0), column(e.wing, e.shed, 1), column(e.wing, e.shed, 2)};
+          const Vec3<double> p1{column(e.wing, next, 0), column(e.wing, next, 1), column(e.wing, next, 2)};
+          const Vec3<double> D{column(e.wing, e.shed, 10), column(e.wing, e.shed, 11), column(e.wing, e.shed, 12)};
+          const Vec3<double> n{column(e.wing, e.shed, 4), column(e.wing, e.shed, 5), column(e.wing, e.shed, 6)};
+          const Vec3<double> ch{column(e.wing, e.shed, 7), column(e.wing, e.shed, 8), column(e.wing, e.shed, 9)};
+          const Vec3<double> half = cross(n, ch) * (0.5 * element_width_[e.wing]);  // centre to a trailing filament
+          const double spacing = norm(p1 - p0);
+          if (!(spacing > 0)) continue;
+          for (const auto& c : e.copies) {
+            const Vec3<double> centre = p0 + D * c.age;
+            const double dist = std::min({norm(q - centre), norm(q - centre - half), norm(q - centre + half)});
+            if (best.wing < 0 || dist / spacing < best.ratio())
+              best = {dist, spacing, (k + rc_.points[j - 1]) / N * T, l};
+          }
+        }
+      }
+  return best;
+}
+
 }  // namespace kitewake

@@ -149,6 +149,20 @@ struct OcpTrajectory {
 // The induced velocity the element-wake transcription assigns to each wing,
 // at the collocation nodes (at_node) and between them (PeriodicOcp::
 // induced_velocity_profile).
+// Where a wing comes closest to an element it counts, against the wake length
+// the element stands for (the distance between its neighbours' centres). The
+// sum over point elements (Eq. 51) stands for the continuous wake only at
+// distances of about that length and more, the overlap condition of vortex
+// particle methods; closer, one element's near field dominates, and the
+// optimizer can exploit it.
+struct ElementApproach {
+  double distance_m = 0;  // from the wing to the element copy's centre or either trailing filament
+  double spacing_m = 0;   // between the centres of the element and its neighbour
+  double time_s = 0;      // the node's time in the period
+  int wing = -1;          // none: no element counted
+  double ratio() const { return spacing_m > 0 ? distance_m / spacing_m : 0.0; }
+};
+
 struct InducedVelocityProfile {
   std::vector<double> time;                 // s, over the period T
   std::vector<bool> at_node;                // a collocation node (its lifted w), or between nodes
@@ -200,6 +214,9 @@ class KITEWAKE_API PeriodicOcp {
   // spaced times in each interval and at its collocation nodes: the sum the
   // NLP's rows hold at the nodes, taken at any time (empty without one).
   InducedVelocityProfile induced_velocity_profile(std::span<const double> x, int samples_per_interval) const;
+  // The closest approach in element spacings over every wing, node and
+  // element copy the rows count (wing -1 without an element wake).
+  ElementApproach closest_element_approach(std::span<const double> x) const;
   // Largest |w| over the wings and nodes (0 without induction).
   double max_induced_velocity(std::span<const double> x) const;
   // Number of element-velocity blocks (for reports).

@@ -160,6 +160,18 @@ std::string write_summary_json(const fs::path& out, const PeriodicOcp& ocp, cons
       for (std::size_t c = 0; c + 2 < w.size(); c += 3)
         w_max = std::max(w_max, std::sqrt(w[c] * w[c] + w[c + 1] * w[c + 1] + w[c + 2] * w[c + 2]));
     summary["max_induced_speed_mps"] = w_max;
+    const ElementApproach a = ocp.closest_element_approach(x);
+    if (a.wing >= 0) {
+      summary["closest_element"] = {{"distance_m", a.distance_m}, {"spacing_m", a.spacing_m},
+                                    {"spacings", a.ratio()}, {"time_s", a.time_s},
+                                    {"wing", L.wings[a.wing].name}};
+      if (a.ratio() < 0.5)
+        fmt::print(stderr,
+                   "warning: {} passes {:.3g} m from an element (its centre or a trailing filament) that stands for {:.3g} m of wake "
+                   "(t = {:.4g} s): closer than half an element spacing the element sum does not represent the "
+                   "continuous wake; more wake_elements or a larger core\n",
+                   L.wings[a.wing].name, a.distance_m, a.spacing_m, a.time_s);
+    }
     if (rs.avg_airspeed_mps && w_max > *rs.avg_airspeed_mps)
       fmt::print(stderr,
                  "warning: the induced velocity at a wing reaches {:.4g} m/s, above the average airspeed {:.4g} m/s: "
