@@ -4,9 +4,11 @@
 # 16 window intervals, the window 3 of them per loop), beside the one-loop
 # problems: K = 1 with plain periodicity and the same reach of the wake (two
 # loops back: N_d = 1), case A itself (role reversal, 1.5 loops back) and
-# K = 3 with role reversal (1.5 loops back: N_d = 0). docs/validation.md,
-# "Several loops per period", tabulates it.
+# K = 3 with role reversal (1.5 loops back: N_d = 0); every case with the
+# base's bound of 5 m/s on each induced component. docs/validation.md,
+# "Several loops per period", tabulates it with each orbit's momentum balance.
 #   kitewake sweep models/dual_kite_loops.yaml --out results/dual_kite_loops
+#   python3 docs/examples/loop_momentum.py results/dual_kite_loops/cases/*/out
 base: dual_kite_two_loops.yaml
 mode: paired
 include_base: true

@@ -5,10 +5,14 @@
 # wake reaches one period (two loops) back (N_d = 0).
 #
 # The filaments' cores grow with age (Lamb-Oseen's law with an eddy
-# viscosity, wake.core_growth_viscosity): with cores of a fixed 4.5 m the
-# two loops move into each other's wake and feed each other's strength
-# without bound (docs/validation.md, "Several loops per period").
+# viscosity, wake.core_growth_viscosity). Unbounded, the two loops move into
+# each other's wake and feed each other's strength without end, with fixed or
+# growing cores; so each induced component is bounded at 5 m/s, and the
+# optimum sits on that bound, with a thrust no momentum balance of its loop
+# allows: it says where this wake model stops holding, not how a dual kite
+# flies two loops (docs/validation.md, "Several loops per period").
 #   kitewake optimize models/dual_kite_two_loops.yaml --out results/dual_kite_two_loops
+#   python3 docs/examples/loop_momentum.py results/dual_kite_two_loops
 dynamics:
   type: dual_kite
   fictitious_forces: true
@@ -42,6 +46,7 @@ optimize:
   period_max: 40.0
   phase_fix: dq0.y
   induction: true
+  induced_speed_max: 5
   wake_elements: 32
   duplicates: 0
   window_intervals: 32

@@ -65,7 +65,8 @@ const BoundSpec<OptimizeSettings>& binding() {
            "A bound on each component of the induced velocity at the wings (.inf: none). The element wake holds "
            "away from the vortex cores; with several loops per period a wing can fly into the core of the wake "
            "an earlier loop shed, where the wake's strength, which grows with the airspeed it induces, runs away "
-           "round the period (summary.json's max_induced_speed_mps says how close a run came).")
+           "round the period (summary.json's max_induced_speed_mps says how close a run came, and its "
+           "closest_element how near a wing passed an element against the wake length it stands for).")
         .above(0);
     b.string("phase_fix", ocp(&OcpSettings::phase_fix), "A state fixed at 0 at t = 0 to remove the time shift (e.g. dq0.y).");
     b.boolean("induction", ocp(&OcpSettings::induction),
