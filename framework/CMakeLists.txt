@@ -44,6 +44,7 @@ add_library(kitewake_framework SHARED
   src/commands/optimize/optimize.cpp
   src/commands/optimize/outputs.cpp
   src/commands/optimize/replay.cpp
+  src/commands/optimize/momentum_balance.cpp
   src/commands/optimize/sensitivities.cpp
   src/commands/optimize/flat_directions.cpp
   src/commands/optimize/warm_start.cpp

@@ -37,6 +37,7 @@ kitewake_test(ocp_tests integration/ocp_test.cpp integration/nlp_sensitivity_tes
   integration/ocp_quadrature_test.cpp integration/ocp_loops_test.cpp integration/ocp_window_test.cpp
   integration/ocp_wake_vs_momentum_test.cpp)
 target_link_libraries(ocp_tests PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(ocp_tests PRIVATE ${PROJECT_SOURCE_DIR}/framework/src)
 
 add_executable(conformance_tests conformance/conformance_tests.cpp)
 target_link_libraries(conformance_tests PRIVATE kitewake::conformance kitewake_warnings)

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "commands/optimize/momentum_balance.hpp"
 #include "components.hpp"
 #include "stored_optima.hpp"
 #include "kitewake/ocp/periodic_ocp.hpp"
@@ -77,4 +78,15 @@ TEST(OcpWakeAgainstMomentum, CaseAMeanAxialInductionIsTheActuatorDisksForItsThru
   std::printf("case A: loop area %.0f m^2, T_x %.1f kN, U %.2f m/s, C_T %.3f, momentum -a U %.3f m/s, element wake "
               "mean w_x %.3f m/s\n", area, thrust / 1e3, wind, ct, -a * wind, w_x);
   EXPECT_NEAR(w_x, -a * wind, 0.15 * a * wind);
+  // summary.json's momentum_balance is the same balance, written once more
+  // here (the wind along x in this model).
+  const auto m = momentum_balance(ocp, t, rho);
+  ASSERT_TRUE(m);
+  EXPECT_NEAR(m->area_m2, area, 1e-9 * area);
+  EXPECT_NEAR(m->thrust_N, thrust, 1e-9 * thrust);
+  EXPECT_NEAR(m->wind_mps, wind, 1e-12 * wind);
+  EXPECT_NEAR(m->thrust_coefficient, ct, 1e-9 * ct);
+  ASSERT_TRUE(m->axial_induction);
+  EXPECT_NEAR(*m->axial_induction, a, 1e-9 * a);
+  EXPECT_NEAR(m->induced_along_wind_mps, w_x, 1e-12);
 }

@@ -357,11 +357,17 @@ class HomotopyRun {
     return OcpWeights{power, tracking, fictitious, pr_.settings.regularization, induction,
                       pr_.settings.design_regularization};
   }
+  // The dynamics' air density, where the model has the setting.
+  std::optional<double> air_density() const {
+    const auto& p = sc_.root.get_component("dynamics").parameters;
+    if (p && p->contains("air_density")) return p->get_real("air_density");
+    return std::nullopt;
+  }
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
   // The outputs of an iterate (solved or the last of a failed step), and the
   // caller's result from the same iterate.
   void write(const PeriodicOcp& ocp, const std::vector<double>& x, const std::string& status) const {
-    WrittenOutputs written = write_outputs(out_, ocp, x, steps_, elapsed(), status, warm_report_, &plots_);
+    WrittenOutputs written = write_outputs(out_, ocp, x, steps_, elapsed(), status, warm_report_, air_density(), &plots_);
     if (!hooks_.result) return;
     const DaeLayout& L = ocp.model().layout();
     auto names = [](const std::vector<VariableInfo>& v) {

@@ -1,5 +1,7 @@
 #include "outputs.hpp"
 
+#include "momentum_balance.hpp"
+
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -97,7 +99,8 @@ std::string write_solution_json(const fs::path& out, const PeriodicOcp& ocp, con
 // summary.json: the run's figures (RunSummary) and what people read.
 std::string write_summary_json(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
                                const OcpTrajectory& t, const std::vector<StepReport>& steps, double wall_s,
-                               const std::string& status, const std::optional<RunWarmStart>& warm_start) {
+                               const std::string& status, const std::optional<RunWarmStart>& warm_start,
+                               std::optional<double> air_density) {
   const DaeLayout& L = ocp.model().layout();
   // summary.json: the run's figures that sweep reads back (RunSummary), then
   // what people read (the time breakdown, violations, every output's average).
@@ -167,9 +170,9 @@ std::string write_summary_json(const fs::path& out, const PeriodicOcp& ocp, cons
                                     {"wing", L.wings[a.wing].name}};
       if (a.ratio() < 0.5)
         fmt::print(stderr,
-                   "warning: {} passes {:.3g} m from an element (its centre or a trailing filament) that stands for {:.3g} m of wake "
-                   "(t = {:.4g} s): closer than half an element spacing the element sum does not represent the "
-                   "continuous wake; more wake_elements or a larger core\n",
+                   "warning: {} passes {:.3g} m from an element (its centre or a trailing filament) that stands "
+                   "for {:.3g} m of wake (t = {:.4g} s): closer than half an element spacing the element sum "
+                   "does not represent the continuous wake; more wake_elements or a larger core\n",
                    L.wings[a.wing].name, a.distance_m, a.spacing_m, a.time_s);
     }
     if (rs.avg_airspeed_mps && w_max > *rs.avg_airspeed_mps)
@@ -177,6 +180,24 @@ std::string write_summary_json(const fs::path& out, const PeriodicOcp& ocp, cons
                  "warning: the induced velocity at a wing reaches {:.4g} m/s, above the average airspeed {:.4g} m/s: "
                  "the orbit rides a vortex core (the wake's self-induction run away), not a physical optimum\n",
                  w_max, *rs.avg_airspeed_mps);
+  }
+  // The orbit as an actuator disk (momentum_balance.hpp): the wake model's
+  // mean induction beside momentum theory's for the orbit's thrust.
+  if (const auto m = air_density ? momentum_balance(ocp, t, *air_density) : std::nullopt) {
+    nlohmann::json j{{"thrust_N", m->thrust_N},
+                     {"loop_area_m2", m->area_m2},
+                     {"wind_mps", m->wind_mps},
+                     {"thrust_coefficient", m->thrust_coefficient}};
+    if (m->axial_induction) j["momentum_induced_along_wind_mps"] = -*m->axial_induction * m->wind_mps;
+    if (ocp.settings().induction) j["induced_along_wind_mps"] = m->induced_along_wind_mps;
+    summary["momentum_balance"] = j;
+    if (ocp.settings().induction && m->thrust_coefficient > 1)
+      fmt::print(stderr,
+                 "warning: the loop carries a thrust coefficient C_T = {:.3g} (tether force {:.4g} N along the wind "
+                 "over {:.4g} m^2 of loop): no steady flow through a disk carries more than C_T = 1, and the wake "
+                 "model's mean induced velocity along the wind ({:.3g} m/s) does not hold the wind back as that "
+                 "thrust must\n",
+                 m->thrust_coefficient, m->thrust_N, m->area_m2, m->induced_along_wind_mps);
   }
   for (std::size_t k = 0; k < L.parameters.size(); ++k)
     if (L.parameters[k].setting.empty()) summary[L.parameters[k].name + "_" + L.parameters[k].unit] = t.theta[k];
@@ -267,12 +288,13 @@ bool writes_orbit_csv(const DaeLayout& L) {
 
 WrittenOutputs write_outputs(const fs::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
                              const std::vector<StepReport>& steps, double wall_s, const std::string& status,
-                             const std::optional<RunWarmStart>& warm_start, PlotProcess* plots) {
+                             const std::optional<RunWarmStart>& warm_start, std::optional<double> air_density,
+                             PlotProcess* plots) {
   WrittenOutputs w;
   w.trajectory = ocp.trajectory(x);
   write_trajectory_csv(out, ocp.model().layout(), w.trajectory);
   w.solution_json = write_solution_json(out, ocp, x, steps);
-  w.summary_json = write_summary_json(out, ocp, x, w.trajectory, steps, wall_s, status, warm_start);
+  w.summary_json = write_summary_json(out, ocp, x, w.trajectory, steps, wall_s, status, warm_start, air_density);
   write_orbit_files(out, ocp, x, plots, w.trajectory);
   return w;
 }

@@ -37,8 +37,11 @@ bool writes_orbit_csv(const DaeLayout& L);
 
 // Every output file of a run from the iterate x on `ocp` (the NLP of the
 // last step); the figures by `plots` when it is given and unused.
+// `air_density`: the dynamics' setting, for summary.json's momentum balance
+// (none without one).
 WrittenOutputs write_outputs(const std::filesystem::path& out, const PeriodicOcp& ocp, const std::vector<double>& x,
                    const std::vector<StepReport>& steps, double wall_s, const std::string& status,
-                   const std::optional<RunWarmStart>& warm_start, PlotProcess* plots = nullptr);
+                   const std::optional<RunWarmStart>& warm_start, std::optional<double> air_density,
+                   PlotProcess* plots = nullptr);
 
 }  // namespace kitewake

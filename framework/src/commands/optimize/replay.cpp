@@ -1,5 +1,7 @@
 #include "replay.hpp"
 
+#include "momentum_balance.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -38,16 +40,7 @@ void write_wake_replay(const fs::path& out, const YAML::Node& root, const Period
   const DaeLayout& L = ocp.model().layout();
   const int nw = static_cast<int>(L.wings.size());
   const double loop = (ocp.settings().role_reversal ? 2 : 1) * t.period;
-  Vec3<double> wind{};
-  std::vector<WingState<double>> ws(L.wings.size());
-  std::vector<Vec3<double>> w(L.wings.size());
-  for (std::size_t n = 0; n < t.time.size(); ++n) {
-    const std::vector<double> xdot(t.x[n].size(), 0.0);
-    DaeArguments<double> a;
-    a.xdot = xdot, a.x = t.x[n], a.u = t.u[n], a.z = t.z[n], a.theta = t.theta, a.induced = w;
-    ocp.model().wing_states(a, ws);
-    wind += ws[0].wind / static_cast<double>(t.time.size());
-  }
+  const Vec3<double> wind = loop_wind_at_wing(ocp, t);
   const WingInfo& wing = L.wings[0];
   YAML::Node r(YAML::NodeType::Map);
   if (root["plugin_path"]) r["plugin_path"] = root["plugin_path"];
