@@ -290,7 +290,11 @@ ElementApproach PeriodicOcp::closest_element_approach(std::span<const double> x)
   const DaeLayout& L = model_->layout();
   const int N = s_.intervals, d = s_.degree, S = static_cast<int>(shed_time_.size());
   const double T = x[v_.period];
-  auto column = [&](int wing, int shed, int c) { return x[v_.element[wing][shed][c]]; };
+  auto columns = [&](int wing, int shed) {
+    std::vector<double> e(kElementSize);
+    for (int c = 0; c < kElementSize; ++c) e[c] = x[v_.element[wing][shed][c]];
+    return e;
+  };
   for (int k = 0; k < N; ++k)
     for (int j = 1; j <= d; ++j)
       for (int l = 0; l < nwings_; ++l) {
@@ -301,16 +305,14 @@ ElementApproach PeriodicOcp::closest_element_approach(std::span<const double> x)
           // role reversal the period's first element is the other wing's).
           const int next = e.shed + 1 < S ? e.shed + 1 : e.shed - 1;
           if (next < 0) continue;
-          const Vec3<double> p0{column(e.wing, e.shed, 0), column(e.wing, e.shed, 1), column(e.wing, e.shed, 2)};
-          const Vec3<double> p1{column(e.wing, next, 0), column(e.wing, next, 1), column(e.wing, next, 2)};
-          const Vec3<double> D{column(e.wing, e.shed, 10), column(e.wing, e.shed, 11), column(e.wing, e.shed, 12)};
-          const Vec3<double> n{column(e.wing, e.shed, 4), column(e.wing, e.shed, 5), column(e.wing, e.shed, 6)};
-          const Vec3<double> ch{column(e.wing, e.shed, 7), column(e.wing, e.shed, 8), column(e.wing, e.shed, 9)};
-          const Vec3<double> half = cross(n, ch) * (0.5 * element_width_[e.wing]);  // centre to a trailing filament
-          const double spacing = norm(p1 - p0);
+          const std::vector<double> cols = columns(e.wing, e.shed), neighbour = columns(e.wing, next);
+          const Vec3<double> p0{cols[0], cols[1], cols[2]}, p1{neighbour[0], neighbour[1], neighbour[2]};
+          const double spacing = norm(p1 - p0);  // the wake length the element stands for, about
           if (!(spacing > 0)) continue;
           for (const auto& c : e.copies) {
-            const Vec3<double> centre = p0 + D * c.age;
+            const WakeElement<double> el = element_at<double>(cols, c.age, element_width_[e.wing], T);
+            const Vec3<double> half = cross(el.normal, el.chord) * (0.5 * el.width);  // centre to a trailing filament
+            const Vec3<double>& centre = el.position;
             const double dist = std::min({norm(q - centre), norm(q - centre - half), norm(q - centre + half)});
             if (best.wing < 0 || dist / spacing < best.ratio())
               best = {dist, spacing, (k + rc_.points[j - 1]) / N * T, l};
