@@ -303,6 +303,21 @@ def test_a_result_warm_starts_the_next_solve_as_its_file_does(tmp_path):
         kitewake.optimize(_small(tmp_path), out=tmp_path / "bad", warm_start={"names": ["a"], "values": ["x"]})
 
 
+def test_a_growing_core_takes_its_age_in_seconds_and_grows_by_lamb_oseen():
+    # core_growth_viscosity nu_t: an element of age tau (s) is the element of
+    # the fixed core sqrt(r0^2 + 4 alpha nu_t tau), alpha = 1.25643 (closed form).
+    growing = kitewake.element_wake({"type": "vortex_loop", "core_radius": 2, "core_growth_viscosity": 3})
+    element = np.array([[0, 0, 200, 20, 0, 0, 1, 1, 0, 0, 35.0]])
+    points = np.array([[0, 17.5 + 3, 200.2], [0, 40, 210]])
+    for tau in (0.0, 2.0, 30.0):
+        fixed = kitewake.element_wake({"type": "vortex_loop",
+                                       "core_radius": float(np.sqrt(4 + 4 * 1.25643 * 3 * tau))})
+        np.testing.assert_allclose(growing.element_velocities(points, element, tau, unit="s"),
+                                   fixed.element_velocities(points, element, tau, unit="s"), rtol=1e-12)
+    with pytest.raises(kitewake.InputError, match="in s, not in periods"):
+        growing.element_velocities(points, element, 1.5, unit="T")
+
+
 def test_the_wake_elements_of_an_optimum_are_its_variables(tmp_path):
     # Single kite with the hybrid wake: the returned elements are the NLP's
     # lifted element variables, and they obey the shedding law's frame
