@@ -106,13 +106,12 @@ PeriodicWakeSettings circle_settings(double periods, double period, double abs_t
 }
 }  // namespace
 
-TEST(WakeBuildup, MarchedWakeConvergesToThePeriodicWakeWithSecondOrder) {
-  // After N periods the wake marched from a vortex-free start holds exactly
-  // the ages [0, N P] of the periodic wake with N periods of history; with
-  // free convection the two differ only by the midpoint rule in the age, so
-  // the difference falls as dt^2 (the near-wake cutoff is a whole number of
-  // steps at both resolutions).
-  Components c("wake: vortex_loop\nconvection: free\n");
+namespace {
+// The wake marched from a vortex-free start against the periodic wake with
+// N = 3 periods of history, at the wing after 3 periods: at 96 and 192
+// steps a period.
+std::pair<double, double> marched_against_periodic(const std::string& yaml) {
+  Components c(yaml);
   const PeriodicWing wing = circle_wing();
   const double P = wing.trajectory.period(), N = 3;
   const PeriodicWakeSettings s = circle_settings(N, P, 1e-10);
@@ -124,10 +123,31 @@ TEST(WakeBuildup, MarchedWakeConvergesToThePeriodicWakeWithSecondOrder) {
     const V q = wing.trajectory.position(m.time());
     return norm(m.induced_velocity(q, 0) - periodic.induced_velocity(q, m.time(), 0));
   };
-  const double e1 = difference(96), e2 = difference(192);
+  return {difference(96), difference(192)};
+}
+}  // namespace
+
+TEST(WakeBuildup, MarchedWakeConvergesToThePeriodicWakeWithSecondOrder) {
+  // After N periods the wake marched from a vortex-free start holds exactly
+  // the ages [0, N P] of the periodic wake with N periods of history; with
+  // free convection the two differ only by the midpoint rule in the age, so
+  // the difference falls as dt^2 (the near-wake cutoff is a whole number of
+  // steps at both resolutions).
+  const auto [e1, e2] = marched_against_periodic("wake: vortex_loop\nconvection: free\n");
   std::printf("marched vs periodic at the wing: %.3e m/s (96 steps), %.3e m/s (192 steps)\n", e1, e2);
   EXPECT_NEAR(e1 / e2, 4.0, 0.4);
   EXPECT_LT(e2, 4e-4);  // we measured 1.7e-4 m/s
+}
+
+// The same with cores that grow with age: the marcher ages each element as
+// it moves it, the periodic wake by its quadrature's tau (independent code);
+// an age that lagged a step would be first order.
+TEST(WakeBuildup, MarchedWakeWithGrowingCoresConvergesToThePeriodicWakeWithSecondOrder) {
+  const auto [e1, e2] = marched_against_periodic(
+      "wake: {type: vortex_loop, core_radius: 2, core_growth_viscosity: 4}\nconvection: free\n");
+  std::printf("growing cores, marched vs periodic at the wing: %.3e m/s (96 steps), %.3e m/s (192 steps)\n", e1, e2);
+  EXPECT_NEAR(e1 / e2, 4.0, 0.4);
+  EXPECT_LT(e2, 4e-4);
 }
 
 TEST(WakeBuildup, FarConvectionSettlesNearThePeriodicFixedPoint) {

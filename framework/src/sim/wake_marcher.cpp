@@ -31,9 +31,7 @@ Vec3<double> MarchedWake::induced_velocity(const Vec3<double>& point, int observ
       u += wake_->element_velocity(point, part, ElementTag{mid, own, AgeUnit::seconds}) * (el.ds * fraction);
       continue;
     }
-    WakeElement<double> aged = el.e;
-    aged.age = age;
-    u += wake_->element_velocity(point, aged, ElementTag{age, own, AgeUnit::seconds}) * el.ds;
+    u += wake_->element_velocity(point, el.e, ElementTag{age, own, AgeUnit::seconds}) * el.ds;
   }
   return u;
 }
@@ -56,6 +54,9 @@ void MarchedWake::step(double dt, std::span<const WingState<double>> wings, std:
   for (auto& el : born) el.e.position += el.velocity * (0.5 * dt);
   elements_.insert(elements_.end(), born.begin(), born.end());
   t_ += dt;
+  // Each element carries its age with its position (WakeElement::age, read
+  // by a core that grows): the same t - born induced_velocity tags it with.
+  for (auto& el : elements_) el.e.age = t_ - el.born;
 }
 
 WakeMarcher::WakeMarcher(std::vector<PeriodicWing> wings, std::shared_ptr<const ElementWakeModel> wake,

@@ -26,7 +26,7 @@
 namespace kitewake {
 
 struct MarchedElement {
-  WakeElement<double> e;
+  WakeElement<double> e;  // where it is now, with its age (e.age, s) at the marcher's time
   Vec3<double> velocity;  // convection, fixed at shedding
   double ds;              // |u_a| dt
   double dt;              // the step it stands for: ages [age - dt/2, age + dt/2]

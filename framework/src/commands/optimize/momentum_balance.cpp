@@ -57,7 +57,7 @@ std::optional<MomentumBalance> momentum_balance(const PeriodicOcp& ocp, const Oc
     for (std::size_t c = 0; c + 2 < t.w[n].size(); c += 3) w_along += dot(Vec3<double>{t.w[n][c], t.w[n][c + 1], t.w[n][c + 2]}, e);
   }
   m.thrust_N /= static_cast<double>(t.x.size());
-  m.induced_along_wind_mps = t.w.empty() ? 0.0 : w_along / static_cast<double>(t.x.size() * L.wings.size());
+  m.induced_along_wind_mps = w_along / static_cast<double>(t.x.size() * L.wings.size());  // t.w: zeros without a wake
   if (!(m.area_m2 > 0)) return std::nullopt;
   m.thrust_coefficient = m.thrust_N / (0.5 * air_density * m.wind_mps * m.wind_mps * m.area_m2);
   if (m.thrust_coefficient <= 1) m.axial_induction = (1 - std::sqrt(1 - m.thrust_coefficient)) / 2;
